@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because Debian's VTK config references MPI::MPI_C.
+project(PostFX VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+option(BUILD_SHARED_LIBS "Build PostFX as shared libraries" ON)
+option(POSTFX_BUILD_TESTING "Build the PostFX tests" ON)
+option(POSTFX_BUILD_EXAMPLES "Build postfx-view and postfx-bench" ON)
+option(POSTFX_ENABLE_ASAN "Build with AddressSanitizer (for the sanitizer test run)" OFF)
+if (POSTFX_ENABLE_ASAN)
+  add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif ()
+
+# Debian's VTK exports targets that link MPI::MPI_C; find it first.
+find_package(MPI COMPONENTS C)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonMath CommonTransforms
+  FiltersCore FiltersSources FiltersGeneral FiltersGeometry FiltersModeling
+  ImagingCore ImagingHybrid
+  IOGeometry IOPLY IOXML IOLegacy IOImage
+  InteractionStyle
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  TestingRendering
+  glew opengl)
+find_package(glm REQUIRED)
+# OpenImageIO: Debian's exported OpenImageIOConfig lists /usr/include/opencv4 as
+# an include directory, which only exists with libopencv-dev installed; finding
+# the header and libraries directly avoids pulling in OpenCV.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(PostFX_OpenImageIO INTERFACE)
+target_include_directories(PostFX_OpenImageIO INTERFACE "${OIIO_INCLUDE_DIR}")
+target_link_libraries(PostFX_OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OIIO_UTIL_LIBRARY}")
+
+# Shaders live in .glsl files and are embedded as C strings at build time.
+include("${VTK_DIR}/vtkEncodeString.cmake")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+vtk_module_scan(
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/RenderPasses/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES   PostFX::RenderPasses PostFX::Filters
+  PROVIDES_MODULES  postfx_modules
+  ENABLE_TESTS      OFF)
+
+vtk_module_build(
+  MODULES              ${postfx_modules}
+  INSTALL_EXPORT       PostFX
+  ARCHIVE_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+  HEADERS_DESTINATION  "${CMAKE_INSTALL_INCLUDEDIR}/PostFX"
+  CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/PostFX"
+  VERSION              "${PROJECT_VERSION}"
+  SOVERSION            "${PROJECT_VERSION_MAJOR}")
+
+# Exported package: find_package(PostFX) then link PostFX::RenderPasses.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/PostFXConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/PostFXConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PostFX")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/PostFXConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/PostFXConfig.cmake" "${CMAKE_BINARY_DIR}/PostFXConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PostFX")
+
+if (POSTFX_BUILD_EXAMPLES)
+  add_subdirectory(Examples)
+endif ()
+
+if (POSTFX_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

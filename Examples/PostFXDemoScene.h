@@ -1,0 +1,28 @@
+/**
+ * The default PostFX example scene, built procedurally (no data files): spheres
+ * and a box resting on a floor, a metaball isosurface of an analytic field,
+ * and a bright emissive sphere whose HDR color (above 1) makes the bloom show.
+ * Shared by postfx-view, the tests and the benchmarks.
+ */
+#ifndef PostFXDemoScene_h
+#define PostFXDemoScene_h
+
+class vtkPolyData;
+class vtkRenderer;
+
+namespace PostFXDemo
+{
+/**
+ * Add the default scene's actors and camera to `renderer`. Returns the AO
+ * radius (world units) that suits it.
+ */
+double BuildDefaultScene(vtkRenderer* renderer);
+
+/**
+ * Add `mesh` standing on a floor, with a camera that frames it. Returns a
+ * suitable AO radius (a few percent of the mesh's size).
+ */
+double BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh);
+}
+
+#endif

@@ -1,0 +1,5 @@
+set(classes
+  vtkPostFXImageError)
+
+vtk_module_add_module(PostFX::Filters
+  CLASSES ${classes})

@@ -1,0 +1,37 @@
+set(classes
+  vtkPostFXBloomPass
+  vtkPostFXEffectPass
+  vtkPostFXGBufferPass
+  vtkPostFXSSAOPass)
+
+set(nowrap_classes
+  vtkPostFXMath
+  vtkPostFXQuad)
+
+# Each shader stays a plain .glsl file and is embedded as a C string.
+set(shaders
+  vtkPostFXAOBlurFS
+  vtkPostFXAOCompositeFS
+  vtkPostFXCrytekAOFS
+  vtkPostFXDepthOnlyAOFS
+  vtkPostFXGBufferNormalFS
+  vtkPostFXGBufferReadFS
+  vtkPostFXSeedBloomFS)
+
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN LISTS shaders)
+  vtk_encode_string(
+    INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader}.glsl"
+    NAME          "${shader}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(PostFX::RenderPasses
+  CLASSES         ${classes}
+  NOWRAP_CLASSES  ${nowrap_classes}
+  SOURCES         ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})

@@ -1,0 +1,50 @@
+//VTK::System::Dec
+// Edge-aware blur of the occlusion buffer over the random map's 4x4 tile, so
+// the tile's pattern averages out exactly. A neighbour counts only if its depth
+// is within half a radius of the centre's (and, when normals exist, faces the
+// same way): occlusion never bleeds across silhouettes.
+in vec2 texCoord;
+//VTK::Output::Dec
+//PostFX::GBufferRead::Dec
+uniform sampler2D occlusionMap;
+uniform sampler2D gbufferNormal;
+uniform int useNormals;
+uniform float radius;
+
+void main()
+{
+  ivec2 size = textureSize(occlusionMap, 0);
+  ivec2 center = ivec2(texCoord * vec2(size));
+  float centerWindowDepth = texelFetch(gbufferDepth, center, 0).r;
+  if (isBackground(centerWindowDepth))
+  {
+    gl_FragData[0] = vec4(0.0);
+    return;
+  }
+  float centerDepth = linearDepth(centerWindowDepth);
+  vec3 centerNormal = texelFetch(gbufferNormal, center, 0).xyz;
+  float tolerance = 0.5 * radius;
+
+  float sum = 0.0;
+  float weightSum = 0.0;
+  for (int y = -2; y < 2; ++y)
+  {
+    for (int x = -2; x < 2; ++x)
+    {
+      ivec2 texel = clamp(center + ivec2(x, y), ivec2(0), size - 1);
+      float windowDepth = texelFetch(gbufferDepth, texel, 0).r;
+      if (isBackground(windowDepth))
+      {
+        continue;
+      }
+      float weight = clamp(1.0 - abs(linearDepth(windowDepth) - centerDepth) / tolerance, 0.0, 1.0);
+      if (useNormals == 1)
+      {
+        weight *= pow(max(dot(centerNormal, texelFetch(gbufferNormal, texel, 0).xyz), 0.0), 8.0);
+      }
+      sum += weight * texelFetch(occlusionMap, texel, 0).r;
+      weightSum += weight;
+    }
+  }
+  gl_FragData[0] = vec4(weightSum > 0.0 ? sum / weightSum : texelFetch(occlusionMap, center, 0).r);
+}

@@ -1,0 +1,46 @@
+// Reading the PostFX G-buffer. Positions are rebuilt from the 32-bit depth and
+// four projection terms (vtkPostFXMath::Projection mirrors these functions), so
+// nothing far from the origin is ever stored in 16 bits.
+uniform sampler2D gbufferDepth;
+uniform vec4 projectionScaleDepth; // P00, P11, P22, P23
+uniform vec2 projectionCenter;     // P02, P12 (perspective) or -P03, -P13 (parallel)
+uniform int projectionParallel;    // 1 for a parallel camera
+uniform vec2 gbufferTexelSize;     // 1 / G-buffer size in pixels
+
+// Distance in front of the camera, in view (= world) units.
+float linearDepth(float windowDepth)
+{
+  float ndcZ = 2.0 * windowDepth - 1.0;
+  if (projectionParallel == 1)
+  {
+    return (projectionScaleDepth.w - ndcZ) / projectionScaleDepth.z;
+  }
+  return projectionScaleDepth.w / (projectionScaleDepth.z + ndcZ);
+}
+
+vec3 viewPosition(vec2 uv, float windowDepth)
+{
+  float depth = linearDepth(windowDepth);
+  vec2 xy = (2.0 * uv - 1.0 + projectionCenter) / projectionScaleDepth.xy;
+  return vec3(projectionParallel == 1 ? xy : xy * depth, -depth);
+}
+
+// Half-extent in texture units of a view-space length seen at a given depth.
+vec2 projectedLengthUV(float viewLength, float depth)
+{
+  vec2 halfExtent = 0.5 * viewLength * projectionScaleDepth.xy;
+  return projectionParallel == 1 ? halfExtent : halfExtent / depth;
+}
+
+// Centre of the texel that a (nearest-filtered) lookup at uv reads: positions
+// rebuilt at the snapped coordinate match the depth actually fetched.
+vec2 snapToTexel(vec2 uv)
+{
+  return (floor(uv / gbufferTexelSize) + 0.5) * gbufferTexelSize;
+}
+
+// Window depth 1 is the cleared far plane: no surface was drawn there.
+bool isBackground(float windowDepth)
+{
+  return !(windowDepth < 1.0);
+}

@@ -1,0 +1,81 @@
+#include "vtkPostFXEffectPass.h"
+
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+
+//------------------------------------------------------------------------------
+vtkPostFXEffectPass::vtkPostFXEffectPass()
+  : GBuffer(vtkPostFXGBufferPass::New())
+{
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXEffectPass::~vtkPostFXEffectPass()
+{
+  this->GBuffer->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEffectPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GBuffer:\n";
+  this->GBuffer->PrintSelf(os, indent.GetNextIndent());
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEffectPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  if (!this->DelegatePass)
+  {
+    if (!this->WarnedNoDelegate)
+    {
+      vtkWarningMacro("No delegate pass set: nothing is rendered. Call SetDelegatePass() "
+                      "(e.g. with a vtkRenderStepsPass).");
+      this->WarnedNoDelegate = true;
+    }
+    return;
+  }
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkErrorMacro("PostFX passes need an OpenGL render window.");
+    return;
+  }
+
+  int region[4];
+  vtkPostFXGBufferPass::GetTargetRegion(s, region);
+  if (region[2] < 1 || region[3] < 1)
+  {
+    return; // zero-size viewport: nothing visible to process
+  }
+
+  this->GBuffer->SetDelegatePass(this->DelegatePass);
+  this->GBuffer->SetCaptureNormals(this->NeedsNormals());
+  this->GBuffer->Render(s);
+  if (!this->GBuffer->IsValid())
+  {
+    // Already reported by the G-buffer: show the plain scene instead.
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+  this->NumberOfRenderedProps = this->GBuffer->GetNumberOfRenderedProps();
+
+  this->RenderEffect(s, renWin);
+  vtkOpenGLCheckErrorMacro("failed after rendering a PostFX effect");
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEffectPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  this->GBuffer->ReleaseGraphicsResources(w);
+  this->ReleaseEffectResources(w);
+}

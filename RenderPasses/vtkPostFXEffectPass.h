@@ -1,0 +1,69 @@
+/**
+ * @class   vtkPostFXEffectPass
+ * @brief   Base of the PostFX effects: capture the delegate once, then post-process.
+ *
+ * Every PostFX effect follows VTK's image-processing idiom (vtkSSAOPass,
+ * vtkToneMappingPass): it wraps a delegate pass, renders it into an FBO (here
+ * the shared vtkPostFXGBufferPass) and draws a full-screen result into the
+ * framebuffer that was bound when it was called, keeping the scene's depth.
+ * Effects therefore chain in any order, with each other and with VTK's own
+ * passes:
+ *
+ * @code
+ * vtkNew<vtkRenderStepsPass> scene;
+ * vtkNew<vtkPostFXSSAOPass> ao;      ao->SetDelegatePass(scene);
+ * vtkNew<vtkPostFXBloomPass> bloom;  bloom->SetDelegatePass(ao);
+ * renderer->SetPass(bloom);
+ * @endcode
+ *
+ * Subclasses say whether they read normals and implement RenderEffect().
+ * When the G-buffer cannot be captured (unsupported float targets), the
+ * delegate is rendered directly: the user sees the plain scene, never a black
+ * frame.
+ */
+#ifndef vtkPostFXEffectPass_h
+#define vtkPostFXEffectPass_h
+
+#include "PostFXRenderPassesModule.h" // For export macro
+#include "vtkImageProcessingPass.h"
+
+class vtkOpenGLRenderWindow;
+class vtkPostFXGBufferPass;
+
+class POSTFXRENDERPASSES_EXPORT vtkPostFXEffectPass : public vtkImageProcessingPass
+{
+public:
+  vtkTypeMacro(vtkPostFXEffectPass, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /**
+   * The G-buffer this effect captured its delegate into (for read-back and
+   * tests; valid after a Render()).
+   */
+  vtkPostFXGBufferPass* GetGBuffer() { return this->GBuffer; }
+
+protected:
+  vtkPostFXEffectPass();
+  ~vtkPostFXEffectPass() override;
+
+  /** Whether the effect reads the normal target this frame. */
+  virtual bool NeedsNormals() const = 0;
+
+  /** Draw the effect; the G-buffer holds this frame. */
+  virtual void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) = 0;
+
+  /** Release the effect's own GL objects (the G-buffer is handled here). */
+  virtual void ReleaseEffectResources(vtkWindow* w) = 0;
+
+  vtkPostFXGBufferPass* GBuffer = nullptr;
+  bool WarnedNoDelegate = false;
+
+private:
+  vtkPostFXEffectPass(const vtkPostFXEffectPass&) = delete;
+  void operator=(const vtkPostFXEffectPass&) = delete;
+};
+
+#endif

@@ -1,0 +1,324 @@
+#include "vtkPostFXGBufferPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkCamera.h"
+#include "vtk_glew.h"
+
+#include "vtkPostFXGBufferNormalFS.h"
+
+#include <string>
+
+vtkStandardNewMacro(vtkPostFXGBufferPass);
+vtkCxxSetObjectMacro(vtkPostFXGBufferPass, DelegatePass, vtkRenderPass);
+
+namespace
+{
+// Inserted after the mapper's lighting code by PreReplaceShaderValues, filled
+// in by PostReplaceShaderValues once the mapper has declared its variables.
+const char* const GBufferTag = "//PostFX::GBuffer::Impl";
+
+vtkTextureObject* NewTarget(vtkOpenGLRenderWindow* renWin)
+{
+  vtkTextureObject* tex = vtkTextureObject::New();
+  tex->SetContext(renWin);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Nearest);
+  tex->SetMagnificationFilter(vtkTextureObject::Nearest);
+  return tex;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXGBufferPass::vtkPostFXGBufferPass() = default;
+
+//------------------------------------------------------------------------------
+vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
+{
+  this->SetDelegatePass(nullptr);
+  if (this->FrameBuffer || this->ColorTexture || this->NormalTexture || this->DepthTexture)
+  {
+    vtkErrorMacro("vtkPostFXGBufferPass destroyed before ReleaseGraphicsResources() was called.");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DelegatePass: " << (this->DelegatePass ? this->DelegatePass->GetClassName() : "(none)")
+     << "\n";
+  os << indent << "CaptureNormals: " << (this->CaptureNormals ? "On" : "Off") << "\n";
+  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
+  os << indent << "Valid: " << (this->Valid ? "yes" : "no") << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::GetTargetRegion(const vtkRenderState* s, int region[4])
+{
+  region[0] = region[1] = region[2] = region[3] = 0;
+  vtkOpenGLFramebufferObject* fbo = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer());
+  if (fbo)
+  {
+    fbo->GetLastSize(region[2], region[3]);
+  }
+  else
+  {
+    s->GetRenderer()->GetTiledSizeAndOrigin(region + 2, region + 3, region, region + 1);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  if (!this->FrameBuffer)
+  {
+    this->FrameBuffer = vtkOpenGLFramebufferObject::New();
+    this->FrameBuffer->SetContext(renWin);
+  }
+  if (!this->ColorTexture)
+  {
+    this->ColorTexture = NewTarget(renWin);
+    // Linear filtering so effects may sample the color between texels.
+    this->ColorTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    this->ColorTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->ColorTexture->SetInternalFormat(GL_RGBA16F);
+    this->ColorTexture->SetFormat(GL_RGBA);
+    this->ColorTexture->SetDataType(GL_HALF_FLOAT);
+    this->ColorTexture->Allocate2D(width, height, 4, VTK_FLOAT);
+  }
+  if (this->CaptureNormals && !this->NormalTexture)
+  {
+    // RGBA rather than RGB: RGB16F is not a required color-renderable format.
+    this->NormalTexture = NewTarget(renWin);
+    this->NormalTexture->SetInternalFormat(GL_RGBA16F);
+    this->NormalTexture->SetFormat(GL_RGBA);
+    this->NormalTexture->SetDataType(GL_HALF_FLOAT);
+    this->NormalTexture->Allocate2D(width, height, 4, VTK_FLOAT);
+  }
+  if (!this->DepthTexture)
+  {
+    this->DepthTexture = NewTarget(renWin);
+    this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Float32);
+  }
+
+  // Resize() is a no-op when the size did not change.
+  this->ColorTexture->Resize(width, height);
+  this->DepthTexture->Resize(width, height);
+  if (this->CaptureNormals)
+  {
+    this->NormalTexture->Resize(width, height);
+  }
+  this->Size[0] = width;
+  this->Size[1] = height;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  this->Valid = false;
+
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro("No delegate pass set: nothing to capture.");
+    return;
+  }
+
+  vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
+  vtkOpenGLRenderWindow* renWin =
+    ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  if (!renWin)
+  {
+    vtkErrorMacro("vtkPostFXGBufferPass needs a vtkOpenGLRenderer in an OpenGL render window.");
+    return;
+  }
+
+  int region[4];
+  GetTargetRegion(s, region);
+  if (region[2] < 1 || region[3] < 1)
+  {
+    return; // a zero-size viewport shows nothing: nothing to capture
+  }
+
+  this->AllocateTargets(renWin, region[2], region[3]);
+  this->CurrentParallel = ren->GetActiveCamera()->GetParallelProjection() != 0;
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  ostate->PushFramebufferBindings();
+  this->FrameBuffer->Bind();
+  this->FrameBuffer->AddColorAttachment(0, this->ColorTexture);
+  if (this->CaptureNormals)
+  {
+    this->FrameBuffer->AddColorAttachment(1, this->NormalTexture);
+  }
+  else
+  {
+    this->FrameBuffer->RemoveColorAttachment(1);
+  }
+  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
+
+  if (!this->FrameBuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
+  {
+    vtkErrorMacro("The G-buffer framebuffer is incomplete (float render targets unsupported?).");
+    ostate->PopFramebufferBindings();
+    return;
+  }
+
+  // Start from a known state even if the delegate does not clear: black,
+  // far depth, and "no normal" (w = 0) everywhere.
+  {
+    vtkOpenGLState::ScopedglViewport vsaver(ostate);
+    vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
+    vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglViewport(0, 0, region[2], region[3]);
+    ostate->vtkglDepthMask(GL_TRUE);
+    this->FrameBuffer->ActivateDrawBuffers(this->CaptureNormals ? 2 : 1);
+    ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
+    ostate->vtkglClearDepth(1.0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  // The delegate's own clear (the background) must only touch the color:
+  // normal-writing mappers switch to two draw buffers in SetShaderParameters.
+  this->FrameBuffer->ActivateDrawBuffers(1);
+
+  // The delegate renders into this FBO: a state carrying it makes VTK's camera
+  // pass use the FBO's size and origin instead of the window viewport's.
+  vtkRenderState fboState(ren);
+  fboState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  fboState.SetFrameBuffer(this->FrameBuffer);
+
+  if (this->CaptureNormals)
+  {
+    this->PreRender(&fboState);
+  }
+  this->DelegatePass->Render(&fboState);
+  this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+  if (this->CaptureNormals)
+  {
+    this->PostRender(&fboState);
+  }
+
+  this->FrameBuffer->ActivateDrawBuffers(1);
+  ostate->PopFramebufferBindings();
+  this->Valid = true;
+  vtkOpenGLCheckErrorMacro("failed after capturing the G-buffer");
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::PreReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (this->CaptureNormals && vtkOpenGLPolyDataMapper::SafeDownCast(mapper) &&
+    fragmentShader.find(GBufferTag) == std::string::npos)
+  {
+    // After lighting, where the mapper has its final view-space normal.
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
+      std::string("//VTK::Light::Impl\n  ") + GBufferTag + "\n", false);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (!this->CaptureNormals || !vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
+    fragmentShader.find(GBufferTag) == std::string::npos)
+  {
+    return true;
+  }
+
+  const bool hasPosition = fragmentShader.find("vertexVC") != std::string::npos;
+  const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
+  std::string code;
+  if (hasPosition || hasNormal)
+  {
+    code = vtkPostFXGBufferNormalFS;
+    // Prefer the mapper's own (interpolated, possibly flipped) normal; fall
+    // back to the triangle normal from screen-space derivatives.
+    vtkShaderProgram::Substitute(code, "POSTFX_NORMAL_EXPRESSION",
+      hasNormal ? "normalVCVSOutput" : "cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))");
+    vtkShaderProgram::Substitute(
+      code, "POSTFX_POSITION_EXPRESSION", hasPosition ? "vertexVC.xyz" : "vec3(0.0, 0.0, -1.0)");
+    vtkShaderProgram::Substitute(code, "POSTFX_FLIP_TO_VIEWER", hasNormal ? "false" : "true");
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
+      "//VTK::Output::Dec\nuniform int postfxParallel;\n", false);
+  }
+  else
+  {
+    code = "  gl_FragData[1] = vec4(0.0); // no normal available for this primitive\n";
+  }
+  vtkShaderProgram::Substitute(fragmentShader, GBufferTag, code, false);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::IsBoundForDrawing() const
+{
+  if (!this->FrameBuffer || !this->FrameBuffer->GetContext())
+  {
+    return false;
+  }
+  unsigned int binding = 0, buffer = 0;
+  this->FrameBuffer->GetContext()->GetState()->GetCurrentDrawFramebufferState(binding, buffer);
+  return binding == this->FrameBuffer->GetFBOIndex();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::SetShaderParameters(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
+{
+  // Other passes (translucency, VTK's own FBOs) may draw with our key set:
+  // only touch draw buffers while our FBO is the one being drawn into.
+  if (!this->CaptureNormals || !this->IsBoundForDrawing())
+  {
+    return true;
+  }
+  const bool writesNormal = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+  this->FrameBuffer->ActivateDrawBuffers(writesNormal ? 2 : 1);
+  if (writesNormal && program && program->IsUniformUsed("postfxParallel"))
+  {
+    program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  if (this->DelegatePass)
+  {
+    this->DelegatePass->ReleaseGraphicsResources(w);
+  }
+  if (this->FrameBuffer)
+  {
+    this->FrameBuffer->ReleaseGraphicsResources(w);
+    this->FrameBuffer->Delete();
+    this->FrameBuffer = nullptr;
+  }
+  for (vtkTextureObject** tex : { &this->ColorTexture, &this->NormalTexture, &this->DepthTexture })
+  {
+    if (*tex)
+    {
+      (*tex)->ReleaseGraphicsResources(w);
+      (*tex)->Delete();
+      *tex = nullptr;
+    }
+  }
+  this->Valid = false;
+}

@@ -1,0 +1,155 @@
+#include "vtkPostFXQuad.h"
+
+#include "vtkObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtk_glew.h"
+
+#include "vtkPostFXGBufferReadFS.h"
+
+//------------------------------------------------------------------------------
+vtkPostFXQuad::vtkPostFXQuad() = default;
+vtkPostFXQuad::~vtkPostFXQuad() = default;
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkPostFXQuad::Use(
+  vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner)
+{
+  std::string source = fragmentSource;
+  vtkShaderProgram::Substitute(source, "//PostFX::GBufferRead::Dec", vtkPostFXGBufferReadFS);
+
+  if (this->Helper && (this->Source != source || this->Context != renWin))
+  {
+    this->Helper->ReleaseGraphicsResources(this->Context);
+    this->Helper.reset();
+  }
+  if (!this->Helper)
+  {
+    this->Source = source;
+    this->Context = renWin;
+    this->Helper.reset(new vtkOpenGLQuadHelper(renWin,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), source.c_str(), ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(this->Helper->Program);
+  }
+
+  if (!this->Helper->Program || !this->Helper->Program->GetCompiled())
+  {
+    if (owner)
+    {
+      vtkErrorWithObjectMacro(owner, "A PostFX shader failed to compile; see the log above.");
+    }
+    return nullptr;
+  }
+  return this->Helper->Program;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXQuad::Draw()
+{
+  if (this->Helper)
+  {
+    this->Helper->Render();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXQuad::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Helper)
+  {
+    this->Helper->ReleaseGraphicsResources(w);
+    this->Helper.reset();
+  }
+  this->Context = nullptr;
+  this->Source.clear();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXQuad::SetGBufferUniforms(vtkShaderProgram* program,
+  const vtkPostFXMath::Projection& p, vtkTextureObject* depth, const int size[2])
+{
+  program->SetUniformi("gbufferDepth", depth->GetTextureUnit());
+  float scaleDepth[4] = { static_cast<float>(p.XScale), static_cast<float>(p.YScale),
+    static_cast<float>(p.DepthA), static_cast<float>(p.DepthB) };
+  program->SetUniform4f("projectionScaleDepth", scaleDepth);
+  float center[2] = { static_cast<float>(p.XCenter), static_cast<float>(p.YCenter) };
+  program->SetUniform2f("projectionCenter", center);
+  program->SetUniformi("projectionParallel", p.Parallel ? 1 : 0);
+  float texel[2] = { 1.f / size[0], 1.f / size[1] };
+  program->SetUniform2f("gbufferTexelSize", texel);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXQuad::DrawInto(vtkOpenGLFramebufferObject* fbo, vtkTextureObject* target)
+{
+  vtkOpenGLState* ostate = fbo->GetContext()->GetState();
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->PushFramebufferBindings();
+  fbo->Bind();
+  fbo->AddColorAttachment(0, target);
+  fbo->ActivateDrawBuffers(1);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglViewport(0, 0, target->GetWidth(), target->GetHeight());
+  this->Draw();
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXQuad::DrawOutput(const vtkRenderState* s)
+{
+  vtkOpenGLRenderWindow* renWin =
+    static_cast<vtkOpenGLRenderWindow*>(s->GetRenderer()->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+  int region[4];
+  vtkPostFXGBufferPass::GetTargetRegion(s, region);
+
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglScissor scissorBoxSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
+
+  ostate->vtkglViewport(region[0], region[1], region[2], region[3]);
+  ostate->vtkglScissor(region[0], region[1], region[2], region[3]);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  this->Draw();
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXQuad::NewScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  vtkTextureObject* tex = vtkTextureObject::New();
+  tex->SetContext(renWin);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Linear);
+  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  tex->SetInternalFormat(GL_R16F);
+  tex->SetFormat(GL_RED);
+  tex->SetDataType(GL_HALF_FLOAT);
+  tex->Allocate2D(width, height, 1, VTK_FLOAT);
+  return tex;
+}

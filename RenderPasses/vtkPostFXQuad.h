@@ -1,0 +1,79 @@
+/**
+ * @class   vtkPostFXQuad
+ * @brief   Internal: one full-screen shader program of a PostFX pass.
+ *
+ * Wraps vtkOpenGLQuadHelper so that a pass keeps one member per shader step:
+ * the program is built on first use and rebuilt only when its source changes
+ * (a compile-time choice such as the AO method), never because a uniform did.
+ * Also holds the few GL helpers every step shares. Not wrapped, not installed
+ * as API: a detail of the passes.
+ */
+#ifndef vtkPostFXQuad_h
+#define vtkPostFXQuad_h
+
+#include "PostFXRenderPassesModule.h" // For export macro
+#include "vtkPostFXMath.h"            // For vtkPostFXMath::Projection
+
+#include <memory> // For std::unique_ptr
+#include <string> // For std::string
+
+class vtkObject;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkRenderState;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+
+class POSTFXRENDERPASSES_EXPORT vtkPostFXQuad
+{
+public:
+  vtkPostFXQuad();
+  ~vtkPostFXQuad();
+
+  /**
+   * Make the program for `fragmentSource` current (building it if needed) and
+   * return it, or nullptr after reporting a compile error through `owner`.
+   * `//PostFX::GBufferRead::Dec` in the source is replaced by the shared
+   * G-buffer reading functions.
+   */
+  vtkShaderProgram* Use(vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner);
+
+  /** Draw the full-screen quad with the current program. */
+  void Draw();
+
+  void ReleaseGraphicsResources(vtkWindow* w);
+
+  /** Upload the uniforms declared by shaders/vtkPostFXGBufferReadFS.glsl. */
+  static void SetGBufferUniforms(vtkShaderProgram* program, const vtkPostFXMath::Projection& p,
+    vtkTextureObject* depth, const int size[2]);
+
+  /**
+   * Draw with the current program into `target` (a texture the size of the
+   * G-buffer), through `fbo`; restores the caller's framebuffer and viewport.
+   */
+  void DrawInto(vtkOpenGLFramebufferObject* fbo, vtkTextureObject* target);
+
+  /**
+   * Draw with the current program into the framebuffer the caller had bound,
+   * over the region the pass covers for state `s` (see
+   * vtkPostFXGBufferPass::GetTargetRegion), without blending and with depth
+   * written from the shader (gl_FragDepth) unconditionally.
+   */
+  void DrawOutput(const vtkRenderState* s);
+
+  /** A single-channel 16-bit float render target. */
+  static vtkTextureObject* NewScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height);
+
+private:
+  std::unique_ptr<vtkOpenGLQuadHelper> Helper;
+  std::string Source;
+  vtkOpenGLRenderWindow* Context = nullptr;
+
+  vtkPostFXQuad(const vtkPostFXQuad&) = delete;
+  void operator=(const vtkPostFXQuad&) = delete;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPostFXQuad.h

@@ -1,0 +1,278 @@
+#include "vtkPostFXSSAOPass.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXMath.h"
+#include "vtkPostFXQuad.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "vtkPostFXAOBlurFS.h"
+#include "vtkPostFXAOCompositeFS.h"
+#include "vtkPostFXCrytekAOFS.h"
+#include "vtkPostFXDepthOnlyAOFS.h"
+
+vtkStandardNewMacro(vtkPostFXSSAOPass);
+
+//------------------------------------------------------------------------------
+vtkPostFXSSAOPass::vtkPostFXSSAOPass()
+  : OcclusionQuad(new vtkPostFXQuad)
+  , BlurQuad(new vtkPostFXQuad)
+  , CompositeQuad(new vtkPostFXQuad)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXSSAOPass::~vtkPostFXSSAOPass()
+{
+  if (this->EffectFrameBuffer || this->OcclusionTexture || this->RandomMap)
+  {
+    vtkErrorMacro("vtkPostFXSSAOPass destroyed before ReleaseGraphicsResources() was called.");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << (this->Method == Crytek ? "Crytek" : "DepthOnly") << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "Intensity: " << this->Intensity << "\n";
+  os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
+  os << indent << "OutputMode: " << (this->OutputMode == Composite ? "Composite" : "OcclusionOnly")
+     << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  if (!this->EffectFrameBuffer)
+  {
+    this->EffectFrameBuffer = vtkOpenGLFramebufferObject::New();
+    this->EffectFrameBuffer->SetContext(renWin);
+  }
+  if (!this->RandomMap)
+  {
+    const std::vector<float> vectors =
+      vtkPostFXMath::RandomUnitVectors(RandomMapSize, RandomMapSeed);
+    this->RandomMap = vtkTextureObject::New();
+    this->RandomMap->SetContext(renWin);
+    this->RandomMap->SetWrapS(vtkTextureObject::Repeat);
+    this->RandomMap->SetWrapT(vtkTextureObject::Repeat);
+    this->RandomMap->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->RandomMap->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->RandomMap->Create2DFromRaw(RandomMapSize, RandomMapSize, 2, VTK_FLOAT,
+      const_cast<float*>(vectors.data()));
+  }
+  if (!this->OcclusionTexture)
+  {
+    this->OcclusionTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
+  }
+  if (this->Blur && !this->BlurredTexture)
+  {
+    this->BlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
+  }
+  this->OcclusionTexture->Resize(width, height);
+  if (this->BlurredTexture)
+  {
+    this->BlurredTexture->Resize(width, height);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+{
+  return this->Blur ? this->BlurredTexture : this->OcclusionTexture;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
+{
+  if (!(this->Radius > 0.0) && !this->WarnedZeroRadius)
+  {
+    vtkWarningMacro("Radius is " << this->Radius << ": ambient occlusion has no effect.");
+    this->WarnedZeroRadius = true;
+  }
+  int size[2];
+  this->GBuffer->GetSize(size);
+  this->AllocateTargets(renWin, size[0], size[1]);
+
+  this->ComputeOcclusion(renWin, s);
+  if (this->Blur)
+  {
+    this->BlurOcclusion(renWin, s);
+  }
+  this->CompositeOutput(renWin, s);
+}
+
+namespace
+{
+vtkPostFXMath::Projection CurrentProjection(const vtkRenderState* s)
+{
+  vtkRenderer* ren = s->GetRenderer();
+  vtkMatrix4x4* viewToClip =
+    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  return vtkPostFXMath::ProjectionFromMatrix(viewToClip);
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+{
+  const char* source = this->Method == Crytek ? vtkPostFXCrytekAOFS : vtkPostFXDepthOnlyAOFS;
+  vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source, this);
+  if (!program)
+  {
+    return;
+  }
+  int size[2];
+  this->GBuffer->GetSize(size);
+  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  depth->Activate();
+  this->RandomMap->Activate();
+  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
+  if (vtkTextureObject* normals = this->GBuffer->GetNormalTexture())
+  {
+    normals->Activate();
+    program->SetUniformi("gbufferNormal", normals->GetTextureUnit());
+  }
+  program->SetUniformi("randomMap", this->RandomMap->GetTextureUnit());
+  float tiling[2] = { static_cast<float>(size[0]) / RandomMapSize,
+    static_cast<float>(size[1]) / RandomMapSize };
+  program->SetUniform2f("randomTiling", tiling);
+  program->SetUniformf("radius", static_cast<float>(this->Radius));
+  program->SetUniformf("bias", static_cast<float>(this->Bias));
+  program->SetUniformf("scale", static_cast<float>(this->Scale));
+  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+
+  this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
+
+  if (vtkTextureObject* normals = this->GBuffer->GetNormalTexture())
+  {
+    normals->Deactivate();
+  }
+  this->RandomMap->Deactivate();
+  depth->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+{
+  vtkShaderProgram* program = this->BlurQuad->Use(renWin, vtkPostFXAOBlurFS, this);
+  if (!program)
+  {
+    return;
+  }
+  int size[2];
+  this->GBuffer->GetSize(size);
+  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  vtkTextureObject* normals = this->GBuffer->GetNormalTexture();
+  depth->Activate();
+  this->OcclusionTexture->Activate();
+  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
+  program->SetUniformi("occlusionMap", this->OcclusionTexture->GetTextureUnit());
+  // Without normals the sampler still needs a valid unit: reuse the depth's.
+  if (normals)
+  {
+    normals->Activate();
+  }
+  program->SetUniformi(
+    "gbufferNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
+  program->SetUniformi("useNormals", normals ? 1 : 0);
+  program->SetUniformf("radius", static_cast<float>(this->Radius));
+
+  this->BlurQuad->DrawInto(this->EffectFrameBuffer, this->BlurredTexture);
+
+  if (normals)
+  {
+    normals->Deactivate();
+  }
+  this->OcclusionTexture->Deactivate();
+  depth->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+{
+  vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXAOCompositeFS, this);
+  if (!program)
+  {
+    return;
+  }
+  vtkTextureObject* color = this->GBuffer->GetColorTexture();
+  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  vtkTextureObject* occlusion = this->FinalOcclusion();
+  color->Activate();
+  depth->Activate();
+  occlusion->Activate();
+  program->SetUniformi("sceneColor", color->GetTextureUnit());
+  program->SetUniformi("gbufferDepth", depth->GetTextureUnit());
+  program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
+  program->SetUniformi("occlusionOnly", this->OutputMode == OcclusionOnly ? 1 : 0);
+
+  this->CompositeQuad->DrawOutput(s);
+
+  occlusion->Deactivate();
+  depth->Deactivate();
+  color->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXSSAOPass::ReadOcclusion(vtkImageData* image)
+{
+  vtkTextureObject* occlusion = this->FinalOcclusion();
+  if (!image || !occlusion || !occlusion->GetContext() || !this->GBuffer->IsValid())
+  {
+    return false;
+  }
+  occlusion->GetContext()->MakeCurrent();
+  const int width = static_cast<int>(occlusion->GetWidth());
+  const int height = static_cast<int>(occlusion->GetHeight());
+  image->SetDimensions(width, height, 1);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("Occlusion");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+
+  occlusion->Activate();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, values->GetPointer(0));
+  occlusion->Deactivate();
+
+  image->GetPointData()->SetScalars(values);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
+{
+  this->OcclusionQuad->ReleaseGraphicsResources(w);
+  this->BlurQuad->ReleaseGraphicsResources(w);
+  this->CompositeQuad->ReleaseGraphicsResources(w);
+  if (this->EffectFrameBuffer)
+  {
+    this->EffectFrameBuffer->ReleaseGraphicsResources(w);
+    this->EffectFrameBuffer->Delete();
+    this->EffectFrameBuffer = nullptr;
+  }
+  for (vtkTextureObject** tex : { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture })
+  {
+    if (*tex)
+    {
+      (*tex)->ReleaseGraphicsResources(w);
+      (*tex)->Delete();
+      *tex = nullptr;
+    }
+  }
+}

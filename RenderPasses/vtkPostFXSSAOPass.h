@@ -1,0 +1,184 @@
+/**
+ * @class   vtkPostFXSSAOPass
+ * @brief   Screen-space ambient occlusion over a delegate pass.
+ *
+ * Pass 1 captures the delegate once into the PostFX G-buffer (HDR color,
+ * view-space normals, 32-bit depth). Pass 2 computes an occlusion buffer from
+ * it, optionally blurs it without crossing depth discontinuities, and draws the
+ * scene color times (1 - occlusion) into the caller's framebuffer together with
+ * the scene depth, so later passes depth-test correctly.
+ *
+ * Methods:
+ * - Crytek (default): the seed algorithm (shared/docs/seed-algorithms.md):
+ *   4 offsets reflected by a tiled 4x4 random-vector map at 4 rings, two of
+ *   them rotated 45 degrees (16 samples); each sample S occludes the point P
+ *   with normal N by max(0, N.V - Bias) / (1 + Scale d), with V = (S-P)/|S-P|
+ *   and d = |S-P| / Radius; the mean is multiplied by Intensity.
+ * - DepthOnly: the seed's "other track": depth differences on a square of 16
+ *   neighbours, measured against the tangent plane estimated from the depth
+ *   buffer; reads no normals (the normal target is then not written at all).
+ *
+ * @code
+ * vtkNew<vtkRenderStepsPass> steps;
+ * vtkNew<vtkPostFXSSAOPass> ao;
+ * ao->SetDelegatePass(steps);
+ * ao->SetRadius(0.05 * sceneDiagonal); // world units
+ * renderer->SetPass(ao);
+ * @endcode
+ *
+ * Translucent geometry is rendered by the delegate into the same color
+ * target; it writes no depth, so it neither occludes nor changes where
+ * occlusion is computed, but its color is darkened with the opaque surface
+ * behind it.
+ */
+#ifndef vtkPostFXSSAOPass_h
+#define vtkPostFXSSAOPass_h
+
+#include "PostFXRenderPassesModule.h" // For export macro
+#include "vtkPostFXEffectPass.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkImageData;
+class vtkOpenGLFramebufferObject;
+class vtkPostFXQuad;
+class vtkTextureObject;
+
+class POSTFXRENDERPASSES_EXPORT vtkPostFXSSAOPass : public vtkPostFXEffectPass
+{
+public:
+  static vtkPostFXSSAOPass* New();
+  vtkTypeMacro(vtkPostFXSSAOPass, vtkPostFXEffectPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MethodType
+  {
+    Crytek = 0,
+    DepthOnly = 1
+  };
+
+  enum OutputModeType
+  {
+    Composite = 0,
+    OcclusionOnly = 1
+  };
+
+  ///@{
+  /**
+   * The occlusion estimator. Default: Crytek.
+   */
+  vtkSetClampMacro(Method, int, Crytek, DepthOnly);
+  vtkGetMacro(Method, int);
+  void SetMethodToCrytek() { this->SetMethod(Crytek); }
+  void SetMethodToDepthOnly() { this->SetMethod(DepthOnly); }
+  ///@}
+
+  ///@{
+  /**
+   * Sampling radius in world units. Default 0.5; clamped to [0, 1e30].
+   * 0 disables occlusion (a warning is printed once). A few percent of the
+   * scene's diagonal is a good start.
+   */
+  vtkSetClampMacro(Radius, double, 0.0, 1e30);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Bias against self-occlusion of flat surfaces. Crytek: subtracted from N.V;
+   * DepthOnly: minimum height above the tangent plane, in radii.
+   * Default 0.05; clamped to [0, 1].
+   */
+  vtkSetClampMacro(Bias, double, 0.0, 1.0);
+  vtkGetMacro(Bias, double);
+  ///@}
+
+  ///@{
+  /**
+   * Distance falloff: a sample at distance d contributes 1 / (1 + Scale d/Radius).
+   * Dimensionless (distance is measured in radii). Default 1; clamped to [0, 1000].
+   */
+  vtkSetClampMacro(Scale, double, 0.0, 1000.0);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Multiplier of the averaged occlusion. Default 1; clamped to [0, 100].
+   */
+  vtkSetClampMacro(Intensity, double, 0.0, 100.0);
+  vtkGetMacro(Intensity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Edge-aware 4x4 blur of the occlusion buffer (removes the random map's
+   * pattern; never crosses depth jumps larger than half a radius). Default on.
+   */
+  vtkSetMacro(Blur, bool);
+  vtkGetMacro(Blur, bool);
+  vtkBooleanMacro(Blur, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Composite (default): scene color x (1 - occlusion). OcclusionOnly: the
+   * accessibility 1 - occlusion as gray, white = unoccluded.
+   */
+  vtkSetClampMacro(OutputMode, int, Composite, OcclusionOnly);
+  vtkGetMacro(OutputMode, int);
+  void SetOutputModeToComposite() { this->SetOutputMode(Composite); }
+  void SetOutputModeToOcclusionOnly() { this->SetOutputMode(OcclusionOnly); }
+  ///@}
+
+  /**
+   * Copy the last frame's occlusion (after the blur when Blur is on; 0 =
+   * unoccluded, 1 = fully occluded) into `image`: one float component, the size
+   * of the renderer's viewport, pixel (0, 0) at the bottom left. Background
+   * pixels hold 0. Returns false (and leaves `image` empty) before the first
+   * frame. Makes the window's context current.
+   */
+  bool ReadOcclusion(vtkImageData* image);
+
+  /** Seed of the random-vector map (fixed: frames and runs are reproducible). */
+  static constexpr unsigned int RandomMapSeed = 20170120u;
+  /** Side of the tiled random-vector map, in texels (the classic 4x4). */
+  static constexpr int RandomMapSize = 4;
+
+protected:
+  vtkPostFXSSAOPass();
+  ~vtkPostFXSSAOPass() override;
+
+  bool NeedsNormals() const override { return this->Method == Crytek; }
+  void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
+  void ReleaseEffectResources(vtkWindow* w) override;
+
+  void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
+  void ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
+  void BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
+  void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
+  vtkTextureObject* FinalOcclusion() const;
+
+  int Method = Crytek;
+  double Radius = 0.5;
+  double Bias = 0.05;
+  double Scale = 1.0;
+  double Intensity = 1.0;
+  bool Blur = true;
+  int OutputMode = Composite;
+  bool WarnedZeroRadius = false;
+
+  vtkOpenGLFramebufferObject* EffectFrameBuffer = nullptr;
+  vtkTextureObject* RandomMap = nullptr;
+  vtkTextureObject* OcclusionTexture = nullptr;
+  vtkTextureObject* BlurredTexture = nullptr;
+  std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
+  std::unique_ptr<vtkPostFXQuad> BlurQuad;
+  std::unique_ptr<vtkPostFXQuad> CompositeQuad;
+
+private:
+  vtkPostFXSSAOPass(const vtkPostFXSSAOPass&) = delete;
+  void operator=(const vtkPostFXSSAOPass&) = delete;
+};
+
+#endif

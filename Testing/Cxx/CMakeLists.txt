@@ -1,0 +1,34 @@
+# Rendering tests: one driver executable (VTK's create_test_sourcelist idiom),
+# one ctest entry per test function. Image tests compare against
+# Testing/Data/Baseline/<TestName>.png with vtkRegressionTestImageThreshold.
+set(image_tests
+  )
+set(math_tests
+  TestAOCreaseDarkerThanOpenFloor
+  )
+set(all_tests ${image_tests} ${math_tests})
+
+set(test_files)
+foreach (test IN LISTS all_tests)
+  list(APPEND test_files "${test}.cxx")
+endforeach ()
+create_test_sourcelist(driver_sources PostFXCxxTests.cxx ${test_files})
+add_executable(PostFXCxxTests ${driver_sources} PostFXTestUtilities.cxx)
+target_link_libraries(PostFXCxxTests PRIVATE
+  PostFX::RenderPasses PostFX::Filters PostFXDemoScene
+  VTK::TestingRendering VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl)
+vtk_module_autoinit(TARGETS PostFXCxxTests MODULES VTK::RenderingOpenGL2)
+
+set(baseline_dir "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
+set(data_dir "${PROJECT_SOURCE_DIR}/../shared/data")
+set(temp_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${temp_dir}")
+foreach (test IN LISTS image_tests)
+  add_test(NAME PostFX.${test}
+    COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}" -V "${baseline_dir}/${test}.png")
+  set_tests_properties(PostFX.${test} PROPERTIES LABELS "image;render")
+endforeach ()
+foreach (test IN LISTS math_tests)
+  add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")
+  set_tests_properties(PostFX.${test} PROPERTIES LABELS "render")
+endforeach ()

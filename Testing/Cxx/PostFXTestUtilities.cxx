@@ -1,0 +1,145 @@
+#include "PostFXTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderState.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace PostFXTest
+{
+vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* renderer, int width, int height)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  if (renderer)
+  {
+    window->AddRenderer(renderer);
+  }
+  return window;
+}
+
+int CountGLErrors(vtkRenderWindow* window, const std::string& where)
+{
+  window->MakeCurrent();
+  int count = 0;
+  for (GLenum error = glGetError(); error != GL_NO_ERROR && count < 32; error = glGetError())
+  {
+    std::cerr << "GL error 0x" << std::hex << error << std::dec << " " << where << "\n";
+    ++count;
+  }
+  return count;
+}
+
+vtkSmartPointer<vtkActor> MakePlane(
+  const double origin[3], const double point1[3], const double point2[3])
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(origin[0], origin[1], origin[2]);
+  plane->SetPoint1(point1[0], point1[1], point1[2]);
+  plane->SetPoint2(point2[0], point2[1], point2[2]);
+  plane->SetResolution(4, 4);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.8, 0.8, 0.8);
+  return actor;
+}
+
+Statistics Measure(vtkImageData* image, int x0, int y0, int x1, int y1)
+{
+  Statistics stats;
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  double sum = 0.0;
+  stats.Min = 1e300;
+  stats.Max = -1e300;
+  for (int y = std::max(0, y0); y <= std::min(dims[1] - 1, y1); ++y)
+  {
+    for (int x = std::max(0, x0); x <= std::min(dims[0] - 1, x1); ++x)
+    {
+      const double v = values->GetComponent(static_cast<vtkIdType>(y) * dims[0] + x, 0);
+      if (!std::isfinite(v))
+      {
+        ++stats.NonFinite;
+        continue;
+      }
+      sum += v;
+      stats.Min = std::min(stats.Min, v);
+      stats.Max = std::max(stats.Max, v);
+      ++stats.Count;
+    }
+  }
+  stats.Mean = stats.Count ? sum / stats.Count : 0.0;
+  return stats;
+}
+
+vtkSmartPointer<vtkImageData> ReadWindow(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkFloatArray> pixels;
+  window->GetRGBAPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(pixels);
+  return image;
+}
+
+vtkStandardNewMacro(PatternPass);
+
+void PatternPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLRenderWindow* renWin =
+    static_cast<vtkOpenGLRenderWindow*>(s->GetRenderer()->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+  int width = 0, height = 0;
+  if (auto* fbo = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer()))
+  {
+    fbo->GetLastSize(width, height);
+  }
+  else
+  {
+    s->GetRenderer()->GetTiledSize(&width, &height);
+  }
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglScissor boxSaver(ostate);
+  vtkOpenGLState::ScopedglClearColor colorSaver(ostate);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglScissor(0, 0, width, height);
+  ostate->vtkglClearColor(Background[0], Background[1], Background[2], 1.f);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  if (PixelX >= 0 && PixelY >= 0)
+  {
+    ostate->vtkglScissor(PixelX, PixelY, 1, 1);
+    ostate->vtkglClearColor(PixelValue, PixelValue, PixelValue, 1.f);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
+  this->NumberOfRenderedProps = 1;
+}
+
+bool Check(bool condition, const std::string& message)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << message << "\n";
+  }
+  return condition;
+}
+}

@@ -1,0 +1,66 @@
+// Helpers shared by the PostFX rendering tests.
+#ifndef PostFXTestUtilities_h
+#define PostFXTestUtilities_h
+
+#include "vtkRenderPass.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkActor;
+class vtkImageData;
+class vtkRenderWindow;
+class vtkRenderer;
+
+namespace PostFXTest
+{
+/** An offscreen, single-sampled window of the given size holding `renderer`. */
+vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* renderer, int width, int height);
+
+/** Drain glGetError; returns the number of errors seen and prints them. */
+int CountGLErrors(vtkRenderWindow* window, const std::string& where);
+
+/** A flat quad with corners origin, point1, point2 (a vtkPlaneSource), gray, lit. */
+vtkSmartPointer<vtkActor> MakePlane(
+  const double origin[3], const double point1[3], const double point2[3]);
+
+/** Statistics of the first scalar component over the pixels in [x0,x1]x[y0,y1]. */
+struct Statistics
+{
+  double Mean = 0.0;
+  double Min = 0.0;
+  double Max = 0.0;
+  long Count = 0;
+  long NonFinite = 0;
+};
+Statistics Measure(vtkImageData* image, int x0, int y0, int x1, int y1);
+
+/** The window's RGBA pixels as floats in [0, 1] (what the user sees). */
+vtkSmartPointer<vtkImageData> ReadWindow(vtkRenderWindow* window);
+
+/**
+ * A delegate pass for bloom tests: clears its target to `Background` and
+ * sets one pixel (`PixelX`, `PixelY`; < 0 for none) to `PixelValue`
+ * (values above 1 survive in PostFX's float color target).
+ */
+class PatternPass : public vtkRenderPass
+{
+public:
+  static PatternPass* New();
+  vtkTypeMacro(PatternPass, vtkRenderPass);
+  void Render(const vtkRenderState* s) override;
+
+  float Background[3] = { 0.f, 0.f, 0.f };
+  int PixelX = -1;
+  int PixelY = -1;
+  float PixelValue = 1.f;
+
+protected:
+  PatternPass() = default;
+};
+
+/** Fail-fast check: prints the message and returns false when !condition. */
+bool Check(bool condition, const std::string& message);
+}
+
+#endif

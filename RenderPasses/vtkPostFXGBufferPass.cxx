@@ -177,7 +177,7 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   }
 
   // Start from a known state even if the delegate does not clear: black,
-  // far depth, and "no normal" (w = 0) everywhere.
+  // far depth, and "no normal" (zero vector) everywhere.
   {
     vtkOpenGLState::ScopedglViewport vsaver(ostate);
     vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
@@ -260,7 +260,9 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
   }
   else
   {
-    code = "  gl_FragData[1] = vec4(0.0); // no normal available for this primitive\n";
+    // Alpha 1: VTK keeps blending on for opaque geometry, and alpha 0 would
+    // leave the normal of the surface behind in place.
+    code = "  gl_FragData[1] = vec4(0.0, 0.0, 0.0, 1.0); // no normal for this primitive\n";
   }
   vtkShaderProgram::Substitute(fragmentShader, GBufferTag, code, false);
   return true;

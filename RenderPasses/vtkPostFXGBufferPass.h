@@ -9,7 +9,7 @@
  * | attachment | format             | content                                   |
  * |------------|--------------------|-------------------------------------------|
  * | color 0    | RGBA16F            | the lit scene, HDR (values above 1 kept)  |
- * | color 1    | RGBA16F (optional) | view-space unit normal, w = 1 where known |
+ * | color 1    | RGBA16F (optional) | view-space unit normal; (0,0,0) if unknown |
  * | depth      | DEPTH_COMPONENT32F | window-space depth                        |
  *
  * Normals come from shader replacement on VTK's OpenGL polydata mappers

@@ -37,7 +37,7 @@ void main()
 {
   float windowDepth = texture(gbufferDepth, texCoord).r;
   vec4 normalSample = texture(gbufferNormal, texCoord);
-  if (isBackground(windowDepth) || normalSample.w < 0.5 || !(radius > 0.0))
+  if (isBackground(windowDepth) || dot(normalSample.xyz, normalSample.xyz) < 0.25 || !(radius > 0.0))
   {
     gl_FragData[0] = vec4(0.0);
     return;

@@ -1,5 +1,6 @@
   // PostFX G-buffer: the fragment's view-space unit normal into color attachment 1.
-  // w = 1 marks a known normal; readers treat w = 0 as "no normal here".
+  // A zero vector means "no normal here". Alpha is always 1 because VTK keeps
+  // blending enabled for opaque geometry.
   {
     vec3 postfxNormal = POSTFX_NORMAL_EXPRESSION;
     // Derivative normals have no fixed orientation: make them face the viewer.
@@ -9,5 +10,6 @@
       postfxNormal = -postfxNormal;
     }
     float postfxLength = length(postfxNormal);
-    gl_FragData[1] = postfxLength > 1e-20 ? vec4(postfxNormal / postfxLength, 1.0) : vec4(0.0);
+    gl_FragData[1] = postfxLength > 1e-20 ? vec4(postfxNormal / postfxLength, 1.0)
+                                        : vec4(0.0, 0.0, 0.0, 1.0);
   }

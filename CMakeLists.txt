@@ -27,7 +27,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOGeometry IOPLY IOXML IOLegacy IOImage
   InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  TestingRendering
+  TestingCore TestingRendering
   glew opengl)
 find_package(glm REQUIRED)
 # OpenImageIO: Debian's exported OpenImageIOConfig lists /usr/include/opencv4 as

@@ -168,6 +168,9 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
     this->FrameBuffer->RemoveColorAttachment(1);
   }
   this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
+  // Keeps the FBO's LastSize (what nested passes and VTK's camera pass read)
+  // in step with the viewport; a no-op for textures already of this size.
+  this->FrameBuffer->Resize(region[2], region[3]);
 
   if (!this->FrameBuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
   {

@@ -2,10 +2,21 @@
 # one ctest entry per test function. Image tests compare against
 # Testing/Data/Baseline/<TestName>.png with vtkRegressionTestImageThreshold.
 set(image_tests
-  )
+  TestBloomOverSSAOWithFXAA
+  TestCrytekBunny
+  TestCrytekDefaultScene
+  TestDepthOnlyDefaultScene
+  TestOcclusionOnlyView
+  TestSeedBloomDefaultScene)
 set(math_tests
   TestAOCreaseDarkerThanOpenFloor
-  )
+  TestAOFacingPlaneUnoccluded
+  TestBloomBandCoefficients
+  TestBloomBlackStaysBlack
+  TestBloomSinglePixelFootprint
+  TestPassesBadInput
+  TestSSAOKeepsDepth
+  TestViewportsAndChainOrder)
 set(all_tests ${image_tests} ${math_tests})
 
 set(test_files)
@@ -16,7 +27,7 @@ create_test_sourcelist(driver_sources PostFXCxxTests.cxx ${test_files})
 add_executable(PostFXCxxTests ${driver_sources} PostFXTestUtilities.cxx)
 target_link_libraries(PostFXCxxTests PRIVATE
   PostFX::RenderPasses PostFX::Filters PostFXDemoScene
-  VTK::TestingRendering VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl)
+  VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS PostFXCxxTests MODULES VTK::RenderingOpenGL2)
 
 set(baseline_dir "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")

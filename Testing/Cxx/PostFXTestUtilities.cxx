@@ -16,6 +16,7 @@
 #include "vtkRenderer.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 

@@ -1,0 +1,37 @@
+// The regression-image tests share one set-up: a scene, a pass chain, a
+// window, one render, then vtkRegressionTestImageThreshold against
+// Testing/Data/Baseline/<TestName>.png.
+#ifndef PostFXImageTest_h
+#define PostFXImageTest_h
+
+#include "PostFXTestUtilities.h"
+
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTesting.h"
+
+#include <functional>
+
+namespace PostFXTest
+{
+/**
+ * Render `renderer` with `top` as its pass in a width x height window, compare
+ * with the baseline named on the command line (-V), check for GL errors and
+ * release the chain's resources. Returns a ctest exit code.
+ */
+inline int RunImageTest(int argc, char* argv[], vtkRenderer* renderer, vtkRenderPass* top,
+  int width = 400, int height = 300, double threshold = 0.05)
+{
+  vtkSmartPointer<vtkRenderWindow> window = MakeWindow(renderer, width, height);
+  renderer->SetPass(top);
+  window->Render();
+  const int errors = CountGLErrors(window, "after rendering");
+  const int result = vtkRegressionTestImageThreshold(window, threshold);
+  renderer->SetPass(nullptr);
+  top->ReleaseGraphicsResources(window);
+  return (result == vtkTesting::PASSED && errors == 0) ? 0 : 1;
+}
+}
+
+#endif

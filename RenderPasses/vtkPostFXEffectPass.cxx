@@ -56,8 +56,16 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     return; // zero-size viewport: nothing visible to process
   }
 
+  // Normals are written where the meshes are drawn: by the innermost PostFX
+  // G-buffer of a directly chained group of effects.
+  const bool normals = this->NeedsNormals() || this->NormalsRequestedByOuterEffect;
+  vtkPostFXEffectPass* innerEffect = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
+  if (innerEffect)
+  {
+    innerEffect->NormalsRequestedByOuterEffect = normals;
+  }
   this->GBuffer->SetDelegatePass(this->DelegatePass);
-  this->GBuffer->SetCaptureNormals(this->NeedsNormals());
+  this->GBuffer->SetCaptureNormals(normals && !innerEffect);
   this->GBuffer->Render(s);
   if (!this->GBuffer->IsValid())
   {
@@ -70,6 +78,13 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
 
   this->RenderEffect(s, renWin);
   vtkOpenGLCheckErrorMacro("failed after rendering a PostFX effect");
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXGBufferPass* vtkPostFXEffectPass::GetSceneGBuffer()
+{
+  vtkPostFXEffectPass* innerEffect = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
+  return innerEffect ? innerEffect->GetSceneGBuffer() : this->GBuffer;
 }
 
 //------------------------------------------------------------------------------

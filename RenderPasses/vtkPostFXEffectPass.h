@@ -17,6 +17,8 @@
  * @endcode
  *
  * Subclasses say whether they read normals and implement RenderEffect().
+ * When effects are chained directly (an effect's delegate is another PostFX
+ * effect), normals are captured once, by the innermost G-buffer, and shared.
  * When the G-buffer cannot be captured (unsupported float targets), the
  * delegate is rendered directly: the user sees the plain scene, never a black
  * frame.
@@ -45,6 +47,14 @@ public:
    */
   vtkPostFXGBufferPass* GetGBuffer() { return this->GBuffer; }
 
+  /**
+   * The G-buffer that saw the geometry: this pass's own, or, when the delegate
+   * is another PostFX effect, that effect's scene G-buffer. Normals are only
+   * ever written there (the outer captures see a full-screen quad, not
+   * meshes), so effects read normals from it.
+   */
+  vtkPostFXGBufferPass* GetSceneGBuffer();
+
 protected:
   vtkPostFXEffectPass();
   ~vtkPostFXEffectPass() override;
@@ -60,6 +70,8 @@ protected:
 
   vtkPostFXGBufferPass* GBuffer = nullptr;
   bool WarnedNoDelegate = false;
+  // Set by an outer PostFX effect that reads this chain's normals.
+  bool NormalsRequestedByOuterEffect = false;
 
 private:
   vtkPostFXEffectPass(const vtkPostFXEffectPass&) = delete;

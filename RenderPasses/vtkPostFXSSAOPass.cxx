@@ -143,7 +143,7 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   depth->Activate();
   this->RandomMap->Activate();
   vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
-  if (vtkTextureObject* normals = this->GBuffer->GetNormalTexture())
+  if (vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture())
   {
     normals->Activate();
     program->SetUniformi("gbufferNormal", normals->GetTextureUnit());
@@ -159,7 +159,7 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 
-  if (vtkTextureObject* normals = this->GBuffer->GetNormalTexture())
+  if (vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture())
   {
     normals->Deactivate();
   }
@@ -178,7 +178,7 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
   int size[2];
   this->GBuffer->GetSize(size);
   vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
-  vtkTextureObject* normals = this->GBuffer->GetNormalTexture();
+  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
   depth->Activate();
   this->OcclusionTexture->Activate();
   vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);

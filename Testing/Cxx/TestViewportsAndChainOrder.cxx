@@ -65,7 +65,8 @@ int TestViewportsAndChainOrder(int, char*[])
   const double openFloor = pixels->GetScalarComponentAsDouble(80, 5, 0, 0);
   std::cout << "left viewport: darkest " << minGray << ", open floor " << openFloor << "\n";
   ok &= PostFXTest::Check(openFloor > 0.98, "open floor white in the AO view");
-  ok &= PostFXTest::Check(minGray < 0.9, "crease visible in the left viewport");
+  // Same bound as TestAOCreaseDarkerThanOpenFloor: the crease occludes > 0.05.
+  ok &= PostFXTest::Check(minGray < openFloor - 0.05, "crease visible in the left viewport");
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   left->SetPass(nullptr);
   ao->ReleaseGraphicsResources(window);

@@ -1,0 +1,11 @@
+# CPU-side unit tests (GoogleTest): no OpenGL context needed.
+find_package(GTest REQUIRED)
+add_executable(PostFXUnitTests
+  TestPostFXMath.cxx
+  TestPostFXParameters.cxx)
+target_link_libraries(PostFXUnitTests PRIVATE
+  PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel
+  VTK::RenderingOpenGL2 GTest::gtest GTest::gtest_main)
+vtk_module_autoinit(TARGETS PostFXUnitTests MODULES VTK::RenderingOpenGL2)
+include(GoogleTest)
+gtest_discover_tests(PostFXUnitTests TEST_PREFIX "PostFX.Unit." PROPERTIES LABELS "unit")

@@ -1,0 +1,84 @@
+// Setters clamp to their documented ranges; PrintSelf lists every setting.
+#include "vtkNew.h"
+#include "vtkPostFXBloomPass.h"
+#include "vtkPostFXSSAOPass.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Crytek);
+  EXPECT_DOUBLE_EQ(ao->GetRadius(), 0.5);
+  EXPECT_DOUBLE_EQ(ao->GetBias(), 0.05);
+  EXPECT_DOUBLE_EQ(ao->GetScale(), 1.0);
+  EXPECT_DOUBLE_EQ(ao->GetIntensity(), 1.0);
+  EXPECT_TRUE(ao->GetBlur());
+  EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::Composite);
+}
+
+TEST(PostFXParameters, SSAOSettersClamp)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetRadius(-2.0);
+  EXPECT_DOUBLE_EQ(ao->GetRadius(), 0.0);
+  ao->SetRadius(1e40);
+  EXPECT_DOUBLE_EQ(ao->GetRadius(), 1e30);
+  ao->SetBias(-1.0);
+  EXPECT_DOUBLE_EQ(ao->GetBias(), 0.0);
+  ao->SetBias(3.0);
+  EXPECT_DOUBLE_EQ(ao->GetBias(), 1.0);
+  ao->SetScale(-5.0);
+  EXPECT_DOUBLE_EQ(ao->GetScale(), 0.0);
+  ao->SetScale(1e9);
+  EXPECT_DOUBLE_EQ(ao->GetScale(), 1000.0);
+  ao->SetIntensity(-1.0);
+  EXPECT_DOUBLE_EQ(ao->GetIntensity(), 0.0);
+  ao->SetIntensity(1e3);
+  EXPECT_DOUBLE_EQ(ao->GetIntensity(), 100.0);
+  ao->SetMethod(7);
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::DepthOnly);
+  ao->SetMethod(-1);
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Crytek);
+  ao->SetOutputMode(9);
+  EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::OcclusionOnly);
+}
+
+TEST(PostFXParameters, BloomDefaultsAndClamps)
+{
+  vtkNew<vtkPostFXBloomPass> bloom;
+  EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::Seed);
+  EXPECT_DOUBLE_EQ(bloom->GetStrength(), 1.0);
+  EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.0004);
+  bloom->SetStrength(-1.0);
+  EXPECT_DOUBLE_EQ(bloom->GetStrength(), 0.0);
+  bloom->SetStrength(1e6);
+  EXPECT_DOUBLE_EQ(bloom->GetStrength(), 100.0);
+  bloom->SetSeedTapSpacing(1.0);
+  EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.05);
+  bloom->SetSeedTapSpacing(-1.0);
+  EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.0);
+  bloom->SetMethod(3);
+  EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::Seed);
+}
+
+TEST(PostFXParameters, PrintSelfListsEverySetting)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  std::ostringstream aoText;
+  ao->Print(aoText);
+  for (const char* name :
+    { "Method", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode", "GBuffer", "CaptureNormals" })
+  {
+    EXPECT_NE(aoText.str().find(name), std::string::npos) << name;
+  }
+  vtkNew<vtkPostFXBloomPass> bloom;
+  std::ostringstream bloomText;
+  bloom->Print(bloomText);
+  for (const char* name : { "Method", "Strength", "SeedTapSpacing", "GBuffer" })
+  {
+    EXPECT_NE(bloomText.str().find(name), std::string::npos) << name;
+  }
+}

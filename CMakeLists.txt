@@ -18,6 +18,13 @@ if (POSTFX_ENABLE_ASAN)
   add_link_options(-fsanitize=address)
 endif ()
 
+option(POSTFX_WRAP_PYTHON "Build the Python package 'postfx' (VTK's wrapping)" ON)
+if (POSTFX_WRAP_PYTHON AND NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # Debian's VTK Python modules are built for the system interpreter; a python3
+  # earlier on PATH (pyenv, venv) must not be picked instead.
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used for the wrapping")
+endif ()
+
 # Debian's VTK exports targets that link MPI::MPI_C; find it first.
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -64,6 +71,26 @@ vtk_module_build(
   CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/PostFX"
   VERSION              "${PROJECT_VERSION}"
   SOVERSION            "${PROJECT_VERSION_MAJOR}")
+
+if (POSTFX_WRAP_PYTHON)
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(POSTFX_PYTHON_DESTINATION
+    "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING "Where the postfx package installs")
+  vtk_module_wrap_python(
+    MODULES             ${postfx_modules}
+    TARGET              PostFX::Python
+    INSTALL_EXPORT      PostFXPython
+    PYTHON_PACKAGE      "postfx"
+    MODULE_DESTINATION  "${POSTFX_PYTHON_DESTINATION}"
+    CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PostFX"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    BUILD_STATIC        OFF)
+  # The package's __init__.py imports the wrapped modules (and VTK's they need).
+  configure_file(Wrapping/Python/postfx/__init__.py
+    "${CMAKE_BINARY_DIR}/${POSTFX_PYTHON_DESTINATION}/postfx/__init__.py" COPYONLY)
+  install(FILES Wrapping/Python/postfx/__init__.py
+    DESTINATION "${POSTFX_PYTHON_DESTINATION}/postfx")
+endif ()
 
 # Exported package: find_package(PostFX) then link PostFX::RenderPasses.
 include(CMakePackageConfigHelpers)

@@ -9,3 +9,12 @@ add_test(NAME PostFX.DownstreamFindPackage
     -DWORK_DIR=${CMAKE_BINARY_DIR}/downstream-test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/Downstream/RunDownstream.cmake)
 set_tests_properties(PostFX.DownstreamFindPackage PROPERTIES LABELS "install" TIMEOUT 600)
+
+# The Python package works: the chain built and read back from Python.
+if (POSTFX_WRAP_PYTHON)
+  add_test(NAME PostFX.Python.TestPostFXFromPython
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPostFXFromPython.py")
+  set_tests_properties(PostFX.Python.TestPostFXFromPython PROPERTIES
+    LABELS "python;render"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${POSTFX_PYTHON_DESTINATION}")
+endif ()

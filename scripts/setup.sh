@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake git       # toolchain
-  libvtk9-dev python3-vtk9        # VTK 9.1 (RenderingOpenGL2, volume rendering, testing)
+  libvtk9-dev python3-vtk9 python3-dev  # VTK 9.1 and its Python modules
   libglm-dev                      # GLM
   libopenimageio-dev openimageio-tools  # image output (PNG/EXR) and oiiotool
   libgtest-dev                    # unit tests

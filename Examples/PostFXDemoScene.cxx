@@ -36,12 +36,27 @@ vtkActor* AddActor(vtkRenderer* renderer, vtkAlgorithmOutput* geometry, double r
   return actor;
 }
 
-void AddFloor(vtkRenderer* renderer, const double center[3], double halfSize, double height)
+// A square floor of half-size `halfSize` centred under `center`, perpendicular
+// to axis `up` at coordinate `height`.
+void AddFloor(vtkRenderer* renderer, const double center[3], double halfSize, double height, int up = 1)
 {
+  const int side = (up + 2) % 3, depth = (up + 1) % 3;
+  double origin[3], point1[3], point2[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    origin[i] = center[i];
+  }
+  origin[up] = height;
+  origin[side] -= halfSize;
+  origin[depth] -= halfSize;
+  std::copy(origin, origin + 3, point1);
+  std::copy(origin, origin + 3, point2);
+  point1[side] += 2 * halfSize;
+  point2[depth] += 2 * halfSize;
   vtkNew<vtkPlaneSource> floor;
-  floor->SetOrigin(center[0] - halfSize, height, center[2] - halfSize);
-  floor->SetPoint1(center[0] + halfSize, height, center[2] - halfSize);
-  floor->SetPoint2(center[0] - halfSize, height, center[2] + halfSize);
+  floor->SetOrigin(origin);
+  floor->SetPoint1(point1);
+  floor->SetPoint2(point2);
   floor->SetResolution(8, 8);
   AddActor(renderer, floor->GetOutputPort(), 0.82, 0.80, 0.76);
 }
@@ -154,8 +169,10 @@ double PostFXDemo::BuildDefaultScene(vtkRenderer* renderer)
 }
 
 //------------------------------------------------------------------------------
-double PostFXDemo::BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh)
+double PostFXDemo::BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh, int up)
 {
+  up = std::min(std::max(up, 0), 2);
+  const int side = (up + 2) % 3, depth = (up + 1) % 3;
   renderer->SetBackground(0.10, 0.11, 0.14);
   double bounds[6];
   mesh->GetBounds(bounds);
@@ -168,13 +185,19 @@ double PostFXDemo::BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh)
   normals->SetInputData(mesh);
   normals->SplittingOff();
   AddActor(renderer, normals->GetOutputPort(), 0.85, 0.82, 0.78);
-  AddFloor(renderer, center, 1.5 * size, bounds[2]);
+  AddFloor(renderer, center, 1.5 * size, bounds[2 * up], up);
   AddLights(renderer);
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + 0.4 * size, center[1] + 0.9 * size, center[2] + 1.9 * size);
-  camera->SetViewUp(0, 1, 0);
+  double position[3] = { center[0], center[1], center[2] };
+  position[side] += 0.4 * size;
+  position[up] += 0.9 * size;
+  position[depth] += 1.9 * size;
+  camera->SetPosition(position);
+  double viewUp[3] = { 0, 0, 0 };
+  viewUp[up] = 1;
+  camera->SetViewUp(viewUp);
   camera->SetViewAngle(35);
   renderer->ResetCameraClippingRange();
   return 0.06 * size;

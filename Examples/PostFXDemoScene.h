@@ -19,10 +19,11 @@ namespace PostFXDemo
 double BuildDefaultScene(vtkRenderer* renderer);
 
 /**
- * Add `mesh` standing on a floor, with a camera that frames it. Returns a
- * suitable AO radius (a few percent of the mesh's size).
+ * Add `mesh` standing on a floor perpendicular to axis `up` (0 = x, 1 = y,
+ * 2 = z), with a camera that frames it. Returns a suitable AO radius (a few
+ * percent of the mesh's size).
  */
-double BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh);
+double BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh, int up = 1);
 }
 
 #endif

@@ -2,7 +2,7 @@
 //
 //   postfx-view [--ao crytek|depth|off] [--bloom seed|off] [--size WxH]
 //               [--output FILE.png|FILE.exr] [--input MESH] [--radius R]
-//               [--ao-only] [--fxaa]
+//               [--up x|y|z] [--ao-only] [--fxaa]
 //
 // With --output it renders once offscreen and writes the image; otherwise it
 // opens a window (keys: a = cycle AO method, b = toggle bloom, o = toggle the
@@ -35,6 +35,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace
@@ -55,6 +56,7 @@ struct Options
   int Width = 1024;
   int Height = 768;
   double Radius = -1.0; // < 0: the scene's suggestion
+  int Up = 1;           // the mesh's up axis: 0 = x, 1 = y, 2 = z
   std::string Output;
   std::string Input;
 };
@@ -64,7 +66,7 @@ int Usage(const std::string& problem)
   std::cerr << "postfx-view: " << problem << "\n"
             << "usage: postfx-view [--ao crytek|depth|off] [--bloom seed|off] [--size WxH]\n"
             << "                   [--output FILE.png|FILE.exr] [--input MESH.{ply,vtp,stl,obj,vtk}]\n"
-            << "                   [--radius WORLD_UNITS] [--ao-only] [--fxaa]\n";
+            << "                   [--radius WORLD_UNITS] [--up x|y|z] [--ao-only] [--fxaa]\n";
   return 2;
 }
 
@@ -147,6 +149,17 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
         problem = "bad --radius '" + v + "' (a positive length in world units)";
         return false;
       }
+    }
+    else if (flag == "--up")
+    {
+      if (!value(v))
+        return false;
+      if (v != "x" && v != "y" && v != "z")
+      {
+        problem = "bad --up '" + v + "' (x, y or z)";
+        return false;
+      }
+      options.Up = v[0] - 'x';
     }
     else if (flag == "--ao-only")
     {
@@ -344,7 +357,7 @@ int main(int argc, char* argv[])
       std::cerr << "postfx-view: " << problem << "\n";
       return 1;
     }
-    radius = PostFXDemo::BuildMeshScene(renderer, mesh);
+    radius = PostFXDemo::BuildMeshScene(renderer, mesh, o.Up);
   }
   viewer.Passes.AO->SetRadius(o.Radius > 0.0 ? o.Radius : radius);
   viewer.Passes.Apply(renderer, o);

@@ -1,5 +1,8 @@
 add_subdirectory(Cxx)
 add_subdirectory(Unit)
+if (POSTFX_BUILD_EXAMPLES)
+  add_subdirectory(Viewer)
+endif ()
 
 # find_package(PostFX) from an installed tree works for a downstream project.
 add_test(NAME PostFX.DownstreamFindPackage

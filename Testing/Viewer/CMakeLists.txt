@@ -1,0 +1,32 @@
+# postfx-view behaves as documented: it renders the default scene and shared
+# meshes to PNG and EXR, and rejects bad flags and unreadable files clearly.
+set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set(data "${PROJECT_SOURCE_DIR}/../shared/data")
+function (postfx_viewer_test name rc)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "OUTPUT;FILE" "ARGS")
+  add_test(NAME PostFX.Viewer.${name}
+    COMMAND "${CMAKE_COMMAND}" "-DVIEWER=$<TARGET_FILE:postfx-view>" "-DARGS=${arg_ARGS}"
+      "-DEXPECT_RC=${rc}" "-DEXPECT_OUTPUT=${arg_OUTPUT}" "-DEXPECT_FILE=${arg_FILE}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunViewer.cmake")
+  set_tests_properties(PostFX.Viewer.${name} PROPERTIES LABELS "viewer")
+endfunction ()
+
+postfx_viewer_test(DefaultSceneToPNG 0 ARGS "--size 320x240 --output ${out}/viewer-default.png"
+  OUTPUT "wrote" FILE "${out}/viewer-default.png")
+postfx_viewer_test(DepthOnlyToEXR 0 ARGS "--ao depth --bloom off --size 160x120 --output ${out}/viewer-depth.exr"
+  OUTPUT "wrote" FILE "${out}/viewer-depth.exr")
+postfx_viewer_test(BunnyAOOnly 0 ARGS "--input ${data}/meshes/bunny.ply --ao-only --size 200x150 --output ${out}/viewer-bunny.png"
+  FILE "${out}/viewer-bunny.png")
+postfx_viewer_test(HorseVTPWithFXAA 0 ARGS "--input ${data}/meshes/horse.vtp --up z --fxaa --size 200x150 --output ${out}/viewer-horse.png"
+  FILE "${out}/viewer-horse.png")
+postfx_viewer_test(CowOBJ 0 ARGS "--input ${data}/meshes/cow.obj --size 200x150 --output ${out}/viewer-cow.png"
+  FILE "${out}/viewer-cow.png")
+postfx_viewer_test(RejectsUnknownFlag 2 ARGS "--glow 3" OUTPUT "unknown flag '--glow'")
+postfx_viewer_test(RejectsBadAOMethod 2 ARGS "--ao hbao" OUTPUT "unknown --ao 'hbao'")
+postfx_viewer_test(RejectsBadSize 2 ARGS "--size 0x10" OUTPUT "bad --size")
+postfx_viewer_test(RejectsMissingFile 1 ARGS "--input ${out}/no-such-mesh.ply --output ${out}/x.png"
+  OUTPUT "cannot open")
+postfx_viewer_test(RejectsUnsupportedType 1 ARGS "--input ${CMAKE_CURRENT_SOURCE_DIR}/RunViewer.cmake --output ${out}/x.png"
+  OUTPUT "unsupported file type")
+postfx_viewer_test(RejectsUnwritableOutput 1 ARGS "--size 32x32 --output /nonexistent-dir/x.png"
+  OUTPUT "cannot write")

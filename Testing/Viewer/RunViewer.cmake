@@ -1,0 +1,26 @@
+# ctest driver for postfx-view: run it with ARGS (a ;-list), then check the exit
+# code (EXPECT_RC), that the output matches EXPECT_OUTPUT (a regex) and, when
+# EXPECT_FILE is set, that the image file was written and is not empty.
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+if (EXPECT_FILE)
+  file(REMOVE "${EXPECT_FILE}")
+endif ()
+execute_process(COMMAND "${VIEWER}" ${args}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if (NOT rc EQUAL EXPECT_RC)
+  message(FATAL_ERROR "postfx-view ${ARGS}: exit code ${rc}, expected ${EXPECT_RC}\n${all}")
+endif ()
+if (DEFINED EXPECT_OUTPUT AND NOT all MATCHES "${EXPECT_OUTPUT}")
+  message(FATAL_ERROR "postfx-view ${ARGS}: output does not match '${EXPECT_OUTPUT}'\n${all}")
+endif ()
+if (EXPECT_FILE)
+  if (NOT EXISTS "${EXPECT_FILE}")
+    message(FATAL_ERROR "postfx-view ${ARGS}: ${EXPECT_FILE} was not written")
+  endif ()
+  file(SIZE "${EXPECT_FILE}" size)
+  if (size LESS 1000)
+    message(FATAL_ERROR "postfx-view ${ARGS}: ${EXPECT_FILE} is only ${size} bytes")
+  endif ()
+endif ()
+message(STATUS "postfx-view ${ARGS}: ok (exit ${rc})")

@@ -1,6 +1,7 @@
 # CPU-side unit tests (GoogleTest): no OpenGL context needed.
 find_package(GTest REQUIRED)
 add_executable(PostFXUnitTests
+  TestPostFXImageError.cxx
   TestPostFXMath.cxx
   TestPostFXParameters.cxx)
 target_link_libraries(PostFXUnitTests PRIVATE

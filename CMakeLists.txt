@@ -33,6 +33,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   ImagingCore ImagingHybrid
   IOGeometry IOPLY IOXML IOLegacy IOImage
   InteractionStyle
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   TestingCore TestingRendering
   glew opengl)

@@ -1,11 +1,11 @@
 // postfx-view: render the default PostFX scene, or a mesh, with SSAO and bloom.
 //
-//   postfx-view [--ao crytek|depth|off] [--bloom seed|off] [--size WxH]
+//   postfx-view [--ao crytek|depth|off] [--bloom mipchain|seed|off] [--size WxH]
 //               [--output FILE.png|FILE.exr] [--input MESH] [--radius R]
 //               [--up x|y|z] [--ao-only] [--fxaa]
 //
 // With --output it renders once offscreen and writes the image; otherwise it
-// opens a window (keys: a = cycle AO method, b = toggle bloom, o = toggle the
+// opens a window (keys: a = cycle AO method, b = cycle bloom, o = toggle the
 // AO-only view, q = quit).
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
@@ -51,6 +51,7 @@ struct Options
 {
   AOChoice AO = AOChoice::Crytek;
   bool Bloom = true;
+  bool SeedBloom = false; // --bloom seed: the report's kernel instead of the mip chain
   bool AOOnly = false;
   bool FXAA = false;
   int Width = 1024;
@@ -64,7 +65,7 @@ struct Options
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-view: " << problem << "\n"
-            << "usage: postfx-view [--ao crytek|depth|off] [--bloom seed|off] [--size WxH]\n"
+            << "usage: postfx-view [--ao crytek|depth|off] [--bloom mipchain|seed|off] [--size WxH]\n"
             << "                   [--output FILE.png|FILE.exr] [--input MESH.{ply,vtp,stl,obj,vtk}]\n"
             << "                   [--radius WORLD_UNITS] [--up x|y|z] [--ao-only] [--fxaa]\n";
   return 2;
@@ -105,12 +106,13 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     {
       if (!value(v))
         return false;
-      if (v != "seed" && v != "off")
+      if (v != "mipchain" && v != "seed" && v != "off")
       {
-        problem = "unknown --bloom '" + v + "' (seed or off)";
+        problem = "unknown --bloom '" + v + "' (mipchain, seed or off)";
         return false;
       }
-      options.Bloom = v == "seed";
+      options.Bloom = v != "off";
+      options.SeedBloom = v == "seed";
     }
     else if (flag == "--size")
     {
@@ -277,6 +279,7 @@ struct Chain
     }
     if (o.Bloom && !o.AOOnly)
     {
+      this->Bloom->SetMethod(o.SeedBloom ? vtkPostFXBloomPass::Seed : vtkPostFXBloomPass::MipChain);
       this->Bloom->SetDelegatePass(top);
       top = this->Bloom;
     }
@@ -309,7 +312,20 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   }
   else if (key == "b")
   {
-    o.Bloom = !o.Bloom;
+    // off -> mip chain -> seed -> off
+    if (!o.Bloom)
+    {
+      o.Bloom = true;
+      o.SeedBloom = false;
+    }
+    else if (!o.SeedBloom)
+    {
+      o.SeedBloom = true;
+    }
+    else
+    {
+      o.Bloom = false;
+    }
   }
   else if (key == "o")
   {
@@ -320,7 +336,7 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
     return;
   }
   std::cout << "AO: " << (o.AO == AOChoice::Crytek ? "crytek" : o.AO == AOChoice::Depth ? "depth" : "off")
-            << ", bloom: " << (o.Bloom ? "seed" : "off") << ", view: " << (o.AOOnly ? "AO only" : "composite")
+            << ", bloom: " << (!o.Bloom ? "off" : o.SeedBloom ? "seed" : "mipchain") << ", view: " << (o.AOOnly ? "AO only" : "composite")
             << std::endl;
   viewer->Passes.Apply(viewer->Renderer, o);
   interactor->Render();
@@ -389,7 +405,7 @@ int main(int argc, char* argv[])
   keys->SetCallback(OnKey);
   keys->SetClientData(&viewer);
   interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
-  std::cout << "keys: a = cycle AO (crytek/depth/off), b = bloom, o = AO-only view, q = quit\n";
+  std::cout << "keys: a = cycle AO (crytek/depth/off), b = cycle bloom (mipchain/seed/off), o = AO-only view, q = quit\n";
   window->Render();
   interactor->Start();
   return 0;

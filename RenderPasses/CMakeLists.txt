@@ -12,6 +12,10 @@ set(nowrap_classes
 set(shaders
   vtkPostFXAOBlurFS
   vtkPostFXAOCompositeFS
+  vtkPostFXBloomCompositeFS
+  vtkPostFXBloomDownsampleFS
+  vtkPostFXBloomPrefilterFS
+  vtkPostFXBloomUpsampleFS
   vtkPostFXCrytekAOFS
   vtkPostFXDepthOnlyAOFS
   vtkPostFXGBufferNormalFS

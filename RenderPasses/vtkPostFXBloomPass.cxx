@@ -1,35 +1,125 @@
 #include "vtkPostFXBloomPass.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXQuad.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtk_glew.h"
 
+#include "vtkPostFXBloomCompositeFS.h"
+#include "vtkPostFXBloomDownsampleFS.h"
+#include "vtkPostFXBloomPrefilterFS.h"
+#include "vtkPostFXBloomUpsampleFS.h"
 #include "vtkPostFXSeedBloomFS.h"
 
+#include <algorithm>
+#include <cmath>
+
 vtkStandardNewMacro(vtkPostFXBloomPass);
+
+namespace
+{
+vtkTextureObject* NewColorLevel(vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  vtkTextureObject* tex = vtkTextureObject::New();
+  tex->SetContext(renWin);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Linear);
+  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  tex->SetInternalFormat(GL_RGBA16F);
+  tex->SetFormat(GL_RGBA);
+  tex->SetDataType(GL_HALF_FLOAT);
+  tex->Allocate2D(width, height, 4, VTK_FLOAT);
+  return tex;
+}
+
+void ReleaseLevels(std::vector<vtkTextureObject*>& levels, vtkWindow* w)
+{
+  for (vtkTextureObject* tex : levels)
+  {
+    if (w)
+    {
+      tex->ReleaseGraphicsResources(w);
+    }
+    tex->Delete();
+  }
+  levels.clear();
+}
+
+void Texel(vtkTextureObject* tex, float texel[2])
+{
+  texel[0] = 1.f / tex->GetWidth();
+  texel[1] = 1.f / tex->GetHeight();
+}
+}
 
 //------------------------------------------------------------------------------
 vtkPostFXBloomPass::vtkPostFXBloomPass()
   : SeedQuad(new vtkPostFXQuad)
+  , PrefilterQuad(new vtkPostFXQuad)
+  , DownsampleQuad(new vtkPostFXQuad)
+  , UpsampleQuad(new vtkPostFXQuad)
+  , CompositeQuad(new vtkPostFXQuad)
 {
 }
 
 //------------------------------------------------------------------------------
-vtkPostFXBloomPass::~vtkPostFXBloomPass() = default;
+vtkPostFXBloomPass::~vtkPostFXBloomPass()
+{
+  if (this->ChainFrameBuffer || !this->Down.empty() || this->BrightQuery)
+  {
+    vtkErrorMacro("vtkPostFXBloomPass destroyed before ReleaseGraphicsResources() was called.");
+  }
+  ReleaseLevels(this->Down, nullptr);
+  ReleaseLevels(this->Up, nullptr);
+}
 
 //------------------------------------------------------------------------------
 void vtkPostFXBloomPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: Seed\n";
+  os << indent << "Method: " << (this->Method == Seed ? "Seed" : "MipChain") << "\n";
   os << indent << "Strength: " << this->Strength << "\n";
+  os << indent << "Threshold: " << this->Threshold << "\n";
+  os << indent << "Knee: " << this->Knee << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "SeedTapSpacing: " << this->SeedTapSpacing << "\n";
+  os << indent << "NumberOfSkippedChains: " << this->NumberOfSkippedChains << " of "
+     << this->NumberOfCountedChains << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXBloomPass::GetNumberOfLevels(int width, int height) const
+{
+  // Each level doubles the spread: 2^levels half-resolution texels should
+  // cover Radius of the smaller side. Stop while the smallest level has at
+  // least 2 texels.
+  const int side = std::max(1, std::min(width, height));
+  const int wanted = static_cast<int>(std::lround(std::log2(std::max(this->Radius * side, 1.0))));
+  const int possible = std::max(1, static_cast<int>(std::floor(std::log2(side))) - 1);
+  return std::min(std::max(wanted, 1), possible);
 }
 
 //------------------------------------------------------------------------------
 void vtkPostFXBloomPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
+{
+  if (this->Method == Seed)
+  {
+    this->RenderSeed(s, renWin);
+  }
+  else
+  {
+    this->RenderMipChain(s, renWin);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::RenderSeed(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
 {
   vtkShaderProgram* program = this->SeedQuad->Use(renWin, vtkPostFXSeedBloomFS, this);
   if (!program)
@@ -52,7 +142,187 @@ void vtkPostFXBloomPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWi
 }
 
 //------------------------------------------------------------------------------
+void vtkPostFXBloomPass::AllocateChain(vtkOpenGLRenderWindow* renWin, int width, int height, int levels)
+{
+  if (!this->ChainFrameBuffer)
+  {
+    this->ChainFrameBuffer = vtkOpenGLFramebufferObject::New();
+    this->ChainFrameBuffer->SetContext(renWin);
+  }
+  if (!this->BrightQuery)
+  {
+    glGenQueries(1, &this->BrightQuery);
+  }
+  const bool sameChain = static_cast<int>(this->Down.size()) == levels && levels > 0 &&
+    static_cast<int>(this->Down[0]->GetWidth()) == std::max(1, width / 2) &&
+    static_cast<int>(this->Down[0]->GetHeight()) == std::max(1, height / 2);
+  if (sameChain)
+  {
+    return;
+  }
+  ReleaseLevels(this->Down, renWin);
+  ReleaseLevels(this->Up, renWin);
+  for (int i = 0; i < levels; ++i)
+  {
+    const int w = std::max(1, width >> (i + 1)), h = std::max(1, height >> (i + 1));
+    this->Down.push_back(NewColorLevel(renWin, w, h));
+    if (i + 1 < levels)
+    {
+      this->Up.push_back(NewColorLevel(renWin, w, h));
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::CollectQuery(bool wait)
+{
+  if (!this->QueryPending || !this->BrightQuery)
+  {
+    return;
+  }
+  GLuint available = 0;
+  glGetQueryObjectuiv(this->BrightQuery, GL_QUERY_RESULT_AVAILABLE, &available);
+  if (!available && !wait)
+  {
+    return;
+  }
+  GLuint anyBright = 0;
+  glGetQueryObjectuiv(this->BrightQuery, GL_QUERY_RESULT, &anyBright);
+  this->QueryPending = false;
+  ++this->NumberOfCountedChains;
+  this->NumberOfSkippedChains += anyBright ? 0 : 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::CollectStatistics()
+{
+  if (this->ChainFrameBuffer && this->ChainFrameBuffer->GetContext())
+  {
+    this->ChainFrameBuffer->GetContext()->MakeCurrent();
+    this->CollectQuery(true);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
+{
+  int size[2];
+  this->GBuffer->GetSize(size);
+  const int levels = this->GetNumberOfLevels(size[0], size[1]);
+  this->AllocateChain(renWin, size[0], size[1], levels);
+  this->CollectQuery(false); // last frame's answer, if the GPU has it already
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkTextureObject* color = this->GBuffer->GetColorTexture();
+  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+
+  // 1. Extract the light above the threshold into level 0, counting whether
+  //    any pixel passed. The discarded blocks must read as black: clear first.
+  //    Up[0] is cleared too: when the chain is skipped the composite reads it.
+  {
+    vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
+    ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
+    ostate->PushFramebufferBindings();
+    this->ChainFrameBuffer->Bind();
+    for (vtkTextureObject* target : { this->Down[0], this->Up.empty() ? nullptr : this->Up[0] })
+    {
+      if (target)
+      {
+        vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+        vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+        ostate->vtkglDisable(GL_SCISSOR_TEST);
+        this->ChainFrameBuffer->AddColorAttachment(0, target);
+        this->ChainFrameBuffer->ActivateDrawBuffers(1);
+        ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+      }
+    }
+    ostate->PopFramebufferBindings();
+  }
+  if (vtkShaderProgram* program = this->PrefilterQuad->Use(renWin, vtkPostFXBloomPrefilterFS, this))
+  {
+    color->Activate();
+    program->SetUniformi("sceneColor", color->GetTextureUnit());
+    program->SetUniformf("threshold", static_cast<float>(this->Threshold));
+    program->SetUniformf("knee", static_cast<float>(this->Knee * this->Threshold));
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, this->BrightQuery);
+    this->PrefilterQuad->DrawInto(this->ChainFrameBuffer, this->Down[0]);
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    this->QueryPending = true;
+    color->Deactivate();
+  }
+
+  // 2. and 3. Down and up the chain, only if the GPU found bright pixels.
+  glBeginConditionalRender(this->BrightQuery, GL_QUERY_WAIT);
+  if (vtkShaderProgram* program = this->DownsampleQuad->Use(renWin, vtkPostFXBloomDownsampleFS, this))
+  {
+    for (int i = 1; i < levels; ++i)
+    {
+      float texel[2];
+      Texel(this->Down[i - 1], texel);
+      this->Down[i - 1]->Activate();
+      program->SetUniformi("sourceLevel", this->Down[i - 1]->GetTextureUnit());
+      program->SetUniform2f("sourceTexel", texel);
+      this->DownsampleQuad->DrawInto(this->ChainFrameBuffer, this->Down[i]);
+      this->Down[i - 1]->Deactivate();
+    }
+  }
+  if (vtkShaderProgram* program = this->UpsampleQuad->Use(renWin, vtkPostFXBloomUpsampleFS, this))
+  {
+    for (int i = levels - 2; i >= 0; --i)
+    {
+      vtkTextureObject* lower = (i + 1 == levels - 1) ? this->Down[i + 1] : this->Up[i + 1];
+      float texel[2];
+      Texel(lower, texel);
+      this->Down[i]->Activate();
+      lower->Activate();
+      program->SetUniformi("currentLevel", this->Down[i]->GetTextureUnit());
+      program->SetUniformi("lowerLevel", lower->GetTextureUnit());
+      program->SetUniform2f("lowerTexel", texel);
+      this->UpsampleQuad->DrawInto(this->ChainFrameBuffer, this->Up[i]);
+      lower->Deactivate();
+      this->Down[i]->Deactivate();
+    }
+  }
+  glEndConditionalRender();
+
+  // 4. Composite: scene + Strength x mean of the levels, with the scene depth.
+  if (vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXBloomCompositeFS, this))
+  {
+    vtkTextureObject* accumulated = levels > 1 ? this->Up[0] : this->Down[0];
+    color->Activate();
+    depth->Activate();
+    accumulated->Activate();
+    program->SetUniformi("sceneColor", color->GetTextureUnit());
+    program->SetUniformi("sceneDepth", depth->GetTextureUnit());
+    program->SetUniformi("bloom", accumulated->GetTextureUnit());
+    program->SetUniformf("strength", static_cast<float>(this->Strength / levels));
+    this->CompositeQuad->DrawOutput(s);
+    accumulated->Deactivate();
+    depth->Deactivate();
+    color->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXBloomPass::ReleaseEffectResources(vtkWindow* w)
 {
-  this->SeedQuad->ReleaseGraphicsResources(w);
+  for (auto* quad : { this->SeedQuad.get(), this->PrefilterQuad.get(), this->DownsampleQuad.get(),
+         this->UpsampleQuad.get(), this->CompositeQuad.get() })
+  {
+    quad->ReleaseGraphicsResources(w);
+  }
+  if (this->BrightQuery)
+  {
+    static_cast<vtkOpenGLRenderWindow*>(w)->MakeCurrent();
+    glDeleteQueries(1, &this->BrightQuery);
+    this->BrightQuery = 0;
+    this->QueryPending = false;
+  }
+  if (this->ChainFrameBuffer)
+  {
+    this->ChainFrameBuffer->ReleaseGraphicsResources(w);
+    this->ChainFrameBuffer->Delete();
+    this->ChainFrameBuffer = nullptr;
+  }
+  ReleaseLevels(this->Down, w);
+  ReleaseLevels(this->Up, w);
 }

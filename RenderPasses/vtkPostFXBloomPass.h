@@ -8,14 +8,21 @@
  * so placed over a vtkRenderStepsPass it costs one color + depth capture.
  *
  * Methods:
- * - Seed (default for now): the report's kernel, exactly as restated in
+ * - MipChain (default): HDR in, HDR out. The light above `Threshold` (with a
+ *   soft knee) is extracted at half resolution with an anti-firefly average,
+ *   blurred down a mip chain (13-tap filter) and back up (3x3 tent), and added
+ *   to the scene as Strength times the mean of the levels. Both filters have
+ *   unit weight, so the light added is Strength times the light that passed
+ *   the threshold (energy-conserving). The spread is `Radius`, a fraction of
+ *   the viewport, so the look does not depend on the window size. When no pixel
+ *   passes the threshold, the chain is skipped on the GPU (an occlusion query
+ *   on the extraction drives conditional rendering; no CPU stall).
+ * - Seed: the report's kernel, exactly as restated in
  *   shared/docs/seed-algorithms.md: sum = 0.25 * the 8 x 6 taps at
  *   texcoord + (j, i) * SeedTapSpacing (rows i = -4..3, columns j = -3..2);
  *   output = color + Strength * k * sum * sum with k = 0.012 when the pixel's
  *   red is below 0.3, 0.009 below 0.5, else 0.0075. Its spread is given in
  *   texture units, so it depends on the window size.
- *
- * A wide, energy-conserving mip-chain method will be added as another Method.
  */
 #ifndef vtkPostFXBloomPass_h
 #define vtkPostFXBloomPass_h
@@ -24,8 +31,11 @@
 #include "vtkPostFXEffectPass.h"
 
 #include <memory> // For std::unique_ptr
+#include <vector> // For std::vector
 
+class vtkOpenGLFramebufferObject;
 class vtkPostFXQuad;
+class vtkTextureObject;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXBloomPass : public vtkPostFXEffectPass
 {
@@ -36,16 +46,18 @@ public:
 
   enum MethodType
   {
-    Seed = 0
+    Seed = 0,
+    MipChain = 1
   };
 
   ///@{
   /**
-   * The bloom algorithm. Default: Seed (the only one so far).
+   * The bloom algorithm. Default: MipChain.
    */
-  vtkSetClampMacro(Method, int, Seed, Seed);
+  vtkSetClampMacro(Method, int, Seed, MipChain);
   vtkGetMacro(Method, int);
   void SetMethodToSeed() { this->SetMethod(Seed); }
+  void SetMethodToMipChain() { this->SetMethod(MipChain); }
   ///@}
 
   ///@{
@@ -55,6 +67,51 @@ public:
    */
   vtkSetClampMacro(Strength, double, 0.0, 100.0);
   vtkGetMacro(Strength, double);
+  ///@}
+
+  ///@{
+  /**
+   * MipChain: luminance above which light blooms. Default 1 (only HDR light,
+   * brighter than display white, blooms); clamped to [0, 1e6].
+   */
+  vtkSetClampMacro(Threshold, double, 0.0, 1e6);
+  vtkGetMacro(Threshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * MipChain: width of the soft knee around the threshold, as a fraction of
+   * the threshold (0 = hard cut). Default 0.5; clamped to [0, 1].
+   */
+  vtkSetClampMacro(Knee, double, 0.0, 1.0);
+  vtkGetMacro(Knee, double);
+  ///@}
+
+  ///@{
+  /**
+   * MipChain: how far the light spreads, as a fraction of the viewport's
+   * smaller side (it sets the number of mip levels). Default 0.05; clamped to
+   * [0.001, 1].
+   */
+  vtkSetClampMacro(Radius, double, 0.001, 1.0);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  /**
+   * MipChain: number of levels the chain uses for a viewport of this size.
+   */
+  int GetNumberOfLevels(int width, int height) const;
+
+  ///@{
+  /**
+   * Work skipped (MipChain): frames whose blur chain the GPU skipped because no
+   * pixel passed the threshold, and frames counted so far. Updated without
+   * stalling when a later frame starts; CollectStatistics() waits for the last
+   * frame's answer (for tests and benchmarks).
+   */
+  vtkGetMacro(NumberOfSkippedChains, int);
+  vtkGetMacro(NumberOfCountedChains, int);
+  void CollectStatistics();
   ///@}
 
   ///@{
@@ -76,11 +133,30 @@ protected:
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   void ReleaseEffectResources(vtkWindow* w) override;
 
-  int Method = Seed;
+  void RenderSeed(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin);
+  void RenderMipChain(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin);
+  void AllocateChain(vtkOpenGLRenderWindow* renWin, int width, int height, int levels);
+  void CollectQuery(bool wait);
+
+  int Method = MipChain;
   double Strength = 1.0;
   double SeedTapSpacing = 0.0004;
+  double Threshold = 1.0;
+  double Knee = 0.5;
+  double Radius = 0.05;
 
   std::unique_ptr<vtkPostFXQuad> SeedQuad;
+  std::unique_ptr<vtkPostFXQuad> PrefilterQuad;
+  std::unique_ptr<vtkPostFXQuad> DownsampleQuad;
+  std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
+  std::unique_ptr<vtkPostFXQuad> CompositeQuad;
+  vtkOpenGLFramebufferObject* ChainFrameBuffer = nullptr;
+  std::vector<vtkTextureObject*> Down; // level i: 1/2^(i+1) of the viewport
+  std::vector<vtkTextureObject*> Up;   // level i accumulated with all below it
+  unsigned int BrightQuery = 0;        // GL_ANY_SAMPLES_PASSED on the extraction
+  bool QueryPending = false;
+  int NumberOfSkippedChains = 0;
+  int NumberOfCountedChains = 0;
 
 private:
   vtkPostFXBloomPass(const vtkPostFXBloomPass&) = delete;

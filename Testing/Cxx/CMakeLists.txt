@@ -6,6 +6,8 @@ set(image_tests
   TestCrytekBunny
   TestCrytekDefaultScene
   TestDepthOnlyDefaultScene
+  TestMipChainBloomDefaultScene
+  TestMipChainBloomToneMapped
   TestOcclusionOnlyView
   TestSeedBloomDefaultScene)
 set(math_tests
@@ -14,6 +16,10 @@ set(math_tests
   TestBloomBandCoefficients
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint
+  TestMipChainBloomEnergy
+  TestMipChainBloomHotPixel
+  TestMipChainBloomSameLookAtTwoSizes
+  TestMipChainBloomSkipsDarkScenes
   TestPassesBadInput
   TestSSAOKeepsDepth
   TestViewportsAndChainOrder)

@@ -1,5 +1,6 @@
 // Bloom math tests render a known pattern (PostFXTest::PatternPass) through
-// the seed bloom and read the window back.
+// the seed bloom and read the window back, or through the mip-chain bloom and
+// read the HDR result back from a float capture (BloomPatternHDR).
 #ifndef PostFXBloomTest_h
 #define PostFXBloomTest_h
 
@@ -10,18 +11,26 @@
 #include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPostFXBloomPass.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <functional>
+#include <vector>
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 namespace PostFXTest
 {
-/** Bloom `pattern` in a size x size window; returns the window's pixels. */
+/** Seed-bloom `pattern` in a size x size window; returns the window's pixels. */
 inline vtkSmartPointer<vtkImageData> BloomPattern(
   PatternPass* pattern, int size, double tapSpacing, int& glErrors)
 {
   vtkNew<vtkRenderer> renderer;
   vtkSmartPointer<vtkRenderWindow> window = MakeWindow(renderer, size, size);
   vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetMethodToSeed();
   bloom->SetDelegatePass(pattern);
   bloom->SetSeedTapSpacing(tapSpacing);
   renderer->SetPass(bloom);
@@ -30,6 +39,43 @@ inline vtkSmartPointer<vtkImageData> BloomPattern(
   glErrors = CountGLErrors(window, "after bloom");
   renderer->SetPass(nullptr);
   bloom->ReleaseGraphicsResources(window);
+  return pixels;
+}
+
+/**
+ * MipChain-bloom `pattern` (configured by `setup`) in a size x size window and
+ * return the HDR result (RGBA floats), captured by an outer PostFX pass whose
+ * G-buffer color target is RGBA16F (an SSAO pass with intensity 0 passes its
+ * input through unchanged).
+ */
+inline std::vector<float> BloomPatternHDR(PatternPass* pattern, int size,
+  const std::function<void(vtkPostFXBloomPass*)>& setup, int& glErrors, vtkPostFXBloomPass* keep = nullptr)
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkSmartPointer<vtkRenderWindow> window = MakeWindow(renderer, size, size);
+  vtkSmartPointer<vtkPostFXBloomPass> bloom = keep ? keep : vtkPostFXBloomPass::New();
+  if (!keep)
+  {
+    bloom->UnRegister(nullptr);
+  }
+  bloom->SetMethodToMipChain();
+  bloom->SetDelegatePass(pattern);
+  setup(bloom);
+  vtkNew<vtkPostFXSSAOPass> capture;
+  capture->SetIntensity(0.0);
+  capture->SetMethodToDepthOnly();
+  capture->SetDelegatePass(bloom);
+  renderer->SetPass(capture);
+  window->Render();
+  std::vector<float> pixels(static_cast<size_t>(size) * size * 4);
+  vtkTextureObject* color = capture->GetGBuffer()->GetColorTexture();
+  color->Activate();
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, pixels.data());
+  color->Deactivate();
+  bloom->CollectStatistics();
+  glErrors = CountGLErrors(window, "after HDR bloom");
+  renderer->SetPass(nullptr);
+  capture->ReleaseGraphicsResources(window);
   return pixels;
 }
 

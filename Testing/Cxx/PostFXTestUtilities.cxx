@@ -126,6 +126,12 @@ void PatternPass::Render(const vtkRenderState* s)
   ostate->vtkglScissor(0, 0, width, height);
   ostate->vtkglClearColor(Background[0], Background[1], Background[2], 1.f);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  if (RectWidth > 0 && RectHeight > 0)
+  {
+    ostate->vtkglScissor(RectX, RectY, RectWidth, RectHeight);
+    ostate->vtkglClearColor(RectValue, RectValue, RectValue, 1.f);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
   if (PixelX >= 0 && PixelY >= 0)
   {
     ostate->vtkglScissor(PixelX, PixelY, 1, 1);

@@ -39,8 +39,9 @@ Statistics Measure(vtkImageData* image, int x0, int y0, int x1, int y1);
 vtkSmartPointer<vtkImageData> ReadWindow(vtkRenderWindow* window);
 
 /**
- * A delegate pass for bloom tests: clears its target to `Background` and
- * sets one pixel (`PixelX`, `PixelY`; < 0 for none) to `PixelValue`
+ * A delegate pass for bloom tests: clears its target to `Background`, fills an
+ * optional rectangle with `RectValue` and sets one pixel (`PixelX`, `PixelY`;
+ * < 0 for none) to `PixelValue`
  * (values above 1 survive in PostFX's float color target).
  */
 class PatternPass : public vtkRenderPass
@@ -54,6 +55,9 @@ public:
   int PixelX = -1;
   int PixelY = -1;
   float PixelValue = 1.f;
+  // An optional gray rectangle (RectWidth = 0: none).
+  int RectX = 0, RectY = 0, RectWidth = 0, RectHeight = 0;
+  float RectValue = 1.f;
 
 protected:
   PatternPass() = default;

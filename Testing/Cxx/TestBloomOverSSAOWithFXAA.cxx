@@ -16,6 +16,7 @@ int TestBloomOverSSAOWithFXAA(int argc, char* argv[])
   ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
   ao->SetDelegatePass(steps);
   vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetMethodToSeed();
   bloom->SetDelegatePass(ao);
   vtkNew<vtkOpenGLFXAAPass> fxaa;
   fxaa->SetDelegatePass(bloom);

@@ -12,6 +12,7 @@ int TestSeedBloomDefaultScene(int argc, char* argv[])
   PostFXDemo::BuildDefaultScene(renderer);
   vtkNew<vtkRenderStepsPass> steps;
   vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetMethodToSeed();
   bloom->SetDelegatePass(steps);
   return PostFXTest::RunImageTest(argc, argv, renderer, bloom);
 }

@@ -46,12 +46,36 @@ TEST(PostFXParameters, SSAOSettersClamp)
   EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::OcclusionOnly);
 }
 
+TEST(PostFXParameters, BloomLevelsFollowTheRadiusNotTheResolution)
+{
+  vtkNew<vtkPostFXBloomPass> bloom; // Radius 0.05 of the smaller side
+  // Spread 0.05 x 512 = 25.6 half-res texels -> 2^5 = 32 (log2 25.6 = 4.7 -> 5).
+  EXPECT_EQ(bloom->GetNumberOfLevels(512, 512), 5);
+  // Each doubling of the resolution adds one level: same spread in the image.
+  EXPECT_EQ(bloom->GetNumberOfLevels(1024, 1024), 6);
+  EXPECT_EQ(bloom->GetNumberOfLevels(2048, 1024), 6);
+  // Tiny windows keep at least one level and never a level below 2 texels.
+  EXPECT_EQ(bloom->GetNumberOfLevels(1, 1), 1);
+  EXPECT_LE(bloom->GetNumberOfLevels(8, 8), 2);
+}
+
 TEST(PostFXParameters, BloomDefaultsAndClamps)
 {
   vtkNew<vtkPostFXBloomPass> bloom;
-  EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::Seed);
+  EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::MipChain);
   EXPECT_DOUBLE_EQ(bloom->GetStrength(), 1.0);
   EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.0004);
+  EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 1.0);
+  EXPECT_DOUBLE_EQ(bloom->GetKnee(), 0.5);
+  EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.05);
+  bloom->SetThreshold(-1.0);
+  EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 0.0);
+  bloom->SetKnee(2.0);
+  EXPECT_DOUBLE_EQ(bloom->GetKnee(), 1.0);
+  bloom->SetRadius(0.0);
+  EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.001);
+  bloom->SetRadius(5.0);
+  EXPECT_DOUBLE_EQ(bloom->GetRadius(), 1.0);
   bloom->SetStrength(-1.0);
   EXPECT_DOUBLE_EQ(bloom->GetStrength(), 0.0);
   bloom->SetStrength(1e6);
@@ -61,6 +85,8 @@ TEST(PostFXParameters, BloomDefaultsAndClamps)
   bloom->SetSeedTapSpacing(-1.0);
   EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.0);
   bloom->SetMethod(3);
+  EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::MipChain);
+  bloom->SetMethod(-3);
   EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::Seed);
 }
 
@@ -77,7 +103,8 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   vtkNew<vtkPostFXBloomPass> bloom;
   std::ostringstream bloomText;
   bloom->Print(bloomText);
-  for (const char* name : { "Method", "Strength", "SeedTapSpacing", "GBuffer" })
+  for (const char* name :
+    { "Method", "Strength", "Threshold", "Knee", "Radius", "SeedTapSpacing", "GBuffer" })
   {
     EXPECT_NE(bloomText.str().find(name), std::string::npos) << name;
   }

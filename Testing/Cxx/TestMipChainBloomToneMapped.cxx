@@ -1,0 +1,26 @@
+// HDR stays HDR until tone mapping: VTK's vtkToneMappingPass (generic filmic)
+// over MipChain bloom over Crytek AO, on the default scene.
+#include "PostFXDemoScene.h"
+#include "PostFXImageTest.h"
+
+#include "vtkNew.h"
+#include "vtkPostFXBloomPass.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkToneMappingPass.h"
+
+int TestMipChainBloomToneMapped(int argc, char* argv[])
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
+  ao->SetDelegatePass(steps);
+  vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetDelegatePass(ao);
+  vtkNew<vtkToneMappingPass> toneMapping;
+  toneMapping->SetToneMappingType(vtkToneMappingPass::GenericFilmic);
+  toneMapping->SetGenericFilmicDefaultPresets();
+  toneMapping->SetDelegatePass(bloom);
+  return PostFXTest::RunImageTest(argc, argv, renderer, toneMapping);
+}

@@ -2,6 +2,7 @@ set(classes
   vtkPostFXBloomPass
   vtkPostFXEffectPass
   vtkPostFXGBufferPass
+  vtkPostFXPass
   vtkPostFXSSAOPass)
 
 set(nowrap_classes

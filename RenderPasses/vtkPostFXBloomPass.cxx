@@ -94,6 +94,18 @@ void vtkPostFXBloomPass::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
+int vtkPostFXBloomPass::GetNumberOfShaderBuilds() const
+{
+  int builds = 0;
+  for (auto* quad : { this->SeedQuad.get(), this->PrefilterQuad.get(), this->DownsampleQuad.get(),
+         this->UpsampleQuad.get(), this->CompositeQuad.get() })
+  {
+    builds += quad->GetNumberOfBuilds();
+  }
+  return builds;
+}
+
+//------------------------------------------------------------------------------
 int vtkPostFXBloomPass::GetNumberOfLevels(int width, int height) const
 {
   // Each level doubles the spread: 2^levels half-resolution texels should

@@ -114,6 +114,9 @@ public:
   void CollectStatistics();
   ///@}
 
+  /** Shader programs built by this pass (grows only when the method changes). */
+  int GetNumberOfShaderBuilds() const;
+
   ///@{
   /**
    * Seed method: distance between neighbouring taps, in texture units (a

@@ -95,6 +95,7 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
     this->ColorTexture->SetFormat(GL_RGBA);
     this->ColorTexture->SetDataType(GL_HALF_FLOAT);
     this->ColorTexture->Allocate2D(width, height, 4, VTK_FLOAT);
+    ++this->NumberOfTargetCreations;
   }
   if (this->CaptureNormals && !this->NormalTexture)
   {
@@ -104,11 +105,17 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
     this->NormalTexture->SetFormat(GL_RGBA);
     this->NormalTexture->SetDataType(GL_HALF_FLOAT);
     this->NormalTexture->Allocate2D(width, height, 4, VTK_FLOAT);
+    ++this->NumberOfTargetCreations;
   }
   if (!this->DepthTexture)
   {
     this->DepthTexture = NewTarget(renWin);
     this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Float32);
+    ++this->NumberOfTargetCreations;
+  }
+  if (this->Size[0] != width || this->Size[1] != height)
+  {
+    ++this->NumberOfTargetResizes;
   }
 
   // Resize() is a no-op when the size did not change.

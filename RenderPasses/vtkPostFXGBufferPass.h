@@ -86,6 +86,16 @@ public:
     size[1] = this->Size[1];
   }
 
+  ///@{
+  /**
+   * Work done so far, to check that nothing is rebuilt per frame: textures
+   * created (once each, or again after ReleaseGraphicsResources) and size
+   * changes of the targets (once per viewport resize).
+   */
+  vtkGetMacro(NumberOfTargetCreations, int);
+  vtkGetMacro(NumberOfTargetResizes, int);
+  ///@}
+
   /**
    * Region {x, y, width, height} that a pass rendering for state `s` covers in
    * the framebuffer bound by its caller: the renderer's tiled viewport for the
@@ -113,6 +123,8 @@ protected:
   bool CaptureNormals = true;
   bool Valid = false;
   bool CurrentParallel = false; // camera projection of the frame being captured
+  int NumberOfTargetCreations = 0;
+  int NumberOfTargetResizes = 0;
   int Size[2] = { 0, 0 };
 
   vtkOpenGLFramebufferObject* FrameBuffer = nullptr;

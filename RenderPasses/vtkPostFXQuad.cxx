@@ -36,6 +36,7 @@ vtkShaderProgram* vtkPostFXQuad::Use(
   {
     this->Source = source;
     this->Context = renWin;
+    ++this->NumberOfBuilds;
     this->Helper.reset(new vtkOpenGLQuadHelper(renWin,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), source.c_str(), ""));
   }

@@ -45,6 +45,9 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* w);
 
+  /** How many times a program was built (a rebuild means a compile-time choice changed). */
+  int GetNumberOfBuilds() const { return this->NumberOfBuilds; }
+
   /** Upload the uniforms declared by shaders/vtkPostFXGBufferReadFS.glsl. */
   static void SetGBufferUniforms(vtkShaderProgram* program, const vtkPostFXMath::Projection& p,
     vtkTextureObject* depth, const int size[2]);
@@ -70,6 +73,7 @@ private:
   std::unique_ptr<vtkOpenGLQuadHelper> Helper;
   std::string Source;
   vtkOpenGLRenderWindow* Context = nullptr;
+  int NumberOfBuilds = 0;
 
   vtkPostFXQuad(const vtkPostFXQuad&) = delete;
   void operator=(const vtkPostFXQuad&) = delete;

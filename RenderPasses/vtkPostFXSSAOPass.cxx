@@ -7,6 +7,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkProp.h"
 #include "vtkPointData.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXMath.h"
@@ -53,6 +55,37 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
   os << indent << "OutputMode: " << (this->OutputMode == Composite ? "Composite" : "OcclusionOnly")
      << "\n";
+  os << indent << "ReuseUnchangedOcclusion: " << (this->ReuseUnchangedOcclusion ? "On" : "Off")
+     << "\n";
+  os << indent << "NumberOfOcclusionComputations: " << this->NumberOfOcclusionComputations << "\n";
+  os << indent << "NumberOfReusedOcclusions: " << this->NumberOfReusedOcclusions << "\n";
+  os << indent << "NumberOfSkippedOcclusions: " << this->NumberOfSkippedOcclusions << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXSSAOPass::GetNumberOfShaderBuilds() const
+{
+  return this->OcclusionQuad->GetNumberOfBuilds() + this->BlurQuad->GetNumberOfBuilds() +
+    this->CompositeQuad->GetNumberOfBuilds();
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXSSAOPass::Signature vtkPostFXSSAOPass::CurrentSignature(const vtkRenderState* s)
+{
+  Signature signature;
+  signature.Camera = s->GetRenderer()->GetActiveCamera()->GetMTime();
+  signature.Settings = this->GetMTime();
+  this->GBuffer->GetSize(signature.Size);
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (prop->GetVisibility())
+    {
+      signature.Props.emplace_back(prop, prop->GetRedrawMTime());
+      signature.AnyOpaque = signature.AnyOpaque || prop->HasOpaqueGeometry();
+    }
+  }
+  return signature;
 }
 
 //------------------------------------------------------------------------------
@@ -84,11 +117,34 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   {
     this->BlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
   }
+  if (static_cast<int>(this->OcclusionTexture->GetWidth()) != width ||
+    static_cast<int>(this->OcclusionTexture->GetHeight()) != height)
+  {
+    this->OcclusionValid = false;
+  }
   this->OcclusionTexture->Resize(width, height);
   if (this->BlurredTexture)
   {
     this->BlurredTexture->Resize(width, height);
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::ClearOcclusion()
+{
+  vtkTextureObject* target = this->FinalOcclusion();
+  vtkOpenGLState* ostate = target->GetContext()->GetState();
+  vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  ostate->PushFramebufferBindings();
+  this->EffectFrameBuffer->Bind();
+  this->EffectFrameBuffer->AddColorAttachment(0, target);
+  this->EffectFrameBuffer->ActivateDrawBuffers(1);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  ostate->PopFramebufferBindings();
 }
 
 //------------------------------------------------------------------------------
@@ -109,11 +165,28 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   this->GBuffer->GetSize(size);
   this->AllocateTargets(renWin, size[0], size[1]);
 
-  this->ComputeOcclusion(renWin, s);
-  if (this->Blur)
+  Signature signature = this->CurrentSignature(s);
+  if (this->ReuseUnchangedOcclusion && this->OcclusionValid && signature == this->LastSignature)
   {
-    this->BlurOcclusion(renWin, s);
+    ++this->NumberOfReusedOcclusions;
   }
+  else if (!signature.AnyOpaque)
+  {
+    // Translucent geometry neither occludes nor is occluded: nothing to compute.
+    this->ClearOcclusion();
+    ++this->NumberOfSkippedOcclusions;
+  }
+  else
+  {
+    this->ComputeOcclusion(renWin, s);
+    if (this->Blur)
+    {
+      this->BlurOcclusion(renWin, s);
+    }
+    ++this->NumberOfOcclusionComputations;
+  }
+  this->LastSignature = std::move(signature);
+  this->OcclusionValid = true;
   this->CompositeOutput(renWin, s);
 }
 
@@ -257,6 +330,7 @@ bool vtkPostFXSSAOPass::ReadOcclusion(vtkImageData* image)
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
 {
+  this->OcclusionValid = false;
   this->OcclusionQuad->ReleaseGraphicsResources(w);
   this->BlurQuad->ReleaseGraphicsResources(w);
   this->CompositeQuad->ReleaseGraphicsResources(w);

@@ -37,7 +37,9 @@
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkPostFXEffectPass.h"
 
-#include <memory> // For std::unique_ptr
+#include <memory>  // For std::unique_ptr
+#include <utility> // For std::pair
+#include <vector>  // For std::vector
 
 class vtkImageData;
 class vtkOpenGLFramebufferObject;
@@ -131,6 +133,35 @@ public:
   void SetOutputModeToOcclusionOnly() { this->SetOutputMode(OcclusionOnly); }
   ///@}
 
+  ///@{
+  /**
+   * Reuse the last occlusion when nothing it depends on changed since the
+   * last frame: the camera, the window/viewport size, the visible props (their
+   * list and GetRedrawMTime(), which covers transforms, properties, mappers and
+   * their input data) and this pass's settings. The scene is still captured
+   * every frame; only the occlusion and blur are skipped. Turn off for scenes
+   * whose geometry changes without any of those changing (e.g. a custom vertex
+   * shader animated by a uniform). Default on.
+   */
+  vtkSetMacro(ReuseUnchangedOcclusion, bool);
+  vtkGetMacro(ReuseUnchangedOcclusion, bool);
+  vtkBooleanMacro(ReuseUnchangedOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Work done so far, observable for tests and benchmarks: frames whose
+   * occlusion was computed, reused (nothing changed), or skipped because no
+   * visible prop had opaque geometry (translucent-only scenes get no AO).
+   * GetNumberOfShaderBuilds() counts shader programs built by this pass; it
+   * only grows when a compile-time choice (the method) changes.
+   */
+  vtkGetMacro(NumberOfOcclusionComputations, int);
+  vtkGetMacro(NumberOfReusedOcclusions, int);
+  vtkGetMacro(NumberOfSkippedOcclusions, int);
+  int GetNumberOfShaderBuilds() const;
+  ///@}
+
   /**
    * Copy the last frame's occlusion (after the blur when Blur is on; 0 =
    * unoccluded, 1 = fully occluded) into `image`: one float component, the size
@@ -158,6 +189,23 @@ protected:
   void BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   vtkTextureObject* FinalOcclusion() const;
+  void ClearOcclusion();
+
+  // What the occlusion of a frame depends on (see ReuseUnchangedOcclusion).
+  struct Signature
+  {
+    vtkMTimeType Camera = 0;
+    vtkMTimeType Settings = 0;
+    int Size[2] = { 0, 0 };
+    std::vector<std::pair<const void*, vtkMTimeType>> Props;
+    bool AnyOpaque = false;
+    bool operator==(const Signature& o) const
+    {
+      return Camera == o.Camera && Settings == o.Settings && Size[0] == o.Size[0] &&
+        Size[1] == o.Size[1] && Props == o.Props && AnyOpaque == o.AnyOpaque;
+    }
+  };
+  Signature CurrentSignature(const vtkRenderState* s);
 
   int Method = Crytek;
   double Radius = 0.5;
@@ -167,6 +215,12 @@ protected:
   bool Blur = true;
   int OutputMode = Composite;
   bool WarnedZeroRadius = false;
+  bool ReuseUnchangedOcclusion = true;
+  int NumberOfOcclusionComputations = 0;
+  int NumberOfReusedOcclusions = 0;
+  int NumberOfSkippedOcclusions = 0;
+  Signature LastSignature;
+  bool OcclusionValid = false; // the textures hold the occlusion of LastSignature
 
   vtkOpenGLFramebufferObject* EffectFrameBuffer = nullptr;
   vtkTextureObject* RandomMap = nullptr;

@@ -20,8 +20,11 @@ set(math_tests
   TestMipChainBloomHotPixel
   TestMipChainBloomSameLookAtTwoSizes
   TestMipChainBloomSkipsDarkScenes
+  TestNothingRebuiltPerFrame
   TestPassesBadInput
+  TestPostFXPassFacade
   TestSSAOKeepsDepth
+  TestSSAOSkipsAndReusesWork
   TestViewportsAndChainOrder)
 set(all_tests ${image_tests} ${math_tests})
 

@@ -1,0 +1,92 @@
+// vtkPostFXPass builds the usual chain from two switches: with both on it draws
+// exactly what the hand-built chain (bloom <- SSAO <- render steps) draws; an
+// effect switched off does no work at all.
+#include "PostFXDemoScene.h"
+#include "PostFXTestUtilities.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPostFXBloomPass.h"
+#include "vtkPostFXPass.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+
+namespace
+{
+double MaxDifference(vtkImageData* a, vtkImageData* b)
+{
+  double worst = 0.0;
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  vtkDataArray* y = b->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::abs(x->GetComponent(i, c) - y->GetComponent(i, c)));
+    }
+  }
+  return worst;
+}
+}
+
+int TestPostFXPassFacade(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  const double radius = PostFXDemo::BuildDefaultScene(renderer);
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 160, 120);
+  bool ok = true;
+
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetRadius(radius);
+  ao->SetDelegatePass(steps);
+  vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetDelegatePass(ao);
+  renderer->SetPass(bloom);
+  window->Render();
+  vtkSmartPointer<vtkImageData> byHand = PostFXTest::ReadWindow(window);
+  renderer->SetPass(steps);
+  window->Render();
+  vtkSmartPointer<vtkImageData> plain = PostFXTest::ReadWindow(window);
+  renderer->SetPass(nullptr);
+  bloom->ReleaseGraphicsResources(window);
+
+  vtkNew<vtkPostFXPass> postfx;
+  postfx->GetSSAOPass()->SetRadius(radius);
+  renderer->SetPass(postfx);
+  window->Render();
+  vtkSmartPointer<vtkImageData> facade = PostFXTest::ReadWindow(window);
+  const double same = MaxDifference(byHand, facade);
+  std::cout << "facade vs hand-built chain: largest difference " << same << "\n";
+  ok &= PostFXTest::Check(same == 0.0, "the facade draws the hand-built chain");
+
+  postfx->GetBloomPass()->CollectStatistics(); // the last frame with bloom counted
+  postfx->AmbientOcclusionOff();
+  postfx->BloomOff();
+  const int computed = postfx->GetSSAOPass()->GetNumberOfOcclusionComputations();
+  const int chains = postfx->GetBloomPass()->GetNumberOfCountedChains();
+  renderer->GetActiveCamera()->Azimuth(0.0);
+  window->Render();
+  postfx->GetBloomPass()->CollectStatistics();
+  vtkSmartPointer<vtkImageData> off = PostFXTest::ReadWindow(window);
+  ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetNumberOfOcclusionComputations() == computed &&
+      postfx->GetSSAOPass()->GetNumberOfReusedOcclusions() == 0,
+    "AO off does no AO work");
+  ok &= PostFXTest::Check(postfx->GetBloomPass()->GetNumberOfCountedChains() == chains,
+    "bloom off does no bloom work");
+  const double plainDifference = MaxDifference(off, plain);
+  std::cout << "both off vs plain render: largest difference " << plainDifference << "\n";
+  ok &= PostFXTest::Check(plainDifference == 0.0, "both off is the plain render");
+
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  renderer->SetPass(nullptr);
+  postfx->ReleaseGraphicsResources(window);
+  return ok ? 0 : 1;
+}

@@ -51,3 +51,30 @@ bool PostFXDemo::WriteWindowImage(vtkRenderWindow* window, const std::string& pa
   }
   return true;
 }
+
+bool PostFXDemo::WriteGrayImage(const float* values, int width, int height, bool invert,
+  const std::string& path, std::string& error)
+{
+  std::vector<float> gray(static_cast<size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const float v = values[static_cast<size_t>(height - 1 - y) * width + x];
+      gray[static_cast<size_t>(y) * width + x] = invert ? 1.f - v : v;
+    }
+  }
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+  if (!out)
+  {
+    error = "cannot write '" + path + "': " + OIIO::geterror();
+    return false;
+  }
+  OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::UINT8);
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, gray.data()) || !out->close())
+  {
+    error = "cannot write '" + path + "': " + out->geterror();
+    return false;
+  }
+  return true;
+}

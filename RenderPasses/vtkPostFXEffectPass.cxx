@@ -56,6 +56,14 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     return; // zero-size viewport: nothing visible to process
   }
 
+  if (!this->NeedsCapture(s))
+  {
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    this->RenderedWithoutCapture(s);
+    return;
+  }
+
   // Normals are written where the meshes are drawn: by the innermost PostFX
   // G-buffer of a directly chained group of effects.
   const bool normals = this->NeedsNormals() || this->NormalsRequestedByOuterEffect;

@@ -62,6 +62,14 @@ protected:
   /** Whether the effect reads the normal target this frame. */
   virtual bool NeedsNormals() const = 0;
 
+  /**
+   * Whether this frame needs the capture at all. When not, the delegate draws
+   * straight into the caller's framebuffer (no G-buffer, no effect) and
+   * RenderedWithoutCapture() is called. Default: always capture.
+   */
+  virtual bool NeedsCapture(const vtkRenderState*) { return true; }
+  virtual void RenderedWithoutCapture(const vtkRenderState*) {}
+
   /** Draw the effect; the G-buffer holds this frame. */
   virtual void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) = 0;
 

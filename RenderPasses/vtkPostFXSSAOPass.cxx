@@ -89,6 +89,38 @@ vtkPostFXSSAOPass::Signature vtkPostFXSSAOPass::CurrentSignature(const vtkRender
 }
 
 //------------------------------------------------------------------------------
+bool vtkPostFXSSAOPass::NeedsCapture(const vtkRenderState* s)
+{
+  this->SkippedFrameSize[0] = this->SkippedFrameSize[1] = 0;
+  if (this->OutputMode == OcclusionOnly)
+  {
+    return true; // the view must show the (empty) occlusion, not the scene
+  }
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (prop->GetVisibility() && prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::RenderedWithoutCapture(const vtkRenderState* s)
+{
+  // Translucent geometry neither occludes nor is occluded: nothing to compute,
+  // and nothing to capture either.
+  int region[4];
+  vtkPostFXGBufferPass::GetTargetRegion(s, region);
+  this->SkippedFrameSize[0] = region[2];
+  this->SkippedFrameSize[1] = region[3];
+  this->OcclusionValid = false;
+  ++this->NumberOfSkippedOcclusions;
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
   if (!this->EffectFrameBuffer)
@@ -305,6 +337,16 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
 //------------------------------------------------------------------------------
 bool vtkPostFXSSAOPass::ReadOcclusion(vtkImageData* image)
 {
+  if (image && this->SkippedFrameSize[0] > 0)
+  {
+    image->SetDimensions(this->SkippedFrameSize[0], this->SkippedFrameSize[1], 1);
+    vtkNew<vtkFloatArray> none;
+    none->SetName("Occlusion");
+    none->SetNumberOfTuples(static_cast<vtkIdType>(this->SkippedFrameSize[0]) * this->SkippedFrameSize[1]);
+    none->Fill(0.0);
+    image->GetPointData()->SetScalars(none);
+    return true;
+  }
   vtkTextureObject* occlusion = this->FinalOcclusion();
   if (!image || !occlusion || !occlusion->GetContext() || !this->GBuffer->IsValid())
   {

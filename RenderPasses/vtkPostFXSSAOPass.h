@@ -152,7 +152,9 @@ public:
   /**
    * Work done so far, observable for tests and benchmarks: frames whose
    * occlusion was computed, reused (nothing changed), or skipped because no
-   * visible prop had opaque geometry (translucent-only scenes get no AO).
+   * visible prop had opaque geometry (translucent-only scenes get no AO; the
+   * scene is then drawn straight to the window, with no capture at all, unless
+   * the OcclusionOnly view is shown).
    * GetNumberOfShaderBuilds() counts shader programs built by this pass; it
    * only grows when a compile-time choice (the method) changes.
    */
@@ -166,8 +168,9 @@ public:
    * Copy the last frame's occlusion (after the blur when Blur is on; 0 =
    * unoccluded, 1 = fully occluded) into `image`: one float component, the size
    * of the renderer's viewport, pixel (0, 0) at the bottom left. Background
-   * pixels hold 0. Returns false (and leaves `image` empty) before the first
-   * frame. Makes the window's context current.
+   * pixels hold 0, and so does every pixel of a frame without opaque
+   * geometry. Returns false (and leaves `image` empty) before the first frame.
+   * Makes the window's context current.
    */
   bool ReadOcclusion(vtkImageData* image);
 
@@ -181,6 +184,8 @@ protected:
   ~vtkPostFXSSAOPass() override;
 
   bool NeedsNormals() const override { return this->Method == Crytek; }
+  bool NeedsCapture(const vtkRenderState* s) override;
+  void RenderedWithoutCapture(const vtkRenderState* s) override;
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   void ReleaseEffectResources(vtkWindow* w) override;
 
@@ -221,6 +226,7 @@ protected:
   int NumberOfSkippedOcclusions = 0;
   Signature LastSignature;
   bool OcclusionValid = false; // the textures hold the occlusion of LastSignature
+  int SkippedFrameSize[2] = { 0, 0 }; // > 0: the last frame had no opaque geometry
 
   vtkOpenGLFramebufferObject* EffectFrameBuffer = nullptr;
   vtkTextureObject* RandomMap = nullptr;

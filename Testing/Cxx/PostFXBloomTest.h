@@ -12,7 +12,6 @@
 #include "vtkNew.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXGBufferPass.h"
-#include "vtkPostFXSSAOPass.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -45,8 +44,8 @@ inline vtkSmartPointer<vtkImageData> BloomPattern(
 /**
  * MipChain-bloom `pattern` (configured by `setup`) in a size x size window and
  * return the HDR result (RGBA floats), captured by an outer PostFX pass whose
- * G-buffer color target is RGBA16F (an SSAO pass with intensity 0 passes its
- * input through unchanged).
+ * G-buffer color target is RGBA16F (a seed bloom of strength 0, which always
+ * captures and passes its input through unchanged).
  */
 inline std::vector<float> BloomPatternHDR(PatternPass* pattern, int size,
   const std::function<void(vtkPostFXBloomPass*)>& setup, int& glErrors, vtkPostFXBloomPass* keep = nullptr)
@@ -61,9 +60,9 @@ inline std::vector<float> BloomPatternHDR(PatternPass* pattern, int size,
   bloom->SetMethodToMipChain();
   bloom->SetDelegatePass(pattern);
   setup(bloom);
-  vtkNew<vtkPostFXSSAOPass> capture;
-  capture->SetIntensity(0.0);
-  capture->SetMethodToDepthOnly();
+  vtkNew<vtkPostFXBloomPass> capture;
+  capture->SetMethodToSeed();
+  capture->SetStrength(0.0);
   capture->SetDelegatePass(bloom);
   renderer->SetPass(capture);
   window->Render();

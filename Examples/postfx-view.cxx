@@ -1,6 +1,6 @@
 // postfx-view: render the default PostFX scene, or a mesh, with SSAO and bloom.
 //
-//   postfx-view [--ao crytek|depth|off] [--bloom mipchain|seed|off] [--size WxH]
+//   postfx-view [--ao crytek|depth|hemisphere|horizon|off] [--bloom mipchain|seed|off] [--size WxH]
 //               [--output FILE.png|FILE.exr] [--input MESH] [--radius R]
 //               [--up x|y|z] [--ao-only] [--fxaa]
 //
@@ -44,6 +44,8 @@ enum class AOChoice
 {
   Crytek,
   Depth,
+  Hemisphere,
+  Horizon,
   Off
 };
 
@@ -58,6 +60,7 @@ struct Options
   int Height = 768;
   double Radius = -1.0; // < 0: the scene's suggestion
   int Up = 1;           // the mesh's up axis: 0 = x, 1 = y, 2 = z
+  int Quality = vtkPostFXSSAOPass::High;
   std::string Output;
   std::string Input;
 };
@@ -65,9 +68,10 @@ struct Options
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-view: " << problem << "\n"
-            << "usage: postfx-view [--ao crytek|depth|off] [--bloom mipchain|seed|off] [--size WxH]\n"
+            << "usage: postfx-view [--ao crytek|depth|hemisphere|horizon|off] [--bloom mipchain|seed|off] [--size WxH]\n"
             << "                   [--output FILE.png|FILE.exr] [--input MESH.{ply,vtp,stl,obj,vtk}]\n"
-            << "                   [--radius WORLD_UNITS] [--up x|y|z] [--ao-only] [--fxaa]\n";
+            << "                   [--radius WORLD_UNITS] [--quality low|medium|high|ultra]\n"
+            << "                   [--up x|y|z] [--ao-only] [--fxaa]\n";
   return 2;
 }
 
@@ -94,11 +98,15 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
         options.AO = AOChoice::Crytek;
       else if (v == "depth")
         options.AO = AOChoice::Depth;
+      else if (v == "hemisphere")
+        options.AO = AOChoice::Hemisphere;
+      else if (v == "horizon")
+        options.AO = AOChoice::Horizon;
       else if (v == "off")
         options.AO = AOChoice::Off;
       else
       {
-        problem = "unknown --ao '" + v + "' (crytek, depth or off)";
+        problem = "unknown --ao '" + v + "' (crytek, depth, hemisphere, horizon or off)";
         return false;
       }
     }
@@ -151,6 +159,19 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
         problem = "bad --radius '" + v + "' (a positive length in world units)";
         return false;
       }
+    }
+    else if (flag == "--quality")
+    {
+      if (!value(v))
+        return false;
+      const char* names[] = { "low", "medium", "high", "ultra" };
+      const auto found = std::find(std::begin(names), std::end(names), v);
+      if (found == std::end(names))
+      {
+        problem = "bad --quality '" + v + "' (low, medium, high or ultra)";
+        return false;
+      }
+      options.Quality = static_cast<int>(found - std::begin(names));
     }
     else if (flag == "--up")
     {
@@ -270,8 +291,10 @@ struct Chain
     vtkRenderPass* top = this->Steps;
     if (o.AO != AOChoice::Off)
     {
-      this->AO->SetMethod(o.AO == AOChoice::Crytek ? vtkPostFXSSAOPass::Crytek
-                                                   : vtkPostFXSSAOPass::DepthOnly);
+      static const int methods[] = { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
+        vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon };
+      this->AO->SetMethod(methods[static_cast<int>(o.AO)]);
+      this->AO->SetQuality(o.Quality);
       this->AO->SetOutputMode(o.AOOnly ? vtkPostFXSSAOPass::OcclusionOnly
                                        : vtkPostFXSSAOPass::Composite);
       this->AO->SetDelegatePass(top);
@@ -307,8 +330,7 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   Options& o = viewer->Settings;
   if (key == "a")
   {
-    o.AO = o.AO == AOChoice::Crytek ? AOChoice::Depth
-                                    : (o.AO == AOChoice::Depth ? AOChoice::Off : AOChoice::Crytek);
+    o.AO = static_cast<AOChoice>((static_cast<int>(o.AO) + 1) % 5);
   }
   else if (key == "b")
   {
@@ -335,7 +357,8 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   {
     return;
   }
-  std::cout << "AO: " << (o.AO == AOChoice::Crytek ? "crytek" : o.AO == AOChoice::Depth ? "depth" : "off")
+  static const char* const aoNames[] = { "crytek", "depth", "hemisphere", "horizon", "off" };
+  std::cout << "AO: " << aoNames[static_cast<int>(o.AO)]
             << ", bloom: " << (!o.Bloom ? "off" : o.SeedBloom ? "seed" : "mipchain") << ", view: " << (o.AOOnly ? "AO only" : "composite")
             << std::endl;
   viewer->Passes.Apply(viewer->Renderer, o);
@@ -405,7 +428,7 @@ int main(int argc, char* argv[])
   keys->SetCallback(OnKey);
   keys->SetClientData(&viewer);
   interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
-  std::cout << "keys: a = cycle AO (crytek/depth/off), b = cycle bloom (mipchain/seed/off), o = AO-only view, q = quit\n";
+  std::cout << "keys: a = cycle AO (crytek/depth/hemisphere/horizon/off), b = cycle bloom (mipchain/seed/off), o = AO-only view, q = quit\n";
   window->Render();
   interactor->Start();
   return 0;

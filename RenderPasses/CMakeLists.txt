@@ -21,6 +21,8 @@ set(shaders
   vtkPostFXDepthOnlyAOFS
   vtkPostFXGBufferNormalFS
   vtkPostFXGBufferReadFS
+  vtkPostFXHemisphereAOFS
+  vtkPostFXHorizonAOFS
   vtkPostFXSeedBloomFS)
 
 set(shader_sources)

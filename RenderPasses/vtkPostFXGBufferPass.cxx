@@ -110,6 +110,12 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   if (!this->DepthTexture)
   {
     this->DepthTexture = NewTarget(renWin);
+    // Linear: on a plane, window depth is affine in screen space, so a filtered
+    // lookup between texel centres is the exact depth of the plane there (the
+    // horizon search relies on it). Readers that want texel values snap to
+    // texel centres, where filtering returns the texel itself.
+    this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
     this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Float32);
     ++this->NumberOfTargetCreations;
   }

@@ -23,6 +23,8 @@
 #include "vtkPostFXAOCompositeFS.h"
 #include "vtkPostFXCrytekAOFS.h"
 #include "vtkPostFXDepthOnlyAOFS.h"
+#include "vtkPostFXHemisphereAOFS.h"
+#include "vtkPostFXHorizonAOFS.h"
 
 vtkStandardNewMacro(vtkPostFXSSAOPass);
 
@@ -47,7 +49,10 @@ vtkPostFXSSAOPass::~vtkPostFXSSAOPass()
 void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == Crytek ? "Crytek" : "DepthOnly") << "\n";
+  static const char* const methods[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
+  static const char* const qualities[] = { "Low", "Medium", "High", "Ultra" };
+  os << indent << "Method: " << methods[this->Method] << "\n";
+  os << indent << "Quality: " << qualities[this->Quality] << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Bias: " << this->Bias << "\n";
   os << indent << "Scale: " << this->Scale << "\n";
@@ -60,6 +65,29 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfOcclusionComputations: " << this->NumberOfOcclusionComputations << "\n";
   os << indent << "NumberOfReusedOcclusions: " << this->NumberOfReusedOcclusions << "\n";
   os << indent << "NumberOfSkippedOcclusions: " << this->NumberOfSkippedOcclusions << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
+{
+  // (directions or slices, steps per direction or side) per quality; see
+  // docs/algorithms.md for how they were chosen against the reference.
+  static const int horizon[4][2] = { { 1, 4 }, { 2, 6 }, { 3, 8 }, { 4, 16 } };
+  static const int hemisphere[4][2] = { { 8, 3 }, { 12, 4 }, { 16, 6 }, { 32, 8 } };
+  switch (this->Method)
+  {
+    case Horizon:
+      directions = horizon[this->Quality][0];
+      steps = horizon[this->Quality][1];
+      break;
+    case Hemisphere:
+      directions = hemisphere[this->Quality][0];
+      steps = hemisphere[this->Quality][1];
+      break;
+    default: // the seed methods: 16 samples, as the article
+      directions = 16;
+      steps = 1;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -236,7 +264,9 @@ vtkPostFXMath::Projection CurrentProjection(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
 {
-  const char* source = this->Method == Crytek ? vtkPostFXCrytekAOFS : vtkPostFXDepthOnlyAOFS;
+  static const char* const sources[] = { vtkPostFXCrytekAOFS, vtkPostFXDepthOnlyAOFS,
+    vtkPostFXHemisphereAOFS, vtkPostFXHorizonAOFS };
+  const char* source = sources[this->Method];
   vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source, this);
   if (!program)
   {
@@ -261,6 +291,15 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   program->SetUniformf("bias", static_cast<float>(this->Bias));
   program->SetUniformf("scale", static_cast<float>(this->Scale));
   program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+  int directions = 0, steps = 0;
+  this->GetSampleCounts(directions, steps);
+  program->SetUniformi("sliceCount", directions);
+  program->SetUniformi("directionCount", directions);
+  program->SetUniformi("stepCount", steps);
+  float pixels[2] = { static_cast<float>(size[0]), static_cast<float>(size[1]) };
+  program->SetUniform2f("viewportPixels", pixels);
+  program->SetUniformf("falloff", 0.2f); // docs/algorithms.md: fade over the last 20% of the radius
+  program->SetUniformi("frameIndex", 0);
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 

@@ -17,6 +17,13 @@
  * - DepthOnly: the seed's "other track": depth differences on a square of 16
  *   neighbours, measured against the tangent plane estimated from the depth
  *   buffer; reads no normals (the normal target is then not written at all).
+ * - Hemisphere: cosine-weighted rays about the normal, ray-marched in screen
+ *   space against the depth buffer; estimates the reference quantity (the
+ *   cosine-weighted fraction of the hemisphere blocked within the radius).
+ * - Horizon: GTAO-style horizon search over screen-space slices with the
+ *   closed-form cosine-weighted visibility integral; same quantity, fewer
+ *   samples, no halos (samples past the radius fade out).
+ * Hemisphere and Horizon take their sample counts from SetQuality().
  *
  * @code
  * vtkNew<vtkRenderStepsPass> steps;
@@ -56,7 +63,17 @@ public:
   enum MethodType
   {
     Crytek = 0,
-    DepthOnly = 1
+    DepthOnly = 1,
+    Hemisphere = 2,
+    Horizon = 3
+  };
+
+  enum QualityType
+  {
+    Low = 0,
+    Medium = 1,
+    High = 2,
+    Ultra = 3
   };
 
   enum OutputModeType
@@ -69,11 +86,28 @@ public:
   /**
    * The occlusion estimator. Default: Crytek.
    */
-  vtkSetClampMacro(Method, int, Crytek, DepthOnly);
+  vtkSetClampMacro(Method, int, Crytek, Horizon);
   vtkGetMacro(Method, int);
   void SetMethodToCrytek() { this->SetMethod(Crytek); }
   void SetMethodToDepthOnly() { this->SetMethod(DepthOnly); }
+  void SetMethodToHemisphere() { this->SetMethod(Hemisphere); }
+  void SetMethodToHorizon() { this->SetMethod(Horizon); }
   ///@}
+
+  ///@{
+  /**
+   * Sample counts of Hemisphere and Horizon (Crytek and DepthOnly keep the
+   * seed's 16 samples). Default: High. The preset table and how it was chosen
+   * are in docs/algorithms.md; GetSampleCounts() returns the current pair.
+   */
+  vtkSetClampMacro(Quality, int, Low, Ultra);
+  vtkGetMacro(Quality, int);
+  ///@}
+
+  /**
+   * The (directions or slices, steps) that Method and Quality use.
+   */
+  void GetSampleCounts(int& directions, int& steps) const;
 
   ///@{
   /**
@@ -183,7 +217,7 @@ protected:
   vtkPostFXSSAOPass();
   ~vtkPostFXSSAOPass() override;
 
-  bool NeedsNormals() const override { return this->Method == Crytek; }
+  bool NeedsNormals() const override { return this->Method != DepthOnly; }
   bool NeedsCapture(const vtkRenderState* s) override;
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
@@ -213,6 +247,7 @@ protected:
   Signature CurrentSignature(const vtkRenderState* s);
 
   int Method = Crytek;
+  int Quality = High;
   double Radius = 0.5;
   double Bias = 0.05;
   double Scale = 1.0;

@@ -25,6 +25,14 @@ vec3 viewPosition(vec2 uv, float windowDepth)
   return vec3(projectionParallel == 1 ? xy : xy * depth, -depth);
 }
 
+// Texture coordinate at which a view-space point is seen (inverse of viewPosition).
+vec2 projectToUV(vec3 position)
+{
+  vec2 ndc = position.xy * projectionScaleDepth.xy;
+  ndc = projectionParallel == 1 ? ndc : ndc / max(-position.z, 1e-30);
+  return 0.5 * (ndc - projectionCenter) + 0.5;
+}
+
 // Half-extent in texture units of a view-space length seen at a given depth.
 vec2 projectedLengthUV(float viewLength, float depth)
 {

@@ -17,6 +17,30 @@ TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
   EXPECT_DOUBLE_EQ(ao->GetIntensity(), 1.0);
   EXPECT_TRUE(ao->GetBlur());
   EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::Composite);
+  EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::High);
+  EXPECT_TRUE(ao->GetReuseUnchangedOcclusion());
+}
+
+TEST(PostFXParameters, QualityPresetsGrowWithQuality)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  for (int method : { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  {
+    ao->SetMethod(method);
+    int previous = 0;
+    for (int quality = vtkPostFXSSAOPass::Low; quality <= vtkPostFXSSAOPass::Ultra; ++quality)
+    {
+      ao->SetQuality(quality);
+      int directions = 0, steps = 0;
+      ao->GetSampleCounts(directions, steps);
+      EXPECT_GT(directions * steps, previous) << "method " << method << " quality " << quality;
+      previous = directions * steps;
+    }
+  }
+  ao->SetMethodToCrytek();
+  int directions = 0, steps = 0;
+  ao->GetSampleCounts(directions, steps);
+  EXPECT_EQ(directions * steps, 16); // the seed's 16 samples whatever the quality
 }
 
 TEST(PostFXParameters, SSAOSettersClamp)
@@ -39,7 +63,11 @@ TEST(PostFXParameters, SSAOSettersClamp)
   ao->SetIntensity(1e3);
   EXPECT_DOUBLE_EQ(ao->GetIntensity(), 100.0);
   ao->SetMethod(7);
-  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::DepthOnly);
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Horizon);
+  ao->SetQuality(9);
+  EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::Ultra);
+  ao->SetQuality(-2);
+  EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::Low);
   ao->SetMethod(-1);
   EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Crytek);
   ao->SetOutputMode(9);
@@ -96,7 +124,8 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   std::ostringstream aoText;
   ao->Print(aoText);
   for (const char* name :
-    { "Method", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode", "GBuffer", "CaptureNormals" })
+    { "Method", "Quality", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode",
+      "ReuseUnchangedOcclusion", "GBuffer", "CaptureNormals" })
   {
     EXPECT_NE(aoText.str().find(name), std::string::npos) << name;
   }

@@ -1,0 +1,82 @@
+//VTK::System::Dec
+// Hemisphere ambient occlusion by screen-space ray marching: cosine-weighted
+// directions about the normal (Malley's method on an R2 low-discrepancy
+// sequence, rotated per pixel), each marched to the radius against the depth
+// buffer. A ray is blocked when a step lands behind the visible surface by
+// less than the assumed surface thickness (one radius); deeper differences are
+// unrelated geometry (the range check). The fraction of blocked rays estimates
+// the same quantity as the ray-traced reference.
+in vec2 texCoord;
+//VTK::Output::Dec
+//PostFX::GBufferRead::Dec
+uniform sampler2D gbufferNormal;
+uniform float radius;        // world units
+uniform float bias;          // start offset along the normal, in radii
+uniform float intensity;
+uniform int directionCount;
+uniform int stepCount;
+uniform vec2 viewportPixels;
+uniform int frameIndex;
+
+const float PI = 3.14159265;
+
+float gradientNoise(vec2 pixel)
+{
+  return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}
+
+void main()
+{
+  float windowDepth = texture(gbufferDepth, texCoord).r;
+  vec4 normalSample = texture(gbufferNormal, texCoord);
+  if (isBackground(windowDepth) || dot(normalSample.xyz, normalSample.xyz) < 0.25 || !(radius > 0.0))
+  {
+    gl_FragData[0] = vec4(0.0);
+    return;
+  }
+  vec3 position = viewPosition(texCoord, windowDepth);
+  vec3 normal = normalize(normalSample.xyz);
+  // A tangent frame about the normal.
+  vec3 helper = abs(normal.z) < 0.9 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
+  vec3 tangent = normalize(cross(helper, normal));
+  vec3 bitangent = cross(normal, tangent);
+
+  vec2 pixel = texCoord * viewportPixels;
+  vec2 rotation = vec2(gradientNoise(pixel + float(frameIndex) * vec2(7.31, 3.17)),
+    gradientNoise(pixel.yx + vec2(13.0, 7.0) + float(frameIndex) * vec2(2.13, 9.71)));
+  float jitter = gradientNoise(pixel + vec2(29.0, 17.0));
+  vec3 origin = position + normal * (bias * radius);
+
+  float blocked = 0.0;
+  for (int k = 0; k < directionCount; ++k)
+  {
+    // R2 sequence (Roberts 2018), shifted per pixel: even coverage, no tiling.
+    vec2 u = fract(vec2(0.7548776662, 0.5698402910) * float(k + 1) + rotation);
+    float r = sqrt(u.x);
+    float phi = 2.0 * PI * u.y;
+    vec3 direction = tangent * (r * cos(phi)) + bitangent * (r * sin(phi)) + normal * sqrt(1.0 - u.x);
+    for (int i = 0; i < stepCount; ++i)
+    {
+      float t = radius * (float(i) + jitter) / float(stepCount);
+      vec3 point = origin + direction * t;
+      vec2 uv = snapToTexel(projectToUV(point));
+      if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
+      {
+        break;
+      }
+      float surfaceWindowDepth = texture(gbufferDepth, uv).r;
+      if (isBackground(surfaceWindowDepth))
+      {
+        continue;
+      }
+      float behind = -point.z - linearDepth(surfaceWindowDepth); // > 0: the point is hidden
+      if (behind > 0.0 && behind < radius)
+      {
+        blocked += 1.0;
+        break;
+      }
+    }
+  }
+  float occlusion = intensity * blocked / float(directionCount);
+  gl_FragData[0] = vec4(isnan(occlusion) ? 0.0 : clamp(occlusion, 0.0, 1.0));
+}

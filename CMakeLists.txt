@@ -38,6 +38,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   TestingCore TestingRendering
   glew opengl)
 find_package(glm REQUIRED)
+find_package(embree 3 REQUIRED)
 # OpenImageIO: Debian's exported OpenImageIOConfig lists /usr/include/opencv4 as
 # an include directory, which only exists with libopencv-dev installed; finding
 # the header and libraries directly avoids pulling in OpenCV.

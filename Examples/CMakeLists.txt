@@ -12,3 +12,27 @@ target_link_libraries(postfx-view PRIVATE
   VTK::InteractionStyle VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS postfx-view MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS postfx-view RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# postfx-bench: AO time against error (vs the ray-traced reference), with
+# vtkSSAOPass as the yardstick. A program, not a test: see docs/benchmarks.md.
+vtk_encode_string(
+  INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/bench/PostFXBenchFloorFS.glsl"
+  NAME          PostFXBenchFloorFS
+  HEADER_OUTPUT bench_floor_header
+  SOURCE_OUTPUT bench_floor_source)
+add_executable(postfx-bench
+  postfx-bench.cxx
+  bench/PostFXCharts.cxx
+  bench/PostFXFloorPass.cxx
+  bench/PostFXTimedPass.cxx
+  "${bench_floor_source}")
+target_include_directories(postfx-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(postfx-bench PRIVATE
+  "POSTFX_DATA_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data\"")
+target_link_libraries(postfx-bench PRIVATE
+  PostFXDemoScene PostFX::RenderPasses PostFX::Filters
+  VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+  VTK::IOPLY VTK::IOXML VTK::FiltersSources VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
+vtk_module_autoinit(TARGETS postfx-bench MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2)
+install(TARGETS postfx-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

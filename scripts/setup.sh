@@ -8,6 +8,7 @@ packages=(
   build-essential cmake git       # toolchain
   libvtk9-dev python3-vtk9 python3-dev  # VTK 9.1 and its Python modules
   libglm-dev                      # GLM
+  libembree-dev                   # Embree 3: ray tracing for the reference AO
   libopenimageio-dev openimageio-tools  # image output (PNG/EXR) and oiiotool
   libgtest-dev                    # unit tests
   xvfb xauth                      # an X server for rendering without a display

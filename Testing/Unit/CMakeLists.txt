@@ -3,7 +3,8 @@ find_package(GTest REQUIRED)
 add_executable(PostFXUnitTests
   TestPostFXImageError.cxx
   TestPostFXMath.cxx
-  TestPostFXParameters.cxx)
+  TestPostFXParameters.cxx
+  TestPostFXReferenceAO.cxx)
 target_link_libraries(PostFXUnitTests PRIVATE
   PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel
   VTK::RenderingOpenGL2 GTest::gtest GTest::gtest_main)

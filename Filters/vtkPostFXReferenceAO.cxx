@@ -1,0 +1,626 @@
+#include "vtkPostFXReferenceAO.h"
+
+#include "vtkActor.h"
+#include "vtkAssemblyNode.h"
+#include "vtkAssemblyPath.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPropCollection.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkPostFXReferenceAO);
+vtkCxxSetObjectMacro(vtkPostFXReferenceAO, Renderer, vtkRenderer);
+
+namespace
+{
+struct Vec3
+{
+  double X, Y, Z;
+};
+Vec3 operator+(const Vec3& a, const Vec3& b)
+{
+  return { a.X + b.X, a.Y + b.Y, a.Z + b.Z };
+}
+Vec3 operator-(const Vec3& a, const Vec3& b)
+{
+  return { a.X - b.X, a.Y - b.Y, a.Z - b.Z };
+}
+Vec3 operator*(double s, const Vec3& a)
+{
+  return { s * a.X, s * a.Y, s * a.Z };
+}
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+}
+double MaxAbs(const Vec3& a)
+{
+  return std::max({ std::abs(a.X), std::abs(a.Y), std::abs(a.Z) });
+}
+
+/**
+ * SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number
+ * generators", OOPSLA 2014): a 64-bit counter stepped by an odd constant, each
+ * value passed through a bijective mixing function. Fully specified integer
+ * arithmetic, so a seed gives the same numbers with every compiler and library.
+ */
+class SplitMix64
+{
+public:
+  explicit SplitMix64(std::uint64_t state)
+    : State(state)
+  {
+  }
+
+  static std::uint64_t Mix(std::uint64_t z)
+  {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+
+  /** Uniform in [0, 1): the top 53 bits, which a double holds exactly. */
+  double NextDouble()
+  {
+    this->State += 0x9E3779B97F4A7C15ull;
+    return static_cast<double>(Mix(this->State) >> 11) * 0x1.0p-53;
+  }
+
+private:
+  std::uint64_t State;
+};
+
+/**
+ * A right-handed orthonormal basis (t, b, n) around the unit vector n, stable
+ * for every n (Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 2017).
+ */
+void OrthonormalBasis(const Vec3& n, Vec3& t, Vec3& b)
+{
+  const double sign = std::copysign(1.0, n.Z);
+  const double a = -1.0 / (sign + n.Z);
+  const double c = n.X * n.Y * a;
+  t = { 1.0 + sign * n.X * n.X * a, sign * c, -sign * n.X };
+  b = { c, sign + n.Y * n.Y * a, -n.Y };
+}
+
+/**
+ * Calls visit(actor, matrix) for every visible actor of the renderer, parts of
+ * assemblies included, with the matrix from the actor's coordinates to world.
+ */
+template <typename Visit>
+void ForEachVisibleActor(vtkRenderer* renderer, Visit&& visit)
+{
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (!prop->GetVisibility())
+    {
+      continue;
+    }
+    prop->InitPathTraversal();
+    while (vtkAssemblyPath* path = prop->GetNextPath())
+    {
+      vtkAssemblyNode* node = path->GetLastNode();
+      auto* actor = vtkActor::SafeDownCast(node->GetViewProp());
+      if (actor && actor->GetVisibility())
+      {
+        // Assemblies store the composed matrix in the path; a lone actor's
+        // path has none and its own matrix is the whole transform.
+        visit(actor, node->GetMatrix() ? node->GetMatrix() : actor->GetMatrix());
+      }
+    }
+  }
+}
+
+/** The scene's opaque triangles in world coordinates, merged into one mesh. */
+struct TriangleMesh
+{
+  std::vector<float> Points;            // x, y, z per vertex
+  std::vector<std::uint32_t> Triangles; // three vertex indices per triangle
+
+  /** Appends the polygons and strips of the polydata; false if indices would overflow. */
+  bool Append(vtkPolyData* input, vtkMatrix4x4* toWorld)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    vtkPolyData* triangles = triangulate->GetOutput();
+    vtkPoints* points = triangles->GetPoints();
+    if (!points || triangles->GetNumberOfPolys() == 0)
+    {
+      return true;
+    }
+    const vtkIdType first = static_cast<vtkIdType>(this->Points.size() / 3);
+    const vtkIdType count = points->GetNumberOfPoints();
+    if (first + count > std::numeric_limits<std::uint32_t>::max())
+    {
+      return false;
+    }
+    std::vector<bool> finite(count);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      double local[4] = { 0.0, 0.0, 0.0, 1.0 };
+      double world[4];
+      points->GetPoint(k, local);
+      toWorld->MultiplyPoint(local, world);
+      bool ok = true;
+      for (int c = 0; c < 3; ++c)
+      {
+        const float value = static_cast<float>(world[c] / world[3]);
+        ok = ok && std::isfinite(value);
+        this->Points.push_back(value);
+      }
+      finite[k] = ok;
+    }
+    // Triangles with a NaN or infinite vertex are left out: they have no
+    // meaningful surface and Embree's results on them are unspecified.
+    auto cell = vtk::TakeSmartPointer(triangles->GetPolys()->NewIterator());
+    for (cell->GoToFirstCell(); !cell->IsDoneWithTraversal(); cell->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      cell->GetCurrentCell(size, ids);
+      if (size == 3 && finite[ids[0]] && finite[ids[1]] && finite[ids[2]])
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          this->Triangles.push_back(static_cast<std::uint32_t>(first + ids[c]));
+        }
+      }
+    }
+    return true;
+  }
+
+  Vec3 Vertex(std::uint32_t triangle, int corner) const
+  {
+    const float* p = &this->Points[3 * static_cast<size_t>(this->Triangles[3 * triangle + corner])];
+    return { p[0], p[1], p[2] };
+  }
+};
+
+/** Embree's device and BVH for one run, released when the run ends. */
+class EmbreeScene
+{
+public:
+  EmbreeScene() = default;
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+  ~EmbreeScene()
+  {
+    if (this->Scene)
+    {
+      rtcReleaseScene(this->Scene);
+    }
+    if (this->Device)
+    {
+      rtcReleaseDevice(this->Device);
+    }
+  }
+
+  /** Builds the BVH of the mesh; on failure returns false with Error set. */
+  bool Build(const TriangleMesh& mesh)
+  {
+    this->Device = rtcNewDevice(nullptr);
+    if (!this->Device)
+    {
+      this->Error =
+        "rtcNewDevice failed, Embree error " + std::to_string(rtcGetDeviceError(nullptr));
+      return false;
+    }
+    rtcSetDeviceErrorFunction(
+      this->Device,
+      [](void* user, RTCError, const char* message) {
+        auto* error = static_cast<std::string*>(user);
+        if (error->empty())
+        {
+          *error = message ? message : "unknown Embree error";
+        }
+      },
+      &this->Error);
+
+    this->Scene = rtcNewScene(this->Device);
+    // A reference favours accuracy and trace speed over build time.
+    rtcSetSceneFlags(this->Scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(this->Scene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geometry = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    const size_t vertexCount = mesh.Points.size() / 3;
+    const size_t triangleCount = mesh.Triangles.size() / 3;
+    void* vertices = rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertexCount);
+    void* indices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+      3 * sizeof(std::uint32_t), triangleCount);
+    if (vertices && indices)
+    {
+      std::copy(mesh.Points.begin(), mesh.Points.end(), static_cast<float*>(vertices));
+      std::copy(mesh.Triangles.begin(), mesh.Triangles.end(), static_cast<std::uint32_t*>(indices));
+    }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(this->Scene, geometry);
+    rtcReleaseGeometry(geometry); // the scene holds it now
+    rtcCommitScene(this->Scene);
+    return this->Error.empty();
+  }
+
+  RTCScene Get() const { return this->Scene; }
+  const std::string& GetError() const { return this->Error; }
+
+private:
+  RTCDevice Device = nullptr;
+  RTCScene Scene = nullptr;
+  std::string Error;
+};
+
+/** Traces one pixel: its primary ray, then the occlusion rays from the point it hits. */
+struct PixelTracer
+{
+  RTCScene Scene;
+  const TriangleMesh* Mesh;
+  double NDCToWorld[16];
+  int Width;
+  int Height;
+  double Radius;
+  int Rays;
+  unsigned int Seed;
+
+  /** World position of the normalized device coordinates (x, y, z). */
+  Vec3 Unproject(double x, double y, double z) const
+  {
+    const double ndc[4] = { x, y, z, 1.0 };
+    double world[4];
+    vtkMatrix4x4::MultiplyPoint(this->NDCToWorld, ndc, world);
+    return { world[0] / world[3], world[1] / world[3], world[2] / world[3] };
+  }
+
+  void Trace(vtkIdType pixel, float& occlusion, unsigned char& covered) const
+  {
+    const int i = static_cast<int>(pixel % this->Width);
+    const int j = static_cast<int>(pixel / this->Width);
+    const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
+    const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
+    // From the near to the far clipping plane, as the GPU sees it.
+    const Vec3 origin = this->Unproject(x, y, -1.0);
+    const Vec3 segment = this->Unproject(x, y, 1.0) - origin;
+    const double length = std::sqrt(Dot(segment, segment));
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      return;
+    }
+    const Vec3 direction = (1.0 / length) * segment;
+
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit primary;
+    SetRay(primary.ray, origin, direction, length);
+    primary.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    primary.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(this->Scene, &context, &primary);
+    if (primary.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    {
+      return;
+    }
+    covered = 1;
+
+    Vec3 normal = { primary.hit.Ng_x, primary.hit.Ng_y, primary.hit.Ng_z };
+    const double normalLength = std::sqrt(Dot(normal, normal));
+    if (!(normalLength > 0.0) || this->Radius <= 0.0)
+    {
+      return; // no usable normal, or no radius: no occlusion
+    }
+    normal = ((Dot(normal, direction) > 0.0 ? -1.0 : 1.0) / normalLength) * normal;
+    const double t = primary.ray.tfar;
+    const Vec3 p = origin + t * direction;
+
+    // Lift the occlusion rays off the surface so that they cannot hit the
+    // triangle they start on. Embree works in float: the hit point, and each
+    // ray's test against its own triangle, are off by about a float ulp
+    // (2^-23 relative) of the coordinates involved: p, the distance travelled
+    // from the camera, and the triangle's vertices relative to p (a large
+    // triangle is only as precise as its corners). Self-hits were measured to
+    // start below 2^-23 times that scale (planes far from the origin, huge
+    // triangles); 2^-20 leaves a factor 8. The 1e-4 Radius term covers scenes
+    // where all of those are tiny. Geometry closer to p than epsilon is
+    // ignored, a change in AO of order epsilon / Radius.
+    double scale = std::max(MaxAbs(p), t);
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      scale = std::max(scale, MaxAbs(this->Mesh->Vertex(primary.hit.primID, corner) - p));
+    }
+    const double epsilon = 1e-4 * this->Radius + 0x1.0p-20 * scale;
+    const Vec3 start = p + epsilon * normal;
+
+    Vec3 tangent, bitangent;
+    OrthonormalBasis(normal, tangent, bitangent);
+    SplitMix64 random(
+      SplitMix64::Mix(SplitMix64::Mix(this->Seed) + static_cast<std::uint64_t>(pixel)));
+    int hits = 0;
+    for (int k = 0; k < this->Rays; ++k)
+    {
+      // Malley's method: a uniform point (r cos phi, r sin phi) of the unit
+      // disk, lifted to the hemisphere, is distributed as cos(theta) / pi.
+      const double u1 = random.NextDouble();
+      const double u2 = random.NextDouble();
+      const double r = std::sqrt(u1);
+      const double phi = 2.0 * vtkMath::Pi() * u2;
+      const Vec3 w = (r * std::cos(phi)) * tangent + (r * std::sin(phi)) * bitangent +
+        std::sqrt(1.0 - u1) * normal;
+      RTCRay ray;
+      SetRay(ray, start, w, this->Radius);
+      rtcOccluded1(this->Scene, &context, &ray);
+      hits += ray.tfar < 0.0f; // Embree sets tfar to -inf when something is hit
+    }
+    occlusion = static_cast<float>(static_cast<double>(hits) / this->Rays);
+  }
+
+  static void SetRay(RTCRay& ray, const Vec3& origin, const Vec3& direction, double tfar)
+  {
+    ray.org_x = static_cast<float>(origin.X);
+    ray.org_y = static_cast<float>(origin.Y);
+    ray.org_z = static_cast<float>(origin.Z);
+    ray.tnear = 0.0f;
+    ray.dir_x = static_cast<float>(direction.X);
+    ray.dir_y = static_cast<float>(direction.Y);
+    ray.dir_z = static_cast<float>(direction.Z);
+    ray.time = 0.0f;
+    ray.tfar = static_cast<float>(tfar);
+    ray.mask = 0xFFFFFFFFu;
+    ray.id = 0;
+    ray.flags = 0;
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXReferenceAO::vtkPostFXReferenceAO()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXReferenceAO::~vtkPostFXReferenceAO()
+{
+  this->SetRenderer(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkPostFXReferenceAO::GetMTime()
+{
+  vtkMTimeType mtime = this->Superclass::GetMTime();
+  vtkRenderer* renderer = this->Renderer;
+  if (!renderer)
+  {
+    return mtime;
+  }
+  auto include = [&mtime](vtkMTimeType t) { mtime = std::max(mtime, t); };
+  include(renderer->GetMTime());
+  include(renderer->GetViewProps()->GetMTime()); // props added or removed
+  if (renderer->IsActiveCameraCreated())
+  {
+    include(renderer->GetActiveCamera()->GetMTime());
+  }
+  if (this->ImageSize[0] == 0 && this->ImageSize[1] == 0 && renderer->GetRenderWindow())
+  {
+    include(renderer->GetRenderWindow()->GetMTime()); // the size follows the window
+  }
+  // A prop's MTime covers its visibility, transform, property and assembly parts.
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    include(prop->GetMTime());
+  }
+  // A mapper's pipeline MTime covers the mapper and everything upstream of it.
+  ForEachVisibleActor(renderer, [&include](vtkActor* actor, vtkMatrix4x4*) {
+    vtkMapper* mapper = actor->GetMapper();
+    auto* pipeline =
+      mapper ? vtkDemandDrivenPipeline::SafeDownCast(mapper->GetExecutive()) : nullptr;
+    if (pipeline && pipeline->UpdatePipelineMTime())
+    {
+      include(pipeline->GetPipelineMTime());
+    }
+  });
+  return mtime;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXReferenceAO::ResolveImageSize(int size[2])
+{
+  if (!this->Renderer)
+  {
+    vtkErrorMacro("No renderer: call SetRenderer() first.");
+    return false;
+  }
+  if (!this->Renderer->IsActiveCameraCreated())
+  {
+    vtkErrorMacro("The renderer has no active camera: set one with SetActiveCamera().");
+    return false;
+  }
+  size[0] = this->ImageSize[0];
+  size[1] = this->ImageSize[1];
+  if (size[0] == 0 && size[1] == 0)
+  {
+    if (!this->Renderer->GetRenderWindow())
+    {
+      vtkErrorMacro("ImageSize is 0x0 (the viewport's size) but the renderer has no render "
+                    "window: add it to one, or call SetImageSize().");
+      return false;
+    }
+    this->Renderer->GetTiledSize(&size[0], &size[1]);
+  }
+  if (size[0] <= 0 || size[1] <= 0)
+  {
+    vtkErrorMacro("Image size " << size[0] << "x" << size[1]
+                                << " has no pixels: both dimensions must be positive (or both 0 "
+                                   "for the viewport's size).");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXReferenceAO::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  int size[2];
+  if (!this->ResolveImageSize(size))
+  {
+    return 0;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, size[0] - 1, 0, size[1] - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), 1.0, 1.0, 1.0);
+  outInfo->Set(vtkDataObject::ORIGIN(), 0.0, 0.0, 0.0);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXReferenceAO::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  int extent[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  const int width = extent[1] - extent[0] + 1;
+  const int height = extent[3] - extent[2] + 1;
+  const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
+
+  output->SetExtent(extent);
+  output->AllocateScalars(VTK_FLOAT, 1);
+  auto* occlusion = vtkFloatArray::SafeDownCast(output->GetPointData()->GetScalars());
+  occlusion->SetName("Occlusion");
+  occlusion->FillValue(0.0f);
+  vtkNew<vtkUnsignedCharArray> covered;
+  covered->SetName("Covered");
+  covered->SetNumberOfTuples(pixels);
+  covered->FillValue(0);
+  output->GetPointData()->AddArray(covered);
+
+  vtkRenderer* renderer = this->Renderer;
+  if (!renderer || !renderer->IsActiveCameraCreated())
+  {
+    vtkErrorMacro("No renderer or no active camera."); // RequestInformation said which
+    return 0;
+  }
+
+  TriangleMesh mesh;
+  bool indicesFit = true;
+  ForEachVisibleActor(renderer, [&](vtkActor* actor, vtkMatrix4x4* toWorld) {
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+    if (!mapper || actor->GetProperty()->GetOpacity() < 1.0)
+    {
+      return; // not polygonal, or translucent: see the class documentation
+    }
+    if (mapper->GetNumberOfInputConnections(0) > 0)
+    {
+      mapper->Update(); // a Render() would have done it
+    }
+    if (vtkPolyData* input = mapper->GetInput())
+    {
+      indicesFit = mesh.Append(input, toWorld) && indicesFit;
+    }
+  });
+  if (!indicesFit)
+  {
+    vtkErrorMacro("The scene has more than 2^32 vertices, more than Embree's indices address.");
+    return 0;
+  }
+  if (mesh.Triangles.empty())
+  {
+    vtkWarningMacro("The renderer has no opaque polygonal geometry: the image is empty "
+                    "(no occlusion, nothing covered).");
+    return 1;
+  }
+
+  EmbreeScene bvh;
+  if (!bvh.Build(mesh))
+  {
+    vtkErrorMacro("Embree could not build the scene: " << bvh.GetError());
+    return 0;
+  }
+
+  PixelTracer tracer;
+  tracer.Scene = bvh.Get();
+  tracer.Mesh = &mesh;
+  vtkMatrix4x4* worldToNDC = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    static_cast<double>(width) / height, -1.0, 1.0);
+  vtkMatrix4x4::Invert(worldToNDC->GetData(), tracer.NDCToWorld);
+  tracer.Width = width;
+  tracer.Height = height;
+  tracer.Radius = this->Radius;
+  tracer.Rays = this->RaysPerPixel;
+  tracer.Seed = this->Seed;
+
+  // Chunks of rows, traced in parallel pixel by pixel; progress and abort are
+  // handled here, on the calling thread, between chunks.
+  float* occlusionValues = occlusion->GetPointer(0);
+  unsigned char* coveredValues = covered->GetPointer(0);
+  const int rowsPerChunk = 16;
+  for (int row = 0; row < height && !this->GetAbortExecute(); row += rowsPerChunk)
+  {
+    const int endRow = std::min(row + rowsPerChunk, height);
+    vtkSMPTools::For(static_cast<vtkIdType>(row) * width, static_cast<vtkIdType>(endRow) * width,
+      [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType pixel = begin; pixel < end; ++pixel)
+        {
+          tracer.Trace(pixel, occlusionValues[pixel], coveredValues[pixel]);
+        }
+      });
+    this->UpdateProgress(static_cast<double>(endRow) / height);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Renderer: ";
+  if (this->Renderer)
+  {
+    os << this->Renderer << "\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1]
+     << (this->ImageSize[0] == 0 && this->ImageSize[1] == 0 ? " (the viewport's size)\n" : "\n");
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "RaysPerPixel: " << this->RaysPerPixel << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

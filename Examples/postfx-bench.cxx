@@ -8,10 +8,11 @@
 // and DIR/effects.csv: bloom methods (time and spread), the cost of enabled
 // effects with nothing to do, unchanged frames, and the price of capturing.
 //
-// AO time is the GPU time (GL_TIME_ELAPSED) of a frame with the AO pass minus
-// that of the same frame without it, medians and minima over repetitions
-// interleaved with the plain frames; the glFinish-fenced CPU times are written
-// too. Errors are measured on occlusion (not composited color) over pixels the
+// AO time is the glFinish-fenced time of a frame with the AO pass minus that of
+// the same frame without it, medians and minima over repetitions interleaved
+// with the plain frames. The GL_TIME_ELAPSED times are written too (gpu_ms_*),
+// but on Mesa's llvmpipe they miss rendering that is still binned when the
+// query ends (a plain frame reads 0.01 ms there), so the fenced time leads. Errors are measured on occlusion (not composited color) over pixels the
 // reference covers and the plain render lights.
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
@@ -325,7 +326,7 @@ Timing Time(vtkRenderWindow* window, PostFXTimedPass* timed, vtkRenderPass* plai
   t.GPUMin = Min(gpuAO) - Min(gpuPlain);
   t.CPUMedian = Median(cpuAO) - Median(cpuPlain);
   t.CPUMin = Min(cpuAO) - Min(cpuPlain);
-  t.FrameMedian = Median(gpuAO);
+  t.FrameMedian = Median(cpuAO);
   return t;
 }
 
@@ -395,13 +396,13 @@ void WriteCSV(const std::string& path, const std::vector<Row>& rows)
 {
   std::ofstream csv(path);
   csv << "scene,method,preset,params,width,height,ao_ms_median,ao_ms_min,rmse,ssim,"
-         "cpu_ms_median,cpu_ms_min,frame_ms_median,triangles,mae,max_error,psnr,reference_rays\n";
+         "gpu_ms_median,gpu_ms_min,frame_ms_median,triangles,mae,max_error,psnr,reference_rays\n";
   for (const Row& r : rows)
   {
     csv << r.Scene << ',' << r.Method << ',' << r.Preset << ",\"" << r.Params << "\"," << r.Width
-        << ',' << r.Height << ',' << Number(r.T.GPUMedian) << ',' << Number(r.T.GPUMin) << ','
-        << Number(r.RMSE) << ',' << Number(r.SSIM) << ',' << Number(r.T.CPUMedian) << ','
-        << Number(r.T.CPUMin) << ',' << Number(r.T.FrameMedian) << ',' << r.Triangles << ','
+        << ',' << r.Height << ',' << Number(r.T.CPUMedian) << ',' << Number(r.T.CPUMin) << ','
+        << Number(r.RMSE) << ',' << Number(r.SSIM) << ',' << Number(r.T.GPUMedian) << ','
+        << Number(r.T.GPUMin) << ',' << Number(r.T.FrameMedian) << ',' << r.Triangles << ','
         << Number(r.MAE) << ',' << Number(r.MaxError) << ',' << Number(r.PSNR) << ','
         << r.ReferenceRays << '\n';
   }
@@ -550,8 +551,8 @@ void MeasureTimes(Scene& scene, const std::vector<Method>& methods, const Settin
       r.T = Time(window, timed, steps, chain, settings);
       std::cout << "  " << scene.Name << " " << w << "x" << h << " " << std::left << std::setw(17)
                 << method.Name << std::setw(6) << method.Preset << " AO " << std::fixed
-                << std::setprecision(2) << r.T.GPUMedian << " ms (GPU median), "
-                << r.T.CPUMedian << " ms (CPU)\n";
+                << std::setprecision(2) << r.T.CPUMedian << " ms (fenced median), "
+                << r.T.GPUMedian << " ms (GL timer)\n";
       rows.push_back(r);
       timed->SetDelegatePass(nullptr);
       chain->ReleaseGraphicsResources(window);
@@ -584,7 +585,7 @@ void ParetoChart(const std::string& dir, const std::string& scene, const std::ve
   std::vector<PostFXBench::Series> series;
   for (const Row* r : points)
   {
-    series.push_back({ Label(*r), { std::max(r->T.GPUMedian, 1e-3) }, { r->RMSE }, false, false });
+    series.push_back({ Label(*r), { std::max(r->T.CPUMedian, 1e-3) }, { r->RMSE }, false, false });
   }
   std::vector<const Row*> front;
   for (const Row* r : points)
@@ -592,8 +593,8 @@ void ParetoChart(const std::string& dir, const std::string& scene, const std::ve
     bool dominated = false;
     for (const Row* o : points)
     {
-      dominated |= o != r && o->T.GPUMedian <= r->T.GPUMedian && o->RMSE <= r->RMSE &&
-        (o->T.GPUMedian < r->T.GPUMedian || o->RMSE < r->RMSE);
+      dominated |= o != r && o->T.CPUMedian <= r->T.CPUMedian && o->RMSE <= r->RMSE &&
+        (o->T.CPUMedian < r->T.CPUMedian || o->RMSE < r->RMSE);
     }
     if (!dominated)
     {
@@ -601,18 +602,18 @@ void ParetoChart(const std::string& dir, const std::string& scene, const std::ve
     }
   }
   std::sort(front.begin(), front.end(),
-    [](const Row* a, const Row* b) { return a->T.GPUMedian < b->T.GPUMedian; });
+    [](const Row* a, const Row* b) { return a->T.CPUMedian < b->T.CPUMedian; });
   PostFXBench::Series frontSeries{ "Pareto front", {}, {}, true, true };
   for (const Row* r : front)
   {
-    frontSeries.X.push_back(std::max(r->T.GPUMedian, 1e-3));
+    frontSeries.X.push_back(std::max(r->T.CPUMedian, 1e-3));
     frontSeries.Y.push_back(r->RMSE);
   }
   series.push_back(frontSeries);
   PostFXBench::ChartSpec spec;
   spec.Title = "AO time vs error, scene '" + scene + "', " + std::to_string(settings.ErrorWidth) +
     "x" + std::to_string(settings.ErrorHeight);
-  spec.XLabel = "AO time, ms (GPU median, log)";
+  spec.XLabel = "AO time, ms (glFinish-fenced median, log)";
   spec.YLabel = "RMSE of occlusion vs ray-traced reference";
   spec.LogX = true;
   std::string error;
@@ -637,7 +638,7 @@ void ScalingChart(const std::string& path, const std::string& title, const std::
     s.Name = Label(r);
     s.Line = true;
     s.X.push_back(x(r));
-    s.Y.push_back(std::max(r.T.GPUMedian, 1e-3));
+    s.Y.push_back(std::max(r.T.CPUMedian, 1e-3));
   }
   std::vector<PostFXBench::Series> series;
   for (auto& entry : byMethod)
@@ -647,7 +648,7 @@ void ScalingChart(const std::string& path, const std::string& title, const std::
   PostFXBench::ChartSpec spec;
   spec.Title = title;
   spec.XLabel = xLabel;
-  spec.YLabel = "AO time, ms (GPU median, log)";
+  spec.YLabel = "AO time, ms (fenced median, log)";
   spec.LogX = logX;
   spec.LogY = true;
   std::string error;
@@ -667,7 +668,7 @@ struct EffectRow
   std::string ExtraName;
 };
 
-// GPU frame times (median, min) of `pass`, warmed up.
+// Fenced frame times (median, min) of `pass`, warmed up.
 std::pair<double, double> FrameTime(vtkRenderWindow* window, PostFXTimedPass* timed,
   vtkRenderPass* pass, const Settings& settings, const std::function<void()>& beforeFrame = nullptr)
 {
@@ -682,7 +683,7 @@ std::pair<double, double> FrameTime(vtkRenderWindow* window, PostFXTimedPass* ti
     window->Render();
     if (i >= settings.WarmUp)
     {
-      gpu.push_back(timed->GetLastGPUMilliseconds());
+      gpu.push_back(timed->GetLastCPUMilliseconds());
     }
   }
   timed->SetDelegatePass(nullptr);

@@ -90,7 +90,7 @@ public:
   ///@{
   /**
    * MipChain: how far the light spreads, as a fraction of the viewport's
-   * smaller side (it sets the number of mip levels). Default 0.05; clamped to
+   * smaller side (it sets the number of mip levels). Default 0.1; clamped to
    * [0.001, 1].
    */
   vtkSetClampMacro(Radius, double, 0.001, 1.0);
@@ -146,7 +146,7 @@ protected:
   double SeedTapSpacing = 0.0004;
   double Threshold = 1.0;
   double Knee = 0.5;
-  double Radius = 0.05;
+  double Radius = 0.1;
 
   std::unique_ptr<vtkPostFXQuad> SeedQuad;
   std::unique_ptr<vtkPostFXQuad> PrefilterQuad;

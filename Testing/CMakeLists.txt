@@ -21,3 +21,12 @@ if (POSTFX_WRAP_PYTHON)
     LABELS "python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${POSTFX_PYTHON_DESTINATION}")
 endif ()
+
+# postfx-bench --quick runs end to end (a smoke test, not a timing test).
+if (POSTFX_BUILD_EXAMPLES)
+  add_test(NAME PostFX.BenchQuick
+    COMMAND "${CMAKE_COMMAND}" "-DBENCH=$<TARGET_FILE:postfx-bench>"
+      "-DOUT=${CMAKE_BINARY_DIR}/Testing/Temporary/bench-quick"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/RunBenchQuick.cmake")
+  set_tests_properties(PostFX.BenchQuick PROPERTIES LABELS "bench" TIMEOUT 600)
+endif ()

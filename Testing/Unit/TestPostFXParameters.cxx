@@ -76,12 +76,12 @@ TEST(PostFXParameters, SSAOSettersClamp)
 
 TEST(PostFXParameters, BloomLevelsFollowTheRadiusNotTheResolution)
 {
-  vtkNew<vtkPostFXBloomPass> bloom; // Radius 0.05 of the smaller side
-  // Spread 0.05 x 512 = 25.6 half-res texels -> 2^5 = 32 (log2 25.6 = 4.7 -> 5).
-  EXPECT_EQ(bloom->GetNumberOfLevels(512, 512), 5);
+  vtkNew<vtkPostFXBloomPass> bloom; // Radius 0.1 of the smaller side
+  // Spread 0.1 x 512 = 51.2 pixels -> 2^6 = 64 (log2 51.2 = 5.7 -> 6).
+  EXPECT_EQ(bloom->GetNumberOfLevels(512, 512), 6);
   // Each doubling of the resolution adds one level: same spread in the image.
-  EXPECT_EQ(bloom->GetNumberOfLevels(1024, 1024), 6);
-  EXPECT_EQ(bloom->GetNumberOfLevels(2048, 1024), 6);
+  EXPECT_EQ(bloom->GetNumberOfLevels(1024, 1024), 7);
+  EXPECT_EQ(bloom->GetNumberOfLevels(2048, 1024), 7);
   // Tiny windows keep at least one level and never a level below 2 texels.
   EXPECT_EQ(bloom->GetNumberOfLevels(1, 1), 1);
   EXPECT_LE(bloom->GetNumberOfLevels(8, 8), 2);
@@ -95,7 +95,7 @@ TEST(PostFXParameters, BloomDefaultsAndClamps)
   EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.0004);
   EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 1.0);
   EXPECT_DOUBLE_EQ(bloom->GetKnee(), 0.5);
-  EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.05);
+  EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.1);
   bloom->SetThreshold(-1.0);
   EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 0.0);
   bloom->SetKnee(2.0);

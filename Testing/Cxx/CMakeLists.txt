@@ -26,7 +26,10 @@ set(math_tests
   TestSSAOKeepsDepth
   TestSSAOSkipsAndReusesWork
   TestViewportsAndChainOrder)
-set(all_tests ${image_tests} ${math_tests})
+# Numerical-stability cases (docs/stability.md), labelled "stress".
+set(stress_tests
+  TestAOStableUnderScaleAndOffset)
+set(all_tests ${image_tests} ${math_tests} ${stress_tests})
 
 set(test_files)
 foreach (test IN LISTS all_tests)
@@ -47,6 +50,10 @@ foreach (test IN LISTS image_tests)
   add_test(NAME PostFX.${test}
     COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}" -V "${baseline_dir}/${test}.png")
   set_tests_properties(PostFX.${test} PROPERTIES LABELS "image;render")
+endforeach ()
+foreach (test IN LISTS stress_tests)
+  add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")
+  set_tests_properties(PostFX.${test} PROPERTIES LABELS "stress;render")
 endforeach ()
 foreach (test IN LISTS math_tests)
   add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")

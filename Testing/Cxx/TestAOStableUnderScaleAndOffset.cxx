@@ -1,0 +1,167 @@
+// Numerical stability: the same scene (floor, wall, sphere) in other units and
+// far from the origin gives the same AO. The geometry itself is scaled by
+// 1e-6 .. 1e6 (camera and radius with it) or translated by 1e4 .. 1e7 along
+// (1, 1, 1), or seen with a near plane at 1e-3 of the far one, and every AO
+// method's occlusion image must match the one at scale 1 and the origin within
+// PSNR >= 40 dB; the same with a parallel camera against the parallel image
+// (docs/stability.md lists the measured values). Also checks that no value is
+// NaN or infinite. Near/far ratios of 1e-5 and 1e-7 are measured and printed,
+// not asserted: a known limit of window-space depth, see docs/stability.md.
+#include "PostFXTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPostFXImageError.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Placement
+{
+  std::string Name;
+  double Scale;
+  double Offset;
+  double NearOverFar = 0.0; // > 0: clipping range [ratio * far, far] instead of VTK's fit
+  bool Parallel = false;
+  bool Asserted = true; // false: measured and printed only (a known limit, docs/stability.md)
+};
+
+// Occlusion of the scene under `placement` for `method`, 160x120.
+vtkSmartPointer<vtkImageData> Occlusion(vtkRenderWindow* window, int method, const Placement& p)
+{
+  vtkNew<vtkPlaneSource> floor;
+  floor->SetOrigin(-4, 0, -4);
+  floor->SetPoint1(4, 0, -4);
+  floor->SetPoint2(-4, 0, 4);
+  floor->SetResolution(16, 16);
+  vtkNew<vtkPlaneSource> wall;
+  wall->SetOrigin(-4, 0, -2);
+  wall->SetPoint1(4, 0, -2);
+  wall->SetPoint2(-4, 4, -2);
+  wall->SetResolution(16, 8);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0.5, 0.8, 0.0);
+  sphere->SetRadius(0.8);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(32);
+  vtkNew<vtkAppendPolyData> scene;
+  scene->AddInputConnection(floor->GetOutputPort());
+  scene->AddInputConnection(wall->GetOutputPort());
+  scene->AddInputConnection(sphere->GetOutputPort());
+  // Transform the data itself (in double), as far-away or oddly scaled data arrives.
+  vtkNew<vtkTransform> transform;
+  transform->Translate(p.Offset, p.Offset, p.Offset);
+  transform->Scale(p.Scale, p.Scale, p.Scale);
+  vtkNew<vtkTransformPolyDataFilter> placed;
+  placed->SetInputConnection(scene->GetOutputPort());
+  placed->SetTransform(transform);
+  placed->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(placed->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  double eye[3] = { 0, 3, 7 }, focus[3] = { 0, 0.5, -1 };
+  transform->TransformPoint(eye, eye);
+  transform->TransformPoint(focus, focus);
+  renderer->GetActiveCamera()->SetPosition(eye);
+  renderer->GetActiveCamera()->SetFocalPoint(focus);
+  renderer->GetActiveCamera()->SetViewUp(0, 1, 0);
+  renderer->ResetCameraClippingRange();
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (p.NearOverFar > 0.0)
+  {
+    const double farPlane = 30.0 * p.Scale;
+    camera->SetClippingRange(p.NearOverFar * farPlane, farPlane);
+  }
+  camera->SetParallelProjection(p.Parallel);
+  camera->SetParallelScale(3.0 * p.Scale);
+
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetDelegatePass(steps);
+  ao->SetMethod(method);
+  ao->SetRadius(0.6 * p.Scale);
+  renderer->SetPass(ao);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkImageData> occlusion;
+  ao->ReadOcclusion(occlusion);
+  renderer->SetPass(nullptr);
+  ao->ReleaseGraphicsResources(window);
+  window->RemoveRenderer(renderer);
+  return occlusion.Get();
+}
+}
+
+int TestAOStableUnderScaleAndOffset(int, char*[])
+{
+  const std::vector<Placement> placements = { { "scale 1e-6", 1e-6, 0 }, { "scale 1e-3", 1e-3, 0 },
+    { "scale 1e3", 1e3, 0 }, { "scale 1e6", 1e6, 0 }, { "offset 1e4", 1, 1e4 },
+    { "offset 1e6", 1, 1e6 }, { "offset 1e7", 1, 1e7 }, { "near/far 1e-3", 1, 0, 1e-3 },
+    { "par. x1e3", 1e3, 0, 0.0, true }, { "par. +1e6", 1, 1e6, 0.0, true },
+    // Known limit: a 32-bit window-space depth cannot hold these ranges
+    // (z_w = 1 - n/d rounds to a few values); see docs/stability.md.
+    { "near/far 1e-5", 1, 0, 1e-5, false, false }, { "near/far 1e-7", 1, 0, 1e-7, false, false } };
+  const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(nullptr, 160, 120);
+  bool ok = true;
+  std::printf("%-12s", "PSNR dB");
+  for (const char* name : names)
+  {
+    std::printf("%12s", name);
+  }
+  std::printf("\n");
+  std::vector<vtkSmartPointer<vtkImageData>> reference;
+  std::vector<vtkSmartPointer<vtkImageData>> parallelReference;
+  for (int method = 0; method < 4; ++method)
+  {
+    parallelReference.push_back(Occlusion(window, method, { "reference", 1, 0, 0.0, true }));
+    reference.push_back(Occlusion(window, method, { "reference", 1, 0 }));
+    PostFXTest::Statistics s = PostFXTest::Measure(reference.back(), 0, 0, 159, 119);
+    ok &= PostFXTest::Check(s.Max > 0.1, std::string(names[method]) + " shows occlusion at scale 1");
+  }
+  for (const Placement& p : placements)
+  {
+    std::printf("%-12s", p.Name.c_str());
+    for (int method = 0; method < 4; ++method)
+    {
+      vtkSmartPointer<vtkImageData> occlusion = Occlusion(window, method, p);
+      PostFXTest::Statistics s = PostFXTest::Measure(occlusion, 0, 0, 159, 119);
+      vtkNew<vtkPostFXImageError> error;
+      error->SetInputData(occlusion);
+      error->SetReferenceData(p.Parallel ? parallelReference[method] : reference[method]);
+      error->Update();
+      std::printf("%12.1f", std::min(error->GetPSNR(), 999.0));
+      ok &= PostFXTest::Check(s.NonFinite == 0, p.Name + ": finite occlusion");
+      if (error->GetPSNR() < 40.0)
+      {
+        std::printf(p.Asserted ? "<" : "?");
+        ok = ok && !p.Asserted;
+      }
+    }
+    std::printf(p.Asserted ? "\n" : "   (measured, not asserted)\n");
+  }
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  return ok ? 0 : 1;
+}

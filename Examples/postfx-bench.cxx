@@ -86,7 +86,8 @@ struct Settings
   int ErrorHeight = 384;
   int ReferenceRays = 256;
   std::vector<long> TriangleCounts = { 10000, 100000, 1000000, 10000000 };
-  bool Images = false; // also write the AO images compared (PNG, white = open)
+  bool Images = false;      // also write the AO images compared (PNG, white = open)
+  bool EffectsOnly = false; // only the effects and skipping measurements
 };
 
 // One AO configuration of the sweep.
@@ -116,6 +117,9 @@ std::vector<Method> Methods()
         ao->SetMethod(method);
         ao->SetBlur(blur);
         ao->SetRadius(radius);
+        // Every timed frame is the same frame: without this the pass would
+        // (rightly) reuse its occlusion and the benchmark would time nothing.
+        ao->ReuseUnchangedOcclusionOff();
         ao->SetDelegatePass(steps);
         return vtkSmartPointer<vtkRenderPass>(ao.Get());
       };
@@ -143,6 +147,9 @@ std::vector<Method> Methods()
         ao->SetMethod(method);
         ao->SetQuality(quality);
         ao->SetRadius(radius);
+        // Every timed frame is the same frame: without this the pass would
+        // (rightly) reuse its occlusion and the benchmark would time nothing.
+        ao->ReuseUnchangedOcclusionOff();
         ao->SetDelegatePass(steps);
         return vtkSmartPointer<vtkRenderPass>(ao.Get());
       };
@@ -409,13 +416,10 @@ void WriteCSV(const std::string& path, const std::vector<Row>& rows)
 }
 
 // The reference AO, the mask of compared pixels, and each method's error.
-void MeasureErrors(Scene& scene, const std::vector<Method>& methods, const Settings& settings,
-  std::map<std::string, Row>& errors)
+void MeasureErrors(vtkRenderWindow* window, Scene& scene, const std::vector<Method>& methods,
+  const Settings& settings, std::map<std::string, Row>& errors)
 {
   const int w = settings.ErrorWidth, h = settings.ErrorHeight;
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
   window->SetSize(w, h);
   window->AddRenderer(scene.Renderer);
 
@@ -513,13 +517,10 @@ void MeasureErrors(Scene& scene, const std::vector<Method>& methods, const Setti
 
 // Time every method at every resolution (and attach the errors measured at
 // the error resolution to the rows of the same size).
-void MeasureTimes(Scene& scene, const std::vector<Method>& methods, const Settings& settings,
-  const std::vector<int>& resolutions, const std::map<std::string, Row>& errors,
-  std::vector<Row>& rows)
+void MeasureTimes(vtkRenderWindow* window, Scene& scene, const std::vector<Method>& methods,
+  const Settings& settings, const std::vector<int>& resolutions,
+  const std::map<std::string, Row>& errors, std::vector<Row>& rows)
 {
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
   window->AddRenderer(scene.Renderer);
   vtkNew<vtkRenderStepsPass> steps;
   vtkNew<PostFXTimedPass> timed;
@@ -585,7 +586,7 @@ void ParetoChart(const std::string& dir, const std::string& scene, const std::ve
   std::vector<PostFXBench::Series> series;
   for (const Row* r : points)
   {
-    series.push_back({ Label(*r), { std::max(r->T.CPUMedian, 1e-3) }, { r->RMSE }, false, false });
+    series.push_back({ Label(*r), { std::max(r->T.CPUMedian, 0.1) }, { r->RMSE }, false, false });
   }
   std::vector<const Row*> front;
   for (const Row* r : points)
@@ -606,14 +607,14 @@ void ParetoChart(const std::string& dir, const std::string& scene, const std::ve
   PostFXBench::Series frontSeries{ "Pareto front", {}, {}, true, true };
   for (const Row* r : front)
   {
-    frontSeries.X.push_back(std::max(r->T.CPUMedian, 1e-3));
+    frontSeries.X.push_back(std::max(r->T.CPUMedian, 0.1));
     frontSeries.Y.push_back(r->RMSE);
   }
   series.push_back(frontSeries);
   PostFXBench::ChartSpec spec;
   spec.Title = "AO time vs error, scene '" + scene + "', " + std::to_string(settings.ErrorWidth) +
     "x" + std::to_string(settings.ErrorHeight);
-  spec.XLabel = "AO time, ms (glFinish-fenced median, log)";
+  spec.XLabel = "AO time, ms (glFinish-fenced median)";
   spec.YLabel = "RMSE of occlusion vs ray-traced reference";
   spec.LogX = true;
   std::string error;
@@ -638,7 +639,7 @@ void ScalingChart(const std::string& path, const std::string& title, const std::
     s.Name = Label(r);
     s.Line = true;
     s.X.push_back(x(r));
-    s.Y.push_back(std::max(r.T.CPUMedian, 1e-3));
+    s.Y.push_back(std::max(r.T.CPUMedian, 0.1));
   }
   std::vector<PostFXBench::Series> series;
   for (auto& entry : byMethod)
@@ -648,7 +649,7 @@ void ScalingChart(const std::string& path, const std::string& title, const std::
   PostFXBench::ChartSpec spec;
   spec.Title = title;
   spec.XLabel = xLabel;
-  spec.YLabel = "AO time, ms (fenced median, log)";
+  spec.YLabel = "AO time, ms (fenced median)";
   spec.LogX = logX;
   spec.LogY = true;
   std::string error;
@@ -690,37 +691,49 @@ std::pair<double, double> FrameTime(vtkRenderWindow* window, PostFXTimedPass* ti
   return { Median(gpu), Min(gpu) };
 }
 
-// Full width (pixels) along the centre row over which a 4x4 block of HDR light
-// raises the image by more than 1% of the peak increase: how far a bloom spreads.
-double SpreadWidth(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* bloom)
+// How far a bloom spreads: the diameter (pixels) of the disc about a 4x4
+// block of HDR light that holds 90% of the light the bloom adds. (A width at a
+// fraction of the peak would say little: an energy-conserving chain puts its
+// widest levels at a low amplitude.) The block's own pixels are left out.
+double SpreadWidth(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* bloom,
+  vtkRenderPass* plain)
 {
   const int* size = window->GetSize();
+  renderer->SetPass(plain);
+  window->Render();
+  vtkSmartPointer<vtkFloatArray> before = ReadColor(window);
   renderer->SetPass(bloom);
   window->Render();
-  vtkSmartPointer<vtkFloatArray> pixels = ReadColor(window);
-  const int row = size[1] / 2;
-  std::vector<double> line(size[0]);
-  double peak = 0.0;
-  for (int x = 0; x < size[0]; ++x)
-  {
-    // The block itself saturates the 8-bit window; the halo is what is measured.
-    line[x] = pixels->GetComponent(static_cast<vtkIdType>(row) * size[0] + x, 1);
-    if (std::abs(x - size[0] / 2) > 2)
-    {
-      peak = std::max(peak, line[x]);
-    }
-  }
-  int first = size[0], last = -1;
-  for (int x = 0; x < size[0]; ++x)
-  {
-    if (line[x] > 0.01 * peak && peak > 0.0)
-    {
-      first = std::min(first, x);
-      last = std::max(last, x);
-    }
-  }
+  vtkSmartPointer<vtkFloatArray> after = ReadColor(window);
   renderer->SetPass(nullptr);
-  return last >= first ? last - first + 1 : 0.0;
+  const double cx = 0.5 * size[0], cy = 0.5 * size[1];
+  std::vector<std::pair<double, double>> light; // (distance, added light)
+  double total = 0.0;
+  for (int y = 0; y < size[1]; ++y)
+  {
+    for (int x = 0; x < size[0]; ++x)
+    {
+      const vtkIdType i = static_cast<vtkIdType>(y) * size[0] + x;
+      const double added = after->GetComponent(i, 1) - before->GetComponent(i, 1);
+      const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
+      if (added > 0.0 && d > 2.5)
+      {
+        light.emplace_back(d, added);
+        total += added;
+      }
+    }
+  }
+  std::sort(light.begin(), light.end());
+  double sum = 0.0;
+  for (const auto& entry : light)
+  {
+    sum += entry.second;
+    if (sum >= 0.9 * total)
+    {
+      return 2.0 * entry.first;
+    }
+  }
+  return 0.0;
 }
 
 // A pass that draws a 4x4 block of value 20 at the centre of a black target.
@@ -757,13 +770,10 @@ public:
 };
 vtkStandardNewMacro(BlockPass);
 
-std::vector<EffectRow> MeasureEffects(const Settings& settings)
+std::vector<EffectRow> MeasureEffects(vtkRenderWindow* window, const Settings& settings)
 {
   std::vector<EffectRow> rows;
   const int w = settings.Quick ? 320 : 1920, h = settings.Quick ? 180 : 1080;
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
   window->SetSize(w, h);
   vtkNew<PostFXTimedPass> timed;
 
@@ -803,8 +813,8 @@ std::vector<EffectRow> MeasureEffects(const Settings& settings)
     seedOnBlock->SetMethodToSeed();
     seedOnBlock->SetDelegatePass(block);
     mipOnBlock->SetDelegatePass(block);
-    const double seedSpread = SpreadWidth(window, renderer, seedOnBlock);
-    const double mipSpread = SpreadWidth(window, renderer, mipOnBlock);
+    const double seedSpread = SpreadWidth(window, renderer, seedOnBlock, block);
+    const double mipSpread = SpreadWidth(window, renderer, mipOnBlock, block);
     add("bloom cost (added)", "Seed", "plain", { seedTime.first - plain.first, seedTime.second - plain.second },
       plain.first, seedSpread, "spread_px");
     add("bloom cost (added)", "MipChain", "plain", { mipTime.first - plain.first, mipTime.second - plain.second },
@@ -956,7 +966,7 @@ void WriteEffectsCSV(const std::string& path, const std::vector<EffectRow>& rows
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-bench: " << problem << "\n"
-            << "usage: postfx-bench [--quick] [--images] --output DIR [--data DIR]\n";
+            << "usage: postfx-bench [--quick] [--images] [--effects-only] --output DIR [--data DIR]\n";
   return 2;
 }
 }
@@ -974,6 +984,10 @@ int main(int argc, char* argv[])
     else if (flag == "--images")
     {
       settings.Images = true;
+    }
+    else if (flag == "--effects-only")
+    {
+      settings.EffectsOnly = true;
     }
     else if ((flag == "--output" || flag == "--data") && i + 1 < argc)
     {
@@ -1006,14 +1020,19 @@ int main(int argc, char* argv[])
     return Usage("cannot create '" + settings.Output + "': " + ec.message());
   }
 
+  // One window for every measurement: VTK 9.1 under Xvfb runs out of X
+  // connections when many offscreen windows are created in one process.
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
   const std::vector<Method> methods = Methods();
   std::vector<Row> rows;
-  std::vector<Scene> scenes = Scenes(settings);
+  std::vector<Scene> scenes = settings.EffectsOnly ? std::vector<Scene>() : Scenes(settings);
   for (Scene& scene : scenes)
   {
     std::cout << "scene " << scene.Name << " (AO radius " << scene.Radius << ")\n";
     std::map<std::string, Row> errors;
-    MeasureErrors(scene, methods, settings, errors);
+    MeasureErrors(window, scene, methods, settings, errors);
     // Full resolution sweep on the default scene; the error size elsewhere.
     std::vector<int> resolutions = { settings.ErrorWidth };
     if (scene.Name == "default")
@@ -1024,7 +1043,7 @@ int main(int argc, char* argv[])
         resolutions.insert(resolutions.begin(), settings.ErrorWidth);
       }
     }
-    MeasureTimes(scene, methods, settings, resolutions, errors, rows);
+    MeasureTimes(window, scene, methods, settings, resolutions, errors, rows);
   }
 
   // AO time against triangle count, at the error size (no error measured).
@@ -1037,28 +1056,36 @@ int main(int argc, char* argv[])
       scalingMethods.push_back(m);
     }
   }
-  for (long triangles : settings.TriangleCounts)
+  for (long triangles : settings.EffectsOnly ? std::vector<long>() : settings.TriangleCounts)
   {
     Scene scene = TriangleScene(triangles);
     std::cout << "scene " << scene.Name << "\n";
-    MeasureTimes(scene, scalingMethods, settings, { settings.ErrorWidth }, {}, rows);
+    MeasureTimes(window, scene, scalingMethods, settings, { settings.ErrorWidth }, {}, rows);
   }
 
-  WriteCSV(settings.Output + "/results.csv", rows);
+  if (!settings.EffectsOnly)
+  {
+    WriteCSV(settings.Output + "/results.csv", rows);
+  }
   std::cout << "effects and skipping\n";
-  WriteEffectsCSV(settings.Output + "/effects.csv", MeasureEffects(settings));
+  WriteEffectsCSV(settings.Output + "/effects.csv", MeasureEffects(window, settings));
   for (const Scene& scene : scenes)
   {
     ParetoChart(settings.Output, scene.Name, rows, settings);
   }
+  if (settings.EffectsOnly)
+  {
+    std::cout << "wrote " << settings.Output << "/effects.csv\n";
+    return 0;
+  }
   ScalingChart(settings.Output + "/scaling-pixels.png",
-    "AO time vs pixel count (scene 'default')", "megapixels (log)", rows,
+    "AO time vs pixel count (scene 'default')", "megapixels", rows,
     [](const Row& r) { return r.Scene == "default"; },
     [](const Row& r) { return r.Width * r.Height * 1e-6; }, true);
   ScalingChart(settings.Output + "/scaling-triangles.png",
     "AO time vs triangle count (" + std::to_string(settings.ErrorWidth) + "x" +
       std::to_string(settings.ErrorHeight) + ")",
-    "triangles (log)", rows, [](const Row& r) { return r.Scene.rfind("sphere-", 0) == 0; },
+    "triangles", rows, [](const Row& r) { return r.Scene.rfind("sphere-", 0) == 0; },
     [](const Row& r) { return static_cast<double>(r.Triangles); }, true);
   std::cout << "wrote " << settings.Output << "/results.csv, effects.csv and charts\n";
   return 0;

@@ -6,6 +6,8 @@
 #include "vtkOpenGLState.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXQuad.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -201,35 +203,51 @@ void vtkPostFXBloomPass::CollectQuery(bool wait)
   GLuint anyBright = 0;
   glGetQueryObjectuiv(this->BrightQuery, GL_QUERY_RESULT, &anyBright);
   this->QueryPending = false;
+  this->NothingBrightLastFrame = anyBright == 0;
   ++this->NumberOfCountedChains;
   this->NumberOfSkippedChains += anyBright ? 0 : 1;
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXBloomPass::CollectStatistics()
+bool vtkPostFXBloomPass::NeedsCapture(const vtkRenderState*)
 {
-  if (this->ChainFrameBuffer && this->ChainFrameBuffer->GetContext())
+  if (this->Method != MipChain || !vtkPostFXEffectPass::SafeDownCast(this->DelegatePass))
   {
-    this->ChainFrameBuffer->GetContext()->MakeCurrent();
-    this->CollectQuery(true);
+    return true;
   }
+  this->CollectQuery(false);
+  // Capture unless the last answer we have says nothing was bright.
+  return this->QueryPending || !this->NothingBrightLastFrame;
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
+void vtkPostFXBloomPass::RenderedWithoutCapture(const vtkRenderState* s)
 {
+  // The delegate drew straight to the window. Test this frame's scene color,
+  // held by the inner effect's G-buffer, so the next frame knows whether to
+  // capture. Without a fresh inner capture, capture next frame to find out.
+  vtkPostFXGBufferPass* scene =
+    vtkPostFXEffectPass::SafeDownCast(this->DelegatePass)->GetSceneGBuffer();
+  if (!scene->IsValid() || scene->GetNumberOfCaptures() == this->LastInnerCapture)
+  {
+    this->NothingBrightLastFrame = false;
+    return;
+  }
+  this->LastInnerCapture = scene->GetNumberOfCaptures();
+  vtkOpenGLRenderWindow* renWin =
+    static_cast<vtkOpenGLRenderWindow*>(s->GetRenderer()->GetRenderWindow());
   int size[2];
-  this->GBuffer->GetSize(size);
-  const int levels = this->GetNumberOfLevels(size[0], size[1]);
-  this->AllocateChain(renWin, size[0], size[1], levels);
-  this->CollectQuery(false); // last frame's answer, if the GPU has it already
-  vtkOpenGLState* ostate = renWin->GetState();
-  vtkTextureObject* color = this->GBuffer->GetColorTexture();
-  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  scene->GetSize(size);
+  this->AllocateChain(renWin, size[0], size[1], this->GetNumberOfLevels(size[0], size[1]));
+  this->Extract(renWin, scene->GetColorTexture());
+}
 
-  // 1. Extract the light above the threshold into level 0, counting whether
-  //    any pixel passed. The discarded blocks must read as black: clear first.
-  //    Up[0] is cleared too: when the chain is skipped the composite reads it.
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  // The discarded blocks must read as black: clear first. Up[0] is cleared too:
+  // when the chain is skipped the composite reads it.
   {
     vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
     ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
@@ -261,6 +279,32 @@ void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRender
     this->QueryPending = true;
     color->Deactivate();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::CollectStatistics()
+{
+  if (this->ChainFrameBuffer && this->ChainFrameBuffer->GetContext())
+  {
+    this->ChainFrameBuffer->GetContext()->MakeCurrent();
+    this->CollectQuery(true);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
+{
+  int size[2];
+  this->GBuffer->GetSize(size);
+  const int levels = this->GetNumberOfLevels(size[0], size[1]);
+  this->AllocateChain(renWin, size[0], size[1], levels);
+  this->CollectQuery(false); // last frame's answer, if the GPU has it already
+  vtkTextureObject* color = this->GBuffer->GetColorTexture();
+  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+
+  // 1. Extract the light above the threshold into level 0, counting whether
+  //    any pixel passed.
+  this->Extract(renWin, color);
 
   // 2. and 3. Down and up the chain, only if the GPU found bright pixels.
   glBeginConditionalRender(this->BrightQuery, GL_QUERY_WAIT);

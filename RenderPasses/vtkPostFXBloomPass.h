@@ -16,7 +16,11 @@
  *   the threshold (energy-conserving). The spread is `Radius`, a fraction of
  *   the viewport, so the look does not depend on the window size. When no pixel
  *   passes the threshold, the chain is skipped on the GPU (an occlusion query
- *   on the extraction drives conditional rendering; no CPU stall).
+ *   on the extraction drives conditional rendering; no CPU stall). Over another
+ *   PostFX effect, a frame that follows a frame with nothing bright is not even
+ *   captured: the delegate draws straight to the window and the threshold is
+ *   tested on the inner effect's scene color for the next frame (so light that
+ *   turns bright blooms one frame later).
  * - Seed: the report's kernel, exactly as restated in
  *   shared/docs/seed-algorithms.md: sum = 0.25 * the 8 x 6 taps at
  *   texcoord + (j, i) * SeedTapSpacing (rows i = -4..3, columns j = -3..2);
@@ -133,6 +137,9 @@ protected:
   ~vtkPostFXBloomPass() override;
 
   bool NeedsNormals() const override { return false; }
+  bool NeedsCapture(const vtkRenderState* s) override;
+  void RenderedWithoutCapture(const vtkRenderState* s) override;
+  void Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color);
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   void ReleaseEffectResources(vtkWindow* w) override;
 
@@ -158,6 +165,8 @@ protected:
   std::vector<vtkTextureObject*> Up;   // level i accumulated with all below it
   unsigned int BrightQuery = 0;        // GL_ANY_SAMPLES_PASSED on the extraction
   bool QueryPending = false;
+  bool NothingBrightLastFrame = false; // the last answer of the query
+  int LastInnerCapture = -1;           // inner scene G-buffer capture last tested
   int NumberOfSkippedChains = 0;
   int NumberOfCountedChains = 0;
 

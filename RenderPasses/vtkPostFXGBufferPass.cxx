@@ -231,6 +231,7 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   this->FrameBuffer->ActivateDrawBuffers(1);
   ostate->PopFramebufferBindings();
   this->Valid = true;
+  ++this->NumberOfCaptures;
   vtkOpenGLCheckErrorMacro("failed after capturing the G-buffer");
 }
 

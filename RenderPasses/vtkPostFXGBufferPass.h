@@ -96,6 +96,9 @@ public:
   vtkGetMacro(NumberOfTargetResizes, int);
   ///@}
 
+  /** Successful captures so far (one per Render() that produced a G-buffer). */
+  vtkGetMacro(NumberOfCaptures, int);
+
   /**
    * Region {x, y, width, height} that a pass rendering for state `s` covers in
    * the framebuffer bound by its caller: the renderer's tiled viewport for the
@@ -124,6 +127,7 @@ protected:
   bool Valid = false;
   bool CurrentParallel = false; // camera projection of the frame being captured
   int NumberOfTargetCreations = 0;
+  int NumberOfCaptures = 0;
   int NumberOfTargetResizes = 0;
   int Size[2] = { 0, 0 };
 

@@ -39,10 +39,10 @@ bool PostFXBench::WriteChart(
   chart->SetShowLegend(true);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(spec.XLabel);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle(spec.YLabel);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(spec.LogX);
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(spec.LogY);
+  // VTK 9.1's log axes misplace points drawn from several tables, so log
+  // scales are drawn as log10 of the values on linear axes.
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(spec.LogX ? "log10 " + spec.XLabel : spec.XLabel);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(spec.LogY ? "log10 " + spec.YLabel : spec.YLabel);
 
   std::vector<vtkSmartPointer<vtkTable>> tables;
   int colorIndex = 0;
@@ -54,10 +54,12 @@ bool PostFXBench::WriteChart(
     y->SetName(s.Name.c_str());
     for (size_t i = 0; i < s.X.size(); ++i)
     {
-      if (std::isfinite(s.X[i]) && std::isfinite(s.Y[i]))
+      const double xv = spec.LogX ? std::log10(s.X[i]) : s.X[i];
+      const double yv = spec.LogY ? std::log10(s.Y[i]) : s.Y[i];
+      if (std::isfinite(xv) && std::isfinite(yv))
       {
-        x->InsertNextValue(s.X[i]);
-        y->InsertNextValue(s.Y[i]);
+        x->InsertNextValue(xv);
+        y->InsertNextValue(yv);
       }
     }
     if (x->GetNumberOfTuples() == 0)

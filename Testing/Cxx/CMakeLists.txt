@@ -19,6 +19,7 @@ set(math_tests
   TestMipChainBloomEnergy
   TestMipChainBloomHotPixel
   TestMipChainBloomSameLookAtTwoSizes
+  TestMipChainBloomSkipsCapture
   TestMipChainBloomSkipsDarkScenes
   TestNothingRebuiltPerFrame
   TestPassesBadInput

@@ -1,0 +1,86 @@
+// Over another PostFX effect, bloom on a scene with nothing bright costs
+// (almost) nothing: after one frame that found nothing above the threshold,
+// the bloom no longer captures the scene (the inner AO draws straight to the
+// window, the threshold is tested on the AO's scene color). When something
+// turns bright, the next frame captures and blooms again; the picture of a
+// skipped frame is the AO-only picture.
+#include "PostFXDemoScene.h"
+#include "PostFXTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPostFXBloomPass.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+
+int TestMipChainBloomSkipsCapture(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
+  ao->SetDelegatePass(steps);
+  vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetThreshold(5.0); // the lamp (4, 2.6, 1) is below: nothing blooms
+  bloom->SetKnee(0.0);
+  bloom->SetDelegatePass(ao);
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 160, 120);
+  bool ok = true;
+
+  renderer->SetPass(ao);
+  window->Render();
+  vtkSmartPointer<vtkImageData> aoOnly = PostFXTest::ReadWindow(window);
+
+  renderer->SetPass(bloom);
+  auto captures = [&]() { return bloom->GetGBuffer()->GetNumberOfCaptures(); };
+  window->Render(); // frame 1: no answer yet, captures
+  bloom->CollectStatistics();
+  const int afterFirst = captures();
+  window->Render(); // frame 2: frame 1 said nothing is bright
+  window->Render(); // frame 3
+  bloom->CollectStatistics();
+  std::cout << "captures after frames 1, 3: " << afterFirst << ", " << captures() << "; chains "
+            << bloom->GetNumberOfSkippedChains() << " skipped of " << bloom->GetNumberOfCountedChains()
+            << "\n";
+  ok &= PostFXTest::Check(afterFirst == 1, "the first frame captures");
+  ok &= PostFXTest::Check(captures() == 1, "dark frames after it are not captured");
+  ok &= PostFXTest::Check(bloom->GetNumberOfSkippedChains() == bloom->GetNumberOfCountedChains(),
+    "and nothing bloomed");
+  vtkSmartPointer<vtkImageData> skipped = PostFXTest::ReadWindow(window);
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < 160 * 120; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::abs(skipped->GetPointData()->GetScalars()->GetComponent(i, c) -
+                                aoOnly->GetPointData()->GetScalars()->GetComponent(i, c)));
+    }
+  }
+  ok &= PostFXTest::Check(worst == 0.0, "a skipped frame is the AO-only picture");
+
+  bloom->SetThreshold(1.0); // now the lamp is bright
+  window->Render();         // this frame still skips, and finds bright light
+  bloom->CollectStatistics();
+  window->Render();         // so this one captures and blooms
+  bloom->CollectStatistics();
+  std::cout << "after the lamp turned bright: captures " << captures() << ", chains "
+            << bloom->GetNumberOfSkippedChains() << " skipped of " << bloom->GetNumberOfCountedChains()
+            << "\n";
+  ok &= PostFXTest::Check(captures() == 2, "bright light is captured again the next frame");
+  ok &= PostFXTest::Check(
+    bloom->GetNumberOfCountedChains() - bloom->GetNumberOfSkippedChains() >= 1, "and blooms");
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  renderer->SetPass(nullptr);
+  bloom->ReleaseGraphicsResources(window);
+  return ok ? 0 : 1;
+}

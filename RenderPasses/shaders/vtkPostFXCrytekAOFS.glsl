@@ -35,15 +35,12 @@ float occlusionBy(vec2 uv, vec3 position, vec3 normal)
 
 void main()
 {
-  float windowDepth = texture(gbufferDepth, texCoord).r;
-  vec4 normalSample = texture(gbufferNormal, texCoord);
-  if (isBackground(windowDepth) || dot(normalSample.xyz, normalSample.xyz) < 0.25 || !(radius > 0.0))
+  vec3 position, normal;
+  if (!surfaceAt(texCoord, gbufferNormal, position, normal) || !(radius > 0.0))
   {
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  vec3 position = viewPosition(texCoord, windowDepth);
-  vec3 normal = normalize(normalSample.xyz);
   vec2 randomVector = texture(randomMap, texCoord * randomTiling).xy;
   vec2 sampleRadius = projectedLengthUV(radius, -position.z);
 

@@ -52,3 +52,25 @@ bool isBackground(float windowDepth)
 {
   return !(windowDepth < 1.0);
 }
+
+// The visible surface at uv, in view space: false for the background and where
+// no normal is known (normals: the G-buffer's normal target).
+bool surfaceAt(vec2 uv, sampler2D normals, out vec3 position, out vec3 normal)
+{
+  float windowDepth = texture(gbufferDepth, uv).r;
+  vec3 storedNormal = texture(normals, uv).xyz;
+  if (isBackground(windowDepth) || dot(storedNormal, storedNormal) < 0.25)
+  {
+    return false;
+  }
+  position = viewPosition(uv, windowDepth);
+  normal = normalize(storedNormal);
+  return true;
+}
+
+// Interleaved gradient noise (Jimenez 2014): a per-pixel value in [0, 1) that
+// does not tile visibly once blurred.
+float gradientNoise(vec2 pixel)
+{
+  return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}

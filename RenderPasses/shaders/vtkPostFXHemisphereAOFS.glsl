@@ -20,22 +20,14 @@ uniform int frameIndex;
 
 const float PI = 3.14159265;
 
-float gradientNoise(vec2 pixel)
-{
-  return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
-}
-
 void main()
 {
-  float windowDepth = texture(gbufferDepth, texCoord).r;
-  vec4 normalSample = texture(gbufferNormal, texCoord);
-  if (isBackground(windowDepth) || dot(normalSample.xyz, normalSample.xyz) < 0.25 || !(radius > 0.0))
+  vec3 position, normal;
+  if (!surfaceAt(texCoord, gbufferNormal, position, normal) || !(radius > 0.0))
   {
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  vec3 position = viewPosition(texCoord, windowDepth);
-  vec3 normal = normalize(normalSample.xyz);
   // A tangent frame about the normal.
   vec3 helper = abs(normal.z) < 0.9 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
   vec3 tangent = normalize(cross(helper, normal));

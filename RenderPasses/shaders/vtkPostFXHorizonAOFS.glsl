@@ -22,23 +22,14 @@ uniform int frameIndex;      // decorrelates the noise between frames (progressi
 
 const float PI = 3.14159265;
 
-// Interleaved gradient noise (Jimenez 2014): cheap, no visible tiling once blurred.
-float gradientNoise(vec2 pixel)
-{
-  return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
-}
-
 void main()
 {
-  float windowDepth = texture(gbufferDepth, texCoord).r;
-  vec4 normalSample = texture(gbufferNormal, texCoord);
-  if (isBackground(windowDepth) || dot(normalSample.xyz, normalSample.xyz) < 0.25 || !(radius > 0.0))
+  vec3 position, normal;
+  if (!surfaceAt(texCoord, gbufferNormal, position, normal) || !(radius > 0.0))
   {
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  vec3 position = viewPosition(texCoord, windowDepth);
-  vec3 normal = normalize(normalSample.xyz);
   vec3 toEye = projectionParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-position);
 
   // The radius in pixels at this depth (both axes: the projection is not square).

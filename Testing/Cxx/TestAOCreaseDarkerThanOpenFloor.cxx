@@ -14,6 +14,11 @@
 
 #include <iostream>
 
+namespace
+{
+const char* const MethodNames[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
+}
+
 int TestAOCreaseDarkerThanOpenFloor(int, char*[])
 {
   vtkNew<vtkRenderer> renderer;
@@ -45,7 +50,8 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
   const int creaseRow = static_cast<int>(display[1]);
 
   bool ok = true;
-  for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly })
+  for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
+           vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
   {
     ao->SetMethod(method);
     window->Render();
@@ -56,7 +62,7 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
       PostFXTest::Measure(occlusion, 60, creaseRow - 8, 140, creaseRow - 2);
     PostFXTest::Statistics openFloor = PostFXTest::Measure(occlusion, 60, 5, 140, 25);
     PostFXTest::Statistics all = PostFXTest::Measure(occlusion, 0, 0, size - 1, size - 1);
-    std::cout << (method == vtkPostFXSSAOPass::Crytek ? "Crytek" : "DepthOnly")
+    std::cout << MethodNames[method]
               << ": crease row " << creaseRow << ", near crease " << nearCrease.Mean
               << ", open floor " << openFloor.Mean << ", range [" << all.Min << ", " << all.Max
               << "]\n";

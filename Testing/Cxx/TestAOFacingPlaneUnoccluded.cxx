@@ -14,6 +14,11 @@
 
 #include <iostream>
 
+namespace
+{
+const char* const MethodNames[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
+}
+
 int TestAOFacingPlaneUnoccluded(int, char*[])
 {
   vtkNew<vtkRenderer> renderer;
@@ -38,7 +43,8 @@ int TestAOFacingPlaneUnoccluded(int, char*[])
     camera->SetParallelProjection(parallel);
     camera->SetParallelScale(3.0);
     renderer->ResetCameraClippingRange();
-    for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly })
+    for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
+           vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
     {
       ao->SetMethod(method);
       window->Render();
@@ -46,7 +52,7 @@ int TestAOFacingPlaneUnoccluded(int, char*[])
       ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
       // The plane covers the whole view in both projections.
       PostFXTest::Statistics stats = PostFXTest::Measure(occlusion, 0, 0, size - 1, size - 1);
-      std::cout << (method == vtkPostFXSSAOPass::Crytek ? "Crytek" : "DepthOnly")
+      std::cout << MethodNames[method]
                 << (parallel ? " parallel" : " perspective") << ": mean " << stats.Mean << ", max "
                 << stats.Max << "\n";
       ok &= PostFXTest::Check(stats.Count == size * size, "plane covers the view");

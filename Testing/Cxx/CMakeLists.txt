@@ -6,6 +6,8 @@ set(image_tests
   TestCrytekBunny
   TestCrytekDefaultScene
   TestDepthOnlyDefaultScene
+  TestHemisphereBunny
+  TestHorizonDefaultScene
   TestMipChainBloomDefaultScene
   TestMipChainBloomToneMapped
   TestOcclusionOnlyView

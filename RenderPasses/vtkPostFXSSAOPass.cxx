@@ -176,6 +176,7 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   if (this->Blur && !this->BlurredTexture)
   {
     this->BlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
+    this->HalfBlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
   }
   if (static_cast<int>(this->OcclusionTexture->GetWidth()) != width ||
     static_cast<int>(this->OcclusionTexture->GetHeight()) != height)
@@ -186,6 +187,7 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   if (this->BlurredTexture)
   {
     this->BlurredTexture->Resize(width, height);
+    this->HalfBlurredTexture->Resize(width, height);
   }
 }
 
@@ -324,9 +326,7 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
   vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
   vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
   depth->Activate();
-  this->OcclusionTexture->Activate();
   vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
-  program->SetUniformi("occlusionMap", this->OcclusionTexture->GetTextureUnit());
   // Without normals the sampler still needs a valid unit: reuse the depth's.
   if (normals)
   {
@@ -337,13 +337,23 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
   program->SetUniformi("useNormals", normals ? 1 : 0);
   program->SetUniformf("radius", static_cast<float>(this->Radius));
 
-  this->BlurQuad->DrawInto(this->EffectFrameBuffer, this->BlurredTexture);
+  // Along x into the half-blurred target, then along y into the final one.
+  const int axes[2][2] = { { 1, 0 }, { 0, 1 } };
+  vtkTextureObject* sources[2] = { this->OcclusionTexture, this->HalfBlurredTexture };
+  vtkTextureObject* targets[2] = { this->HalfBlurredTexture, this->BlurredTexture };
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    sources[pass]->Activate();
+    program->SetUniformi("occlusionMap", sources[pass]->GetTextureUnit());
+    program->SetUniform2i("blurAxis", axes[pass]);
+    this->BlurQuad->DrawInto(this->EffectFrameBuffer, targets[pass]);
+    sources[pass]->Deactivate();
+  }
 
   if (normals)
   {
     normals->Deactivate();
   }
-  this->OcclusionTexture->Deactivate();
   depth->Deactivate();
 }
 
@@ -421,7 +431,8 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
     this->EffectFrameBuffer->Delete();
     this->EffectFrameBuffer = nullptr;
   }
-  for (vtkTextureObject** tex : { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture })
+  for (vtkTextureObject** tex :
+    { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture })
   {
     if (*tex)
     {

@@ -267,6 +267,7 @@ protected:
   vtkTextureObject* RandomMap = nullptr;
   vtkTextureObject* OcclusionTexture = nullptr;
   vtkTextureObject* BlurredTexture = nullptr;
+  vtkTextureObject* HalfBlurredTexture = nullptr; // after the x pass of the blur
   std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
   std::unique_ptr<vtkPostFXQuad> BlurQuad;
   std::unique_ptr<vtkPostFXQuad> CompositeQuad;

@@ -793,6 +793,25 @@ std::vector<EffectRow> MeasureEffects(vtkRenderWindow* window, const Settings& s
     rows.push_back(r);
   };
 
+  // The price of capturing: G-buffer render + copy (without and with the
+  // normal target), against rendering straight to the window.
+  auto capturePrice = [&](const std::string& measure, vtkRenderer* renderer, vtkRenderPass* steps) {
+    vtkNew<PostFXFloorPass> captureOnly;
+    captureOnly->ReadNormals = false;
+    captureOnly->SetDelegatePass(steps);
+    vtkNew<PostFXFloorPass> captureNormals;
+    captureNormals->SetDelegatePass(steps);
+    const auto plain = FrameTime(window, timed, steps, settings);
+    const auto capture = FrameTime(window, timed, captureOnly, settings);
+    const auto withNormals = FrameTime(window, timed, captureNormals, settings);
+    const double triangles = CountTriangles(renderer);
+    add(measure, "capture + copy", "straight to window", capture, plain.first, triangles, "triangles");
+    add(measure, "capture with normals + copy", "straight to window", withNormals, plain.first,
+      triangles, "triangles");
+    captureOnly->ReleaseGraphicsResources(window);
+    captureNormals->ReleaseGraphicsResources(window);
+  };
+
   // 1. Bloom methods on the default scene, and how far each spreads.
   {
     vtkNew<vtkRenderer> renderer;
@@ -871,24 +890,8 @@ std::vector<EffectRow> MeasureEffects(vtkRenderWindow* window, const Settings& s
     const auto reused = FrameTime(window, timed, ao, settings);
     add("unchanged frame", "AO reused", "AO recomputed", reused, recomputed.first);
 
-    // The price of capturing: G-buffer render + copy, against rendering straight.
-    vtkNew<PostFXFloorPass> captureOnly;
-    captureOnly->ReadNormals = false;
-    captureOnly->SetDelegatePass(steps);
-    vtkNew<PostFXFloorPass> captureNormals;
-    captureNormals->SetDelegatePass(steps);
-    const auto plain = FrameTime(window, timed, steps, settings);
-    const auto capture = FrameTime(window, timed, captureOnly, settings);
-    const auto captureWithNormals = FrameTime(window, timed, captureNormals, settings);
-    add("capture price, light scene", "capture + copy", "straight to window", capture, plain.first,
-      CountTriangles(renderer), "triangles");
-    add("capture price, light scene", "capture with normals + copy", "straight to window",
-      captureWithNormals, plain.first, CountTriangles(renderer), "triangles");
-    for (vtkRenderPass* p : { static_cast<vtkRenderPass*>(bloom), static_cast<vtkRenderPass*>(captureOnly),
-           static_cast<vtkRenderPass*>(captureNormals) })
-    {
-      p->ReleaseGraphicsResources(window);
-    }
+    capturePrice("capture price, light scene", renderer, steps);
+    bloom->ReleaseGraphicsResources(window);
     renderer->SetPass(nullptr);
     window->RemoveRenderer(renderer);
   }
@@ -910,15 +913,11 @@ std::vector<EffectRow> MeasureEffects(vtkRenderWindow* window, const Settings& s
     ao->SetRadius(radius);
     ao->SetDelegatePass(steps);
     ao->ReuseUnchangedOcclusionOff();
-    vtkNew<PostFXFloorPass> captureOnly;
-    captureOnly->ReadNormals = false;
-    captureOnly->SetDelegatePass(steps);
     const auto plain = FrameTime(window, timed, steps, settings);
     const auto withAO = FrameTime(window, timed, ao, settings);
     add("AO on, nothing opaque", "AO (skipped " + std::to_string(ao->GetNumberOfSkippedOcclusions()) +
         " frames)", "no AO", withAO, plain.first);
     ao->ReleaseGraphicsResources(window);
-    captureOnly->ReleaseGraphicsResources(window);
     renderer->SetPass(nullptr);
     window->RemoveRenderer(renderer);
   }
@@ -929,21 +928,7 @@ std::vector<EffectRow> MeasureEffects(vtkRenderWindow* window, const Settings& s
     window->AddRenderer(heavy.Renderer);
     heavy.Renderer->SetPass(timed);
     vtkNew<vtkRenderStepsPass> steps;
-    vtkNew<PostFXFloorPass> captureOnly;
-    captureOnly->ReadNormals = false;
-    captureOnly->SetDelegatePass(steps);
-    vtkNew<PostFXFloorPass> captureNormals;
-    captureNormals->SetDelegatePass(steps);
-    const auto plain = FrameTime(window, timed, steps, settings);
-    const auto capture = FrameTime(window, timed, captureOnly, settings);
-    const auto captureWithNormals = FrameTime(window, timed, captureNormals, settings);
-    const double triangles = CountTriangles(heavy.Renderer);
-    add("capture price, heavy scene", "capture + copy", "straight to window", capture, plain.first,
-      triangles, "triangles");
-    add("capture price, heavy scene", "capture with normals + copy", "straight to window",
-      captureWithNormals, plain.first, triangles, "triangles");
-    captureOnly->ReleaseGraphicsResources(window);
-    captureNormals->ReleaseGraphicsResources(window);
+    capturePrice("capture price, heavy scene", heavy.Renderer, steps);
     heavy.Renderer->SetPass(nullptr);
     window->RemoveRenderer(heavy.Renderer);
   }

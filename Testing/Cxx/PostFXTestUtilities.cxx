@@ -7,6 +7,9 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkPLYReader.h"
+#include "vtkPolyData.h"
+#include "vtkTesting.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
@@ -139,6 +142,22 @@ void PatternPass::Render(const vtkRenderState* s)
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
   }
   this->NumberOfRenderedProps = 1;
+}
+
+vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath)
+{
+  vtkNew<vtkTesting> testing;
+  testing->AddArguments(argc, argv);
+  const std::string path = std::string(testing->GetDataRoot()) + "/" + relativePath;
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (reader->GetOutput()->GetNumberOfCells() == 0)
+  {
+    std::cerr << "cannot read " << path << "\n";
+    return nullptr;
+  }
+  return reader->GetOutput();
 }
 
 bool Check(bool condition, const std::string& message)

@@ -9,6 +9,7 @@
 
 class vtkActor;
 class vtkImageData;
+class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
 
@@ -62,6 +63,12 @@ public:
 protected:
   PatternPass() = default;
 };
+
+/**
+ * Read a mesh from the data root given with -D (../shared/data), e.g.
+ * "meshes/bunny.ply"; prints the path and returns nullptr when unreadable.
+ */
+vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath);
 
 /** Fail-fast check: prints the message and returns false when !condition. */
 bool Check(bool condition, const std::string& message);

@@ -194,13 +194,21 @@ struct Scene
   long Triangles = 0;
 };
 
-long CountTriangles(vtkRenderer* renderer)
+// Apply `change` to every actor of `renderer`.
+void ForEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& change)
 {
-  long count = 0;
   vtkActorCollection* actors = renderer->GetActors();
   actors->InitTraversal();
   while (vtkActor* actor = actors->GetNextActor())
   {
+    change(actor);
+  }
+}
+
+long CountTriangles(vtkRenderer* renderer)
+{
+  long count = 0;
+  ForEachActor(renderer, [&count](vtkActor* actor) {
     if (auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper()))
     {
       mapper->Update();
@@ -209,7 +217,7 @@ long CountTriangles(vtkRenderer* renderer)
         count += pd->GetNumberOfPolys() + pd->GetNumberOfStrips();
       }
     }
-  }
+  });
   return count;
 }
 
@@ -854,17 +862,12 @@ std::vector<EffectRow> MeasureEffects(vtkRenderWindow* window, const Settings& s
     vtkNew<vtkRenderer> renderer;
     const double radius = PostFXDemo::BuildDefaultScene(renderer);
     // Nothing bright: the lamp is the only HDR object; make it ordinary.
-    vtkActorCollection* actors = renderer->GetActors();
-    actors->InitTraversal();
-    while (vtkActor* actor = actors->GetNextActor())
-    {
-      double c[3];
-      actor->GetProperty()->GetColor(c);
-      if (c[0] > 1.0)
+    ForEachActor(renderer, [](vtkActor* actor) {
+      if (actor->GetProperty()->GetColor()[0] > 1.0)
       {
         actor->GetProperty()->SetColor(0.9, 0.8, 0.6);
       }
-    }
+    });
     window->AddRenderer(renderer);
     renderer->SetPass(timed);
     vtkNew<vtkRenderStepsPass> steps;
@@ -900,12 +903,7 @@ std::vector<EffectRow> MeasureEffects(vtkRenderWindow* window, const Settings& s
   {
     vtkNew<vtkRenderer> renderer;
     const double radius = PostFXDemo::BuildDefaultScene(renderer);
-    vtkActorCollection* actors = renderer->GetActors();
-    actors->InitTraversal();
-    while (vtkActor* actor = actors->GetNextActor())
-    {
-      actor->GetProperty()->SetOpacity(0.5);
-    }
+    ForEachActor(renderer, [](vtkActor* actor) { actor->GetProperty()->SetOpacity(0.5); });
     window->AddRenderer(renderer);
     renderer->SetPass(timed);
     vtkNew<vtkRenderStepsPass> steps;

@@ -1,5 +1,7 @@
 #include "PostFXTestUtilities.h"
 
+#include "PostFXDemoScene.h"
+
 #include "vtkActor.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -158,6 +160,12 @@ vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::str
     return nullptr;
   }
   return reader->GetOutput();
+}
+
+DefaultSceneWithAO::DefaultSceneWithAO()
+{
+  this->AO->SetRadius(PostFXDemo::BuildDefaultScene(this->Renderer));
+  this->AO->SetDelegatePass(this->Steps);
 }
 
 bool Check(bool condition, const std::string& message)

@@ -2,7 +2,11 @@
 #ifndef PostFXTestUtilities_h
 #define PostFXTestUtilities_h
 
+#include "vtkNew.h"
+#include "vtkPostFXSSAOPass.h"
 #include "vtkRenderPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -69,6 +73,19 @@ protected:
  * "meshes/bunny.ply"; prints the path and returns nullptr when unreadable.
  */
 vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath);
+
+/**
+ * The default procedural scene with the first link of the usual chain:
+ * render steps -> Crytek SSAO at the scene's AO radius (not yet set on the
+ * renderer: tests choose the top of the chain).
+ */
+struct DefaultSceneWithAO
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkPostFXSSAOPass> AO;
+  DefaultSceneWithAO();
+};
 
 /** Fail-fast check: prints the message and returns false when !condition. */
 bool Check(bool condition, const std::string& message);

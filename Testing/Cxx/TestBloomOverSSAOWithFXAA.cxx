@@ -1,5 +1,4 @@
 // The full chain: VTK's FXAA <- seed bloom <- Crytek SSAO <- vtkRenderStepsPass.
-#include "PostFXDemoScene.h"
 #include "PostFXImageTest.h"
 
 #include "vtkNew.h"
@@ -10,11 +9,9 @@
 
 int TestBloomOverSSAOWithFXAA(int argc, char* argv[])
 {
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
-  ao->SetDelegatePass(steps);
+  PostFXTest::DefaultSceneWithAO scene;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkPostFXSSAOPass* ao = scene.AO;
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetMethodToSeed();
   bloom->SetDelegatePass(ao);

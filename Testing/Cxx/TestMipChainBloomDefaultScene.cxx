@@ -1,5 +1,4 @@
 // MipChain bloom (the default method) over Crytek AO on the default scene.
-#include "PostFXDemoScene.h"
 #include "PostFXImageTest.h"
 
 #include "vtkNew.h"
@@ -9,11 +8,9 @@
 
 int TestMipChainBloomDefaultScene(int argc, char* argv[])
 {
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
-  ao->SetDelegatePass(steps);
+  PostFXTest::DefaultSceneWithAO scene;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkPostFXSSAOPass* ao = scene.AO;
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetDelegatePass(ao);
   return PostFXTest::RunImageTest(argc, argv, renderer, bloom);

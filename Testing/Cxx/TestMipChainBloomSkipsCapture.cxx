@@ -4,7 +4,6 @@
 // window, the threshold is tested on the AO's scene color). When something
 // turns bright, the next frame captures and blooms again; the picture of a
 // skipped frame is the AO-only picture.
-#include "PostFXDemoScene.h"
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
@@ -25,11 +24,9 @@
 
 int TestMipChainBloomSkipsCapture(int, char*[])
 {
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
-  ao->SetDelegatePass(steps);
+  PostFXTest::DefaultSceneWithAO scene;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkPostFXSSAOPass* ao = scene.AO;
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetThreshold(5.0); // the lamp (4, 2.6, 1) is below: nothing blooms
   bloom->SetKnee(0.0);

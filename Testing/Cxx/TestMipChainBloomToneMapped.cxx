@@ -1,6 +1,5 @@
 // HDR stays HDR until tone mapping: VTK's vtkToneMappingPass (generic filmic)
 // over MipChain bloom over Crytek AO, on the default scene.
-#include "PostFXDemoScene.h"
 #include "PostFXImageTest.h"
 
 #include "vtkNew.h"
@@ -11,11 +10,9 @@
 
 int TestMipChainBloomToneMapped(int argc, char* argv[])
 {
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
-  ao->SetDelegatePass(steps);
+  PostFXTest::DefaultSceneWithAO scene;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkPostFXSSAOPass* ao = scene.AO;
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetDelegatePass(ao);
   vtkNew<vtkToneMappingPass> toneMapping;

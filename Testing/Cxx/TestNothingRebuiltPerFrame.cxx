@@ -2,7 +2,6 @@
 // chain (MipChain bloom over Crytek AO) no shader is rebuilt and no target is
 // created or resized after the first frame; a resize only resizes; changing the
 // AO method rebuilds just the AO shader.
-#include "PostFXDemoScene.h"
 #include "PostFXTestUtilities.h"
 
 #include "vtkCamera.h"
@@ -16,11 +15,9 @@
 
 int TestNothingRebuiltPerFrame(int, char*[])
 {
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
-  ao->SetDelegatePass(steps);
+  PostFXTest::DefaultSceneWithAO scene;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkPostFXSSAOPass* ao = scene.AO;
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetDelegatePass(ao);
   renderer->SetPass(bloom);

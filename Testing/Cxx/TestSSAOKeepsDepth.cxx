@@ -1,6 +1,5 @@
 // Passes after PostFX depth-test against the scene: the window's depth buffer
 // after SSAO (and after bloom over SSAO) equals the depth of the plain render.
-#include "PostFXDemoScene.h"
 #include "PostFXTestUtilities.h"
 
 #include "vtkFloatArray.h"
@@ -26,11 +25,10 @@ vtkSmartPointer<vtkFloatArray> Depth(vtkRenderWindow* window)
 
 int TestSSAOKeepsDepth(int, char*[])
 {
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetRadius(PostFXDemo::BuildDefaultScene(renderer));
-  ao->SetDelegatePass(steps);
+  PostFXTest::DefaultSceneWithAO scene;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkPostFXSSAOPass* ao = scene.AO;
+  vtkRenderStepsPass* steps = scene.Steps;
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetDelegatePass(ao);
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 160, 120);

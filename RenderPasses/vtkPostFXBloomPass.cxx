@@ -25,21 +25,6 @@ vtkStandardNewMacro(vtkPostFXBloomPass);
 
 namespace
 {
-vtkTextureObject* NewColorLevel(vtkOpenGLRenderWindow* renWin, int width, int height)
-{
-  vtkTextureObject* tex = vtkTextureObject::New();
-  tex->SetContext(renWin);
-  tex->SetWrapS(vtkTextureObject::ClampToEdge);
-  tex->SetWrapT(vtkTextureObject::ClampToEdge);
-  tex->SetMinificationFilter(vtkTextureObject::Linear);
-  tex->SetMagnificationFilter(vtkTextureObject::Linear);
-  tex->SetInternalFormat(GL_RGBA16F);
-  tex->SetFormat(GL_RGBA);
-  tex->SetDataType(GL_HALF_FLOAT);
-  tex->Allocate2D(width, height, 4, VTK_FLOAT);
-  return tex;
-}
-
 void ReleaseLevels(std::vector<vtkTextureObject*>& levels, vtkWindow* w)
 {
   for (vtkTextureObject* tex : levels)
@@ -179,10 +164,10 @@ void vtkPostFXBloomPass::AllocateChain(vtkOpenGLRenderWindow* renWin, int width,
   for (int i = 0; i < levels; ++i)
   {
     const int w = std::max(1, width >> (i + 1)), h = std::max(1, height >> (i + 1));
-    this->Down.push_back(NewColorLevel(renWin, w, h));
+    this->Down.push_back(vtkPostFXQuad::NewTarget(renWin, w, h, 4));
     if (i + 1 < levels)
     {
-      this->Up.push_back(NewColorLevel(renWin, w, h));
+      this->Up.push_back(vtkPostFXQuad::NewTarget(renWin, w, h, 4));
     }
   }
 }

@@ -140,17 +140,19 @@ void vtkPostFXQuad::DrawOutput(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkPostFXQuad::NewScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
+vtkTextureObject* vtkPostFXQuad::NewTarget(
+  vtkOpenGLRenderWindow* renWin, int width, int height, int components)
 {
+  const bool color = components == 4;
   vtkTextureObject* tex = vtkTextureObject::New();
   tex->SetContext(renWin);
   tex->SetWrapS(vtkTextureObject::ClampToEdge);
   tex->SetWrapT(vtkTextureObject::ClampToEdge);
   tex->SetMinificationFilter(vtkTextureObject::Linear);
   tex->SetMagnificationFilter(vtkTextureObject::Linear);
-  tex->SetInternalFormat(GL_R16F);
-  tex->SetFormat(GL_RED);
+  tex->SetInternalFormat(color ? GL_RGBA16F : GL_R16F);
+  tex->SetFormat(color ? GL_RGBA : GL_RED);
   tex->SetDataType(GL_HALF_FLOAT);
-  tex->Allocate2D(width, height, 1, VTK_FLOAT);
+  tex->Allocate2D(width, height, color ? 4 : 1, VTK_FLOAT);
   return tex;
 }

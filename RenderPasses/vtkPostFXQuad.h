@@ -66,8 +66,18 @@ public:
    */
   void DrawOutput(const vtkRenderState* s);
 
-  /** A single-channel 16-bit float render target. */
-  static vtkTextureObject* NewScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height);
+  /**
+   * A 16-bit float render target, linearly filtered, clamped at the edges:
+   * R16F for 1 component, RGBA16F for 4.
+   */
+  static vtkTextureObject* NewTarget(
+    vtkOpenGLRenderWindow* renWin, int width, int height, int components);
+
+  /** A single-channel 16-bit float render target (NewTarget with 1 component). */
+  static vtkTextureObject* NewScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
+  {
+    return NewTarget(renWin, width, height, 1);
+  }
 
 private:
   std::unique_ptr<vtkOpenGLQuadHelper> Helper;

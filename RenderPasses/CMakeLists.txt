@@ -19,8 +19,11 @@ set(shaders
   vtkPostFXBloomUpsampleFS
   vtkPostFXCrytekAOFS
   vtkPostFXDepthOnlyAOFS
-  vtkPostFXGBufferNormalFS
+  vtkPostFXGBufferDepthCodeFS
+  vtkPostFXGBufferMeshFS
   vtkPostFXGBufferReadFS
+  vtkPostFXGBufferVolumeExitFS
+  vtkPostFXGBufferVolumeRayFS
   vtkPostFXHemisphereAOFS
   vtkPostFXHorizonAOFS
   vtkPostFXSeedBloomFS)

@@ -136,7 +136,7 @@ protected:
   vtkPostFXBloomPass();
   ~vtkPostFXBloomPass() override;
 
-  bool NeedsNormals() const override { return false; }
+  bool NeedsGeometry() const override { return false; }
   bool NeedsCapture(const vtkRenderState* s) override;
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color);

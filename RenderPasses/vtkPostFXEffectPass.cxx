@@ -66,14 +66,14 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
 
   // Normals are written where the meshes are drawn: by the innermost PostFX
   // G-buffer of a directly chained group of effects.
-  const bool normals = this->NeedsNormals() || this->NormalsRequestedByOuterEffect;
+  const bool normals = this->NeedsGeometry() || this->GeometryRequestedByOuterEffect;
   vtkPostFXEffectPass* innerEffect = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
   if (innerEffect)
   {
-    innerEffect->NormalsRequestedByOuterEffect = normals;
+    innerEffect->GeometryRequestedByOuterEffect = normals;
   }
   this->GBuffer->SetDelegatePass(this->DelegatePass);
-  this->GBuffer->SetCaptureNormals(normals && !innerEffect);
+  this->GBuffer->SetCaptureGeometry(normals && !innerEffect);
   this->GBuffer->Render(s);
   if (!this->GBuffer->IsValid())
   {

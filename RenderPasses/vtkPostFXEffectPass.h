@@ -60,7 +60,7 @@ protected:
   ~vtkPostFXEffectPass() override;
 
   /** Whether the effect reads the normal target this frame. */
-  virtual bool NeedsNormals() const = 0;
+  virtual bool NeedsGeometry() const = 0;
 
   /**
    * Whether this frame needs the capture at all. When not, the delegate draws
@@ -79,7 +79,7 @@ protected:
   vtkPostFXGBufferPass* GBuffer = nullptr;
   bool WarnedNoDelegate = false;
   // Set by an outer PostFX effect that reads this chain's normals.
-  bool NormalsRequestedByOuterEffect = false;
+  bool GeometryRequestedByOuterEffect = false;
 
 private:
   vtkPostFXEffectPass(const vtkPostFXEffectPass&) = delete;

@@ -13,7 +13,13 @@
 #include "vtkCamera.h"
 #include "vtk_glew.h"
 
-#include "vtkPostFXGBufferNormalFS.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPostFXGBufferDepthCodeFS.h"
+#include "vtkPostFXGBufferMeshFS.h"
+#include "vtkPostFXGBufferVolumeExitFS.h"
+#include "vtkPostFXGBufferVolumeRayFS.h"
+#include "vtkPostFXMath.h"
+#include "vtkVolumeMapper.h"
 
 #include <string>
 
@@ -25,6 +31,19 @@ namespace
 // Inserted after the mapper's lighting code by PreReplaceShaderValues, filled
 // in by PostReplaceShaderValues once the mapper has declared its variables.
 const char* const GBufferTag = "//PostFX::GBuffer::Impl";
+// Marks a volume shader that PreReplaceShaderValues prepared for the capture.
+const char* const VolumeTag = "//PostFX::GBuffer::Volume";
+
+// Background of the view-depth target: "infinitely far" in each encoding.
+float BackgroundDepthCode(bool parallel)
+{
+  return parallel ? 1e30f : 0.f;
+}
+
+bool IsVolumeMapper(vtkAbstractMapper* mapper)
+{
+  return vtkOpenGLGPUVolumeRayCastMapper::SafeDownCast(mapper) != nullptr;
+}
 
 vtkTextureObject* NewTarget(vtkOpenGLRenderWindow* renWin)
 {
@@ -45,7 +64,8 @@ vtkPostFXGBufferPass::vtkPostFXGBufferPass() = default;
 vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
 {
   this->SetDelegatePass(nullptr);
-  if (this->FrameBuffer || this->ColorTexture || this->NormalTexture || this->DepthTexture)
+  if (this->FrameBuffer || this->ColorTexture || this->NormalTexture || this->ViewDepthTexture ||
+    this->DepthTexture)
   {
     vtkErrorMacro("vtkPostFXGBufferPass destroyed before ReleaseGraphicsResources() was called.");
   }
@@ -57,7 +77,8 @@ void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DelegatePass: " << (this->DelegatePass ? this->DelegatePass->GetClassName() : "(none)")
      << "\n";
-  os << indent << "CaptureNormals: " << (this->CaptureNormals ? "On" : "Off") << "\n";
+  os << indent << "CaptureGeometry: " << (this->CaptureGeometry ? "On" : "Off") << "\n";
+  os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "Valid: " << (this->Valid ? "yes" : "no") << "\n";
 }
@@ -97,7 +118,7 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
     this->ColorTexture->Allocate2D(width, height, 4, VTK_FLOAT);
     ++this->NumberOfTargetCreations;
   }
-  if (this->CaptureNormals && !this->NormalTexture)
+  if (this->CaptureGeometry && !this->NormalTexture)
   {
     // RGBA rather than RGB: RGB16F is not a required color-renderable format.
     this->NormalTexture = NewTarget(renWin);
@@ -105,6 +126,18 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
     this->NormalTexture->SetFormat(GL_RGBA);
     this->NormalTexture->SetDataType(GL_HALF_FLOAT);
     this->NormalTexture->Allocate2D(width, height, 4, VTK_FLOAT);
+    ++this->NumberOfTargetCreations;
+  }
+  if (this->CaptureGeometry && !this->ViewDepthTexture)
+  {
+    this->ViewDepthTexture = NewTarget(renWin);
+    // Linear: the stored code is affine in screen space on a plane (see header).
+    this->ViewDepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    this->ViewDepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->ViewDepthTexture->SetInternalFormat(GL_R32F);
+    this->ViewDepthTexture->SetFormat(GL_RED);
+    this->ViewDepthTexture->SetDataType(GL_FLOAT);
+    this->ViewDepthTexture->Allocate2D(width, height, 1, VTK_FLOAT);
     ++this->NumberOfTargetCreations;
   }
   if (!this->DepthTexture)
@@ -127,9 +160,10 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   // Resize() is a no-op when the size did not change.
   this->ColorTexture->Resize(width, height);
   this->DepthTexture->Resize(width, height);
-  if (this->CaptureNormals)
+  if (this->CaptureGeometry)
   {
     this->NormalTexture->Resize(width, height);
+    this->ViewDepthTexture->Resize(width, height);
   }
   this->Size[0] = width;
   this->Size[1] = height;
@@ -166,19 +200,26 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   }
 
   this->AllocateTargets(renWin, region[2], region[3]);
-  this->CurrentParallel = ren->GetActiveCamera()->GetParallelProjection() != 0;
+  vtkCamera* camera = ren->GetActiveCamera();
+  const vtkPostFXMath::Projection projection = vtkPostFXMath::ProjectionFromMatrix(
+    camera->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+  this->CurrentParallel = projection.Parallel;
+  this->CurrentDepthTerms[0] = static_cast<float>(projection.DepthA);
+  this->CurrentDepthTerms[1] = static_cast<float>(projection.DepthB);
   vtkOpenGLState* ostate = renWin->GetState();
 
   ostate->PushFramebufferBindings();
   this->FrameBuffer->Bind();
   this->FrameBuffer->AddColorAttachment(0, this->ColorTexture);
-  if (this->CaptureNormals)
+  if (this->CaptureGeometry)
   {
     this->FrameBuffer->AddColorAttachment(1, this->NormalTexture);
+    this->FrameBuffer->AddColorAttachment(2, this->ViewDepthTexture);
   }
   else
   {
     this->FrameBuffer->RemoveColorAttachment(1);
+    this->FrameBuffer->RemoveColorAttachment(2);
   }
   this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
   // Keeps the FBO's LastSize (what nested passes and VTK's camera pass read)
@@ -192,21 +233,8 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
     return;
   }
 
-  // Start from a known state even if the delegate does not clear: black,
-  // far depth, and "no normal" (zero vector) everywhere.
-  {
-    vtkOpenGLState::ScopedglViewport vsaver(ostate);
-    vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
-    vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-    ostate->vtkglDisable(GL_SCISSOR_TEST);
-    ostate->vtkglViewport(0, 0, region[2], region[3]);
-    ostate->vtkglDepthMask(GL_TRUE);
-    this->FrameBuffer->ActivateDrawBuffers(this->CaptureNormals ? 2 : 1);
-    ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
-    ostate->vtkglClearDepth(1.0);
-    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  }
+  // Start from a known state even if the delegate does not clear.
+  this->ClearTargets(region[2], region[3]);
   // The delegate's own clear (the background) must only touch the color:
   // normal-writing mappers switch to two draw buffers in SetShaderParameters.
   this->FrameBuffer->ActivateDrawBuffers(1);
@@ -217,13 +245,13 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   fboState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   fboState.SetFrameBuffer(this->FrameBuffer);
 
-  if (this->CaptureNormals)
+  if (this->CaptureGeometry)
   {
     this->PreRender(&fboState);
   }
   this->DelegatePass->Render(&fboState);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  if (this->CaptureNormals)
+  if (this->CaptureGeometry)
   {
     this->PostRender(&fboState);
   }
@@ -236,16 +264,86 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::ClearTargets(int width, int height)
+{
+  // Black, far depth, "no normal" (zero vector) and a background view depth.
+  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
+  vtkOpenGLState::ScopedglViewport vsaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
+  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglViewport(0, 0, width, height);
+  ostate->vtkglDepthMask(GL_TRUE);
+  this->FrameBuffer->ActivateDrawBuffers(this->CaptureGeometry ? 3 : 1);
+  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (this->CaptureGeometry)
+  {
+    const float background[4] = { BackgroundDepthCode(this->CurrentParallel), 0.f, 0.f, 0.f };
+    glClearBufferfv(GL_COLOR, 2, background);
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::PreReplaceShaderValues(std::string&, std::string&,
   std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
-  if (this->CaptureNormals && vtkOpenGLPolyDataMapper::SafeDownCast(mapper) &&
+  if (!this->CaptureGeometry)
+  {
+    return true;
+  }
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) &&
     fragmentShader.find(GBufferTag) == std::string::npos)
   {
     // After lighting, where the mapper has its final view-space normal.
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
       std::string("//VTK::Light::Impl\n  ") + GBufferTag + "\n", false);
   }
+  else if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) == std::string::npos)
+  {
+    this->InjectVolumeCapture(fragmentShader, mapper);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper)
+{
+  // Only blend modes that composite along the ray have a "first surface".
+  const int blendMode = vtkVolumeMapper::SafeDownCast(mapper)->GetBlendMode();
+  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    if (!this->WarnedVolumeBlendMode)
+    {
+      vtkWarningMacro("Volumes in MIP, MinIP, average, additive or slice blend mode have no "
+                      "surface: they get no ambient occlusion and do not occlude (use "
+                      "composite or isosurface blending for AO).");
+      this->WarnedVolumeBlendMode = true;
+    }
+    return false;
+  }
+  // The ray-casting template's hooks: inside the sample loop after compositing,
+  // and after the final color is written. Both exist in VTK 9.1's template; a
+  // template without them is left alone.
+  if (fragmentShader.find("//VTK::DepthPass::Impl") == std::string::npos ||
+    fragmentShader.find("//VTK::DepthPass::Exit") == std::string::npos)
+  {
+    return false;
+  }
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
+    std::string("//VTK::Output::Dec\n") + VolumeTag + "\n" + vtkPostFXGBufferDepthCodeFS +
+      "uniform float postfxOpacityThreshold;\n"
+      "bool postfxVolumeHit = false;\n"
+      "float postfxPreviousAlpha = 0.0;\n"
+      "vec3 postfxHitPosition = vec3(0.0);\n",
+    false);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl",
+    std::string("//VTK::DepthPass::Impl\n") + vtkPostFXGBufferVolumeRayFS, false);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Exit",
+    std::string("//VTK::DepthPass::Exit\n") + vtkPostFXGBufferVolumeExitFS, false);
   return true;
 }
 
@@ -253,7 +351,30 @@ bool vtkPostFXGBufferPass::PreReplaceShaderValues(std::string&, std::string&,
 bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
   std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
-  if (!this->CaptureNormals || !vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
+  if (!this->CaptureGeometry)
+  {
+    return true;
+  }
+  if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) != std::string::npos &&
+    fragmentShader.find("uniform sampler3D in_volume[1];") == std::string::npos)
+  {
+    // vtkMultiVolume: several inputs, no single scalar field to take a
+    // gradient of. Undo the capture (the shader still compiles without it).
+    if (!this->WarnedMultiVolume)
+    {
+      vtkWarningMacro("vtkMultiVolume inputs get no ambient occlusion: the G-buffer captures "
+                      "single-input volumes only.");
+      this->WarnedMultiVolume = true;
+    }
+    for (const char* snippet : { vtkPostFXGBufferVolumeRayFS, vtkPostFXGBufferVolumeExitFS })
+    {
+      vtkShaderProgram::Substitute(fragmentShader, snippet, "", false);
+    }
+    vtkShaderProgram::Substitute(
+      fragmentShader, "uniform float postfxOpacityThreshold;", "", false);
+    return true;
+  }
+  if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
     fragmentShader.find(GBufferTag) == std::string::npos)
   {
     return true;
@@ -261,26 +382,20 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
 
   const bool hasPosition = fragmentShader.find("vertexVC") != std::string::npos;
   const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
-  std::string code;
-  if (hasPosition || hasNormal)
-  {
-    code = vtkPostFXGBufferNormalFS;
-    // Prefer the mapper's own (interpolated, possibly flipped) normal; fall
-    // back to the triangle normal from screen-space derivatives.
-    vtkShaderProgram::Substitute(code, "POSTFX_NORMAL_EXPRESSION",
-      hasNormal ? "normalVCVSOutput" : "cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))");
-    vtkShaderProgram::Substitute(
-      code, "POSTFX_POSITION_EXPRESSION", hasPosition ? "vertexVC.xyz" : "vec3(0.0, 0.0, -1.0)");
-    vtkShaderProgram::Substitute(code, "POSTFX_FLIP_TO_VIEWER", hasNormal ? "false" : "true");
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
-      "//VTK::Output::Dec\nuniform int postfxParallel;\n", false);
-  }
-  else
-  {
-    // Alpha 1: VTK keeps blending on for opaque geometry, and alpha 0 would
-    // leave the normal of the surface behind in place.
-    code = "  gl_FragData[1] = vec4(0.0, 0.0, 0.0, 1.0); // no normal for this primitive\n";
-  }
+  std::string code = vtkPostFXGBufferMeshFS;
+  // Prefer the mapper's own (interpolated, possibly flipped) normal; fall back
+  // to the triangle normal from screen-space derivatives of the position, or
+  // to "unknown" without a position.
+  vtkShaderProgram::Substitute(code, "POSTFX_NORMAL_EXPRESSION",
+    hasNormal ? "normalVCVSOutput"
+              : (hasPosition ? "cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))" : "vec3(0.0)"));
+  vtkShaderProgram::Substitute(
+    code, "POSTFX_POSITION_EXPRESSION", hasPosition ? "vertexVC.xyz" : "vec3(0.0, 0.0, -1.0)");
+  vtkShaderProgram::Substitute(code, "POSTFX_FLIP_TO_VIEWER", hasNormal ? "false" : "true");
+  vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION",
+    hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)");
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
+    std::string("//VTK::Output::Dec\n") + vtkPostFXGBufferDepthCodeFS, false);
   vtkShaderProgram::Substitute(fragmentShader, GBufferTag, code, false);
   return true;
 }
@@ -303,15 +418,21 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
 {
   // Other passes (translucency, VTK's own FBOs) may draw with our key set:
   // only touch draw buffers while our FBO is the one being drawn into.
-  if (!this->CaptureNormals || !this->IsBoundForDrawing())
+  if (!this->CaptureGeometry || !this->IsBoundForDrawing() || !program)
   {
     return true;
   }
-  const bool writesNormal = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
-  this->FrameBuffer->ActivateDrawBuffers(writesNormal ? 2 : 1);
-  if (writesNormal && program && program->IsUniformUsed("postfxParallel"))
+  // Shaders that write the geometry targets declare postfxParallel.
+  const bool writesGeometry = program->IsUniformUsed("postfxParallel");
+  this->FrameBuffer->ActivateDrawBuffers(writesGeometry ? 3 : 1);
+  if (writesGeometry)
   {
     program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
+    program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
+    if (IsVolumeMapper(mapper))
+    {
+      program->SetUniformf("postfxOpacityThreshold", static_cast<float>(this->VolumeOpacityThreshold));
+    }
   }
   return true;
 }
@@ -330,7 +451,8 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
     this->FrameBuffer->Delete();
     this->FrameBuffer = nullptr;
   }
-  for (vtkTextureObject** tex : { &this->ColorTexture, &this->NormalTexture, &this->DepthTexture })
+  for (vtkTextureObject** tex :
+    { &this->ColorTexture, &this->NormalTexture, &this->ViewDepthTexture, &this->DepthTexture })
   {
     if (*tex)
     {

@@ -6,17 +6,28 @@
  * vtkRenderStepsPass) is rendered into an FBO the size of the renderer's
  * viewport with
  *
- * | attachment | format             | content                                   |
- * |------------|--------------------|-------------------------------------------|
- * | color 0    | RGBA16F            | the lit scene, HDR (values above 1 kept)  |
- * | color 1    | RGBA16F (optional) | view-space unit normal; (0,0,0) if unknown |
- * | depth      | DEPTH_COMPONENT32F | window-space depth                        |
+ * | attachment | format             | content                                         |
+ * |------------|--------------------|-------------------------------------------------|
+ * | color 0    | RGBA16F            | the lit scene, HDR (values above 1 kept)        |
+ * | color 1    | RGBA16F (geometry) | view-space unit normal; (0,0,0) if unknown      |
+ * | color 2    | R32F (geometry)    | view depth code: 1/d (perspective) or d (parallel) |
+ * | depth      | DEPTH_COMPONENT32F | window-space depth (for later depth tests)      |
  *
- * Normals come from shader replacement on VTK's OpenGL polydata mappers
- * through the vtkOpenGLRenderPass hooks; they are written only when
- * CaptureNormals is on, so an effect that does not read them costs nothing.
- * Positions are never stored: readers rebuild them from the depth and the
- * camera projection (see vtkPostFXMath and shaders/gbuffer_read.glsl).
+ * The geometry targets (normal and view depth, d = distance in front of the
+ * camera) come from shader replacement through the vtkOpenGLRenderPass hooks,
+ * on VTK's OpenGL polydata mappers and on vtkOpenGLGPUVolumeRayCastMapper
+ * (composite and isosurface blending: the first point along each ray where
+ * the accumulated opacity reaches VolumeOpacityThreshold, with the normal of
+ * the scalar gradient there). They are written only when CaptureGeometry is
+ * on, so an effect that does not read them costs nothing.
+ *
+ * The view depth is stored as a float, not rebuilt from window depth: window
+ * depth loses all precision for extreme near/far ratios (docs/stability.md).
+ * 1/d (perspective) and d (parallel) are affine in screen space on a plane, so
+ * linear filtering between texels is exact on planes. The background holds
+ * 0 (perspective) or 1e30 (parallel). Positions are never stored: readers
+ * rebuild them from the view depth and the projection (see vtkPostFXMath and
+ * shaders/vtkPostFXGBufferReadFS.glsl).
  *
  * This pass draws nothing to the current framebuffer; the effect passes own
  * one and read its textures after Render().
@@ -48,11 +59,24 @@ public:
 
   ///@{
   /**
-   * Write view-space normals into color attachment 1. Default: on.
+   * Write the geometry targets (view-space normals into color attachment 1,
+   * view depth into color attachment 2). Default: on.
    */
-  vtkSetMacro(CaptureNormals, bool);
-  vtkGetMacro(CaptureNormals, bool);
-  vtkBooleanMacro(CaptureNormals, bool);
+  vtkSetMacro(CaptureGeometry, bool);
+  vtkGetMacro(CaptureGeometry, bool);
+  vtkBooleanMacro(CaptureGeometry, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Accumulated opacity at which a volume ray writes its depth and normal
+   * (composite and isosurface blend modes). Lower values put the AO surface on
+   * the faint front of a soft transfer function, higher values deeper in.
+   * Default 0.5: the depth at which half of the light along the ray has been
+   * absorbed. Clamped to [0.01, 0.99] (VTK stops rays at 0.996).
+   */
+  vtkSetClampMacro(VolumeOpacityThreshold, double, 0.01, 0.99);
+  vtkGetMacro(VolumeOpacityThreshold, double);
   ///@}
 
   /**
@@ -69,11 +93,15 @@ public:
 
   ///@{
   /**
-   * The G-buffer textures (nullptr before the first Render()). The normal
-   * texture is nullptr while CaptureNormals is off.
+   * The G-buffer textures (nullptr before the first Render()). The normal and
+   * view-depth textures are nullptr while CaptureGeometry is off.
    */
   vtkTextureObject* GetColorTexture() { return this->ColorTexture; }
-  vtkTextureObject* GetNormalTexture() { return this->CaptureNormals ? this->NormalTexture : nullptr; }
+  vtkTextureObject* GetNormalTexture() { return this->CaptureGeometry ? this->NormalTexture : nullptr; }
+  vtkTextureObject* GetViewDepthTexture()
+  {
+    return this->CaptureGeometry ? this->ViewDepthTexture : nullptr;
+  }
   vtkTextureObject* GetDepthTexture() { return this->DepthTexture; }
   ///@}
 
@@ -121,11 +149,17 @@ protected:
 
   bool AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
   bool IsBoundForDrawing() const;
+  void ClearTargets(int width, int height);
+  bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
 
   vtkRenderPass* DelegatePass = nullptr;
-  bool CaptureNormals = true;
+  bool CaptureGeometry = true;
   bool Valid = false;
-  bool CurrentParallel = false; // camera projection of the frame being captured
+  double VolumeOpacityThreshold = 0.5;
+  bool CurrentParallel = false;     // camera projection of the frame being captured
+  float CurrentDepthTerms[2] = {};  // its vtkPostFXMath::Projection DepthA, DepthB
+  bool WarnedVolumeBlendMode = false;
+  bool WarnedMultiVolume = false;
   int NumberOfTargetCreations = 0;
   int NumberOfCaptures = 0;
   int NumberOfTargetResizes = 0;
@@ -134,6 +168,7 @@ protected:
   vtkOpenGLFramebufferObject* FrameBuffer = nullptr;
   vtkTextureObject* ColorTexture = nullptr;
   vtkTextureObject* NormalTexture = nullptr;
+  vtkTextureObject* ViewDepthTexture = nullptr;
   vtkTextureObject* DepthTexture = nullptr;
 
 private:

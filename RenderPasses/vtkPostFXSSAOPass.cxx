@@ -276,7 +276,7 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   }
   int size[2];
   this->GBuffer->GetSize(size);
-  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
   depth->Activate();
   this->RandomMap->Activate();
   vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
@@ -323,7 +323,7 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
   }
   int size[2];
   this->GBuffer->GetSize(size);
-  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
   vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
   depth->Activate();
   vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
@@ -372,7 +372,7 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
   depth->Activate();
   occlusion->Activate();
   program->SetUniformi("sceneColor", color->GetTextureUnit());
-  program->SetUniformi("gbufferDepth", depth->GetTextureUnit());
+  program->SetUniformi("sceneDepth", depth->GetTextureUnit());
   program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
   program->SetUniformi("occlusionOnly", this->OutputMode == OcclusionOnly ? 1 : 0);
 

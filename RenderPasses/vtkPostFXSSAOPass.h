@@ -217,7 +217,7 @@ protected:
   vtkPostFXSSAOPass();
   ~vtkPostFXSSAOPass() override;
 
-  bool NeedsNormals() const override { return this->Method != DepthOnly; }
+  bool NeedsGeometry() const override { return true; } // every method reads the view depth
   bool NeedsCapture(const vtkRenderState* s) override;
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;

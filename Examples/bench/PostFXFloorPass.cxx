@@ -21,10 +21,12 @@ void PostFXFloorPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindo
 {
   vtkShaderProgram* program = this->Quad->Use(renWin, PostFXBenchFloorFS, this);
   vtkTextureObject* color = this->GBuffer->GetColorTexture();
-  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
-  // Without normals, the depth texture stands in (the shader reads it anyway).
+  // With the geometry targets, what the AO methods read (normal, view depth);
+  // without, the window depth stands in for both (the shader reads them anyway).
+  vtkTextureObject* depth = this->ReadNormals ? this->GetSceneGBuffer()->GetViewDepthTexture()
+                                              : this->GBuffer->GetDepthTexture();
   vtkTextureObject* normal = this->ReadNormals ? this->GetSceneGBuffer()->GetNormalTexture() : depth;
-  if (!program || !normal)
+  if (!program || !normal || !depth)
   {
     return;
   }

@@ -24,7 +24,7 @@ public:
 protected:
   PostFXFloorPass();
   ~PostFXFloorPass() override;
-  bool NeedsNormals() const override { return this->ReadNormals; }
+  bool NeedsGeometry() const override { return this->ReadNormals; }
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   void ReleaseEffectResources(vtkWindow* w) override;
 

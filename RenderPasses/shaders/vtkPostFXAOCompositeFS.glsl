@@ -6,7 +6,7 @@ in vec2 texCoord;
 //VTK::Output::Dec
 uniform sampler2D sceneColor;
 uniform sampler2D occlusionMap;
-uniform sampler2D gbufferDepth;
+uniform sampler2D sceneDepth; // window depth
 uniform int occlusionOnly;
 
 void main()
@@ -15,5 +15,5 @@ void main()
   float accessibility = 1.0 - texture(occlusionMap, texCoord).r;
   gl_FragData[0] = occlusionOnly == 1 ? vec4(vec3(accessibility), 1.0)
                                       : vec4(color.rgb * accessibility, color.a);
-  gl_FragDepth = texture(gbufferDepth, texCoord).r;
+  gl_FragDepth = texture(sceneDepth, texCoord).r;
 }

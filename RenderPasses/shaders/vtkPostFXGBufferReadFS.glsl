@@ -1,6 +1,11 @@
-// Reading the PostFX G-buffer. Positions are rebuilt from the 32-bit depth and
-// four projection terms (vtkPostFXMath::Projection mirrors these functions), so
-// nothing far from the origin is ever stored in 16 bits.
+// Reading the PostFX G-buffer. Positions are rebuilt from the stored view depth
+// and the projection terms (vtkPostFXMath::Projection mirrors these functions),
+// so nothing far from the origin is ever stored in 16 bits.
+//
+// gbufferDepth is the G-buffer's view-depth target. Its texels hold a "depth
+// code": 1/d for perspective cameras, d for parallel ones (d = distance in
+// front of the camera), float32 with its full relative precision at any
+// near/far ratio; the background is 0 (perspective) or 1e30 (parallel).
 uniform sampler2D gbufferDepth;
 uniform vec4 projectionScaleDepth; // P00, P11, P22, P23
 uniform vec2 projectionCenter;     // P02, P12 (perspective) or -P03, -P13 (parallel)
@@ -8,19 +13,14 @@ uniform int projectionParallel;    // 1 for a parallel camera
 uniform vec2 gbufferTexelSize;     // 1 / G-buffer size in pixels
 
 // Distance in front of the camera, in view (= world) units.
-float linearDepth(float windowDepth)
+float linearDepth(float depthCode)
 {
-  float ndcZ = 2.0 * windowDepth - 1.0;
-  if (projectionParallel == 1)
-  {
-    return (projectionScaleDepth.w - ndcZ) / projectionScaleDepth.z;
-  }
-  return projectionScaleDepth.w / (projectionScaleDepth.z + ndcZ);
+  return projectionParallel == 1 ? depthCode : 1.0 / depthCode;
 }
 
-vec3 viewPosition(vec2 uv, float windowDepth)
+vec3 viewPosition(vec2 uv, float depthCode)
 {
-  float depth = linearDepth(windowDepth);
+  float depth = linearDepth(depthCode);
   vec2 xy = (2.0 * uv - 1.0 + projectionCenter) / projectionScaleDepth.xy;
   return vec3(projectionParallel == 1 ? xy : xy * depth, -depth);
 }
@@ -47,23 +47,23 @@ vec2 snapToTexel(vec2 uv)
   return (floor(uv / gbufferTexelSize) + 0.5) * gbufferTexelSize;
 }
 
-// Window depth 1 is the cleared far plane: no surface was drawn there.
-bool isBackground(float windowDepth)
+// The cleared value: no surface was drawn there (NaN counts as background).
+bool isBackground(float depthCode)
 {
-  return !(windowDepth < 1.0);
+  return projectionParallel == 1 ? !(depthCode < 1e29) : !(depthCode > 0.0);
 }
 
 // The visible surface at uv, in view space: false for the background and where
 // no normal is known (normals: the G-buffer's normal target).
 bool surfaceAt(vec2 uv, sampler2D normals, out vec3 position, out vec3 normal)
 {
-  float windowDepth = texture(gbufferDepth, uv).r;
+  float depthCode = texture(gbufferDepth, uv).r;
   vec3 storedNormal = texture(normals, uv).xyz;
-  if (isBackground(windowDepth) || dot(storedNormal, storedNormal) < 0.25)
+  if (isBackground(depthCode) || dot(storedNormal, storedNormal) < 0.25)
   {
     return false;
   }
-  position = viewPosition(uv, windowDepth);
+  position = viewPosition(uv, depthCode);
   normal = normalize(storedNormal);
   return true;
 }

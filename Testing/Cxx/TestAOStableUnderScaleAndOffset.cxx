@@ -1,12 +1,13 @@
 // Numerical stability: the same scene (floor, wall, sphere) in other units and
 // far from the origin gives the same AO. The geometry itself is scaled by
 // 1e-6 .. 1e6 (camera and radius with it) or translated by 1e4 .. 1e7 along
-// (1, 1, 1), or seen with a near plane at 1e-3 of the far one, and every AO
-// method's occlusion image must match the one at scale 1 and the origin within
-// PSNR >= 40 dB; the same with a parallel camera against the parallel image
-// (docs/stability.md lists the measured values). Also checks that no value is
-// NaN or infinite. Near/far ratios of 1e-5 and 1e-7 are measured and printed,
-// not asserted: a known limit of window-space depth, see docs/stability.md.
+// (1, 1, 1), or seen with a near plane at 1e-3 and 1e-5 of the far one, or in
+// a deep frustum (far = 1e7 near), and every AO method's occlusion image must
+// match the one at scale 1 and the origin within PSNR >= 40 dB; the same with a
+// parallel camera against the parallel image (docs/stability.md lists the
+// measured values). Also checks that no value is NaN or infinite. A near plane
+// at 1e-7 of the far one is measured and printed, not asserted: there the
+// rasterizer's own depth test z-fights (see below and docs/stability.md).
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
@@ -40,6 +41,7 @@ struct Placement
   double Scale;
   double Offset;
   double NearOverFar = 0.0; // > 0: clipping range [ratio * far, far] instead of VTK's fit
+  double FarOverNear = 0.0; // > 0: clipping range [near, ratio * near], near = 0.5 (deep scene)
   bool Parallel = false;
   bool Asserted = true; // false: measured and printed only (a known limit, docs/stability.md)
 };
@@ -94,6 +96,11 @@ vtkSmartPointer<vtkImageData> Occlusion(vtkRenderWindow* window, int method, con
     const double farPlane = 30.0 * p.Scale;
     camera->SetClippingRange(p.NearOverFar * farPlane, farPlane);
   }
+  if (p.FarOverNear > 0.0)
+  {
+    const double nearPlane = 0.5 * p.Scale;
+    camera->SetClippingRange(nearPlane, p.FarOverNear * nearPlane);
+  }
   camera->SetParallelProjection(p.Parallel);
   camera->SetParallelScale(3.0 * p.Scale);
 
@@ -119,10 +126,14 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
   const std::vector<Placement> placements = { { "scale 1e-6", 1e-6, 0 }, { "scale 1e-3", 1e-3, 0 },
     { "scale 1e3", 1e3, 0 }, { "scale 1e6", 1e6, 0 }, { "offset 1e4", 1, 1e4 },
     { "offset 1e6", 1, 1e6 }, { "offset 1e7", 1, 1e7 }, { "near/far 1e-3", 1, 0, 1e-3 },
-    { "par. x1e3", 1e3, 0, 0.0, true }, { "par. +1e6", 1, 1e6, 0.0, true },
-    // Known limit: a 32-bit window-space depth cannot hold these ranges
-    // (z_w = 1 - n/d rounds to a few values); see docs/stability.md.
-    { "near/far 1e-5", 1, 0, 1e-5, false, false }, { "near/far 1e-7", 1, 0, 1e-7, false, false } };
+    { "near/far 1e-5", 1, 0, 1e-5 }, { "deep 1e7", 1, 0, 0.0, 1e7 }, { "deep 1e7 x1e6", 1e6, 0, 0.0, 1e7 },
+    { "par. x1e3", 1e3, 0, 0.0, 0.0, true }, { "par. +1e6", 1, 1e6, 0.0, 0.0, true },
+    { "par. deep 1e7", 1, 0, 0.0, 1e7, true },
+    // Known limit of the rasterizer, not of PostFX: with the near plane at
+    // 3e-6 the 32-bit depth test itself resolves depth to about one unit at
+    // the scene, so surfaces near each other z-fight and the visible surfaces
+    // differ from the reference (docs/stability.md).
+    { "near/far 1e-7", 1, 0, 1e-7, 0.0, false, false } };
   const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(nullptr, 160, 120);
   bool ok = true;
@@ -136,7 +147,7 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
   std::vector<vtkSmartPointer<vtkImageData>> parallelReference;
   for (int method = 0; method < 4; ++method)
   {
-    parallelReference.push_back(Occlusion(window, method, { "reference", 1, 0, 0.0, true }));
+    parallelReference.push_back(Occlusion(window, method, { "reference", 1, 0, 0.0, 0.0, true }));
     reference.push_back(Occlusion(window, method, { "reference", 1, 0 }));
     PostFXTest::Statistics s = PostFXTest::Measure(reference.back(), 0, 0, 159, 119);
     ok &= PostFXTest::Check(s.Max > 0.1, std::string(names[method]) + " shows occlusion at scale 1");

@@ -125,7 +125,7 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   ao->Print(aoText);
   for (const char* name :
     { "Method", "Quality", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode",
-      "ReuseUnchangedOcclusion", "GBuffer", "CaptureNormals" })
+      "ReuseUnchangedOcclusion", "GBuffer", "CaptureGeometry" })
   {
     EXPECT_NE(aoText.str().find(name), std::string::npos) << name;
   }

@@ -1,6 +1,10 @@
 #include "vtkPostFXGBufferPass.h"
 
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
@@ -149,7 +153,12 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
     // texel centres, where filtering returns the texel itself.
     this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
     this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Float32);
+    // 32-bit fixed point: the format of the depth copy that VTK 9.1's
+    // vtkOpenGLGPUVolumeRayCastMapper blits from the bound framebuffer to end
+    // its rays at opaque geometry. A blit between other formats fails and the
+    // volumes vanish (TestVolumeBoxMatchesMeshBox). It also resolves window
+    // depth near 1 256 times finer than a 32-bit float would.
+    this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Fixed32);
     ++this->NumberOfTargetCreations;
   }
   if (this->Size[0] != width || this->Size[1] != height)
@@ -264,6 +273,34 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
+{
+  vtkTextureObject* depth = this->GetViewDepthTexture();
+  if (!image || !depth || !depth->GetContext() || !this->Valid)
+  {
+    return false;
+  }
+  depth->GetContext()->MakeCurrent();
+  image->SetDimensions(this->Size[0], this->Size[1], 1);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("ViewDepth");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(this->Size[0]) * this->Size[1]);
+  depth->Activate();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, values->GetPointer(0));
+  depth->Deactivate();
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    // Decode as shaders/vtkPostFXGBufferReadFS.glsl does.
+    const float code = values->GetValue(i);
+    const bool background = this->CurrentParallel ? !(code < 1e29f) : !(code > 0.f);
+    values->SetValue(i, background ? 0.f : (this->CurrentParallel ? code : 1.f / code));
+  }
+  image->GetPointData()->SetScalars(values);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXGBufferPass::ClearTargets(int width, int height)
 {
   // Black, far depth, "no normal" (zero vector) and a background view depth.
@@ -337,8 +374,8 @@ bool vtkPostFXGBufferPass::InjectVolumeCapture(std::string& fragmentShader, vtkA
     std::string("//VTK::Output::Dec\n") + VolumeTag + "\n" + vtkPostFXGBufferDepthCodeFS +
       "uniform float postfxOpacityThreshold;\n"
       "bool postfxVolumeHit = false;\n"
-      "float postfxPreviousAlpha = 0.0;\n"
-      "vec3 postfxHitPosition = vec3(0.0);\n",
+      "float postfxAlphaBefore = 0.0;\n"
+      "vec3 postfxCrossingSample = vec3(0.0);\n",
     false);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl",
     std::string("//VTK::DepthPass::Impl\n") + vtkPostFXGBufferVolumeRayFS, false);
@@ -372,6 +409,15 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
     }
     vtkShaderProgram::Substitute(
       fragmentShader, "uniform float postfxOpacityThreshold;", "", false);
+    return true;
+  }
+  if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) != std::string::npos)
+  {
+    // Bisection needs the template's single-component opacity lookup.
+    const bool singleComponent =
+      fragmentShader.find("float computeOpacity(vec4 scalar)") != std::string::npos &&
+      fragmentShader.find("scalar = vec4(scalar.r);") != std::string::npos;
+    vtkShaderProgram::Substitute(fragmentShader, "POSTFX_BISECT_SURFACE", singleComponent ? "1" : "0");
     return true;
   }
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||

@@ -38,6 +38,7 @@
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkOpenGLRenderPass.h"
 
+class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
@@ -104,6 +105,14 @@ public:
   }
   vtkTextureObject* GetDepthTexture() { return this->DepthTexture; }
   ///@}
+
+  /**
+   * Copy the last capture's view depth into `image` (a float array
+   * "ViewDepth", one value per pixel, bottom row first): the distance in front
+   * of the camera of the surface seen there, 0 where nothing was drawn.
+   * Returns false without a capture or with CaptureGeometry off.
+   */
+  bool ReadViewDepth(vtkImageData* image);
 
   /**
    * Size of the last G-buffer in pixels.

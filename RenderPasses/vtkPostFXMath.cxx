@@ -46,7 +46,13 @@ double vtkPostFXMath::LinearDepth(const Projection& p, double windowDepth)
 void vtkPostFXMath::ViewPosition(
   const Projection& p, double u, double v, double windowDepth, double position[3])
 {
-  const double depth = LinearDepth(p, windowDepth);
+  ViewPositionAtDistance(p, u, v, LinearDepth(p, windowDepth), position);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXMath::ViewPositionAtDistance(
+  const Projection& p, double u, double v, double depth, double position[3])
+{
   const double scale = p.Parallel ? 1.0 : depth;
   position[0] = (2.0 * u - 1.0 + p.XCenter) / p.XScale * scale;
   position[1] = (2.0 * v - 1.0 + p.YCenter) / p.YScale * scale;

@@ -55,6 +55,10 @@ public:
   static void ViewPosition(const Projection& p, double u, double v, double windowDepth,
     double position[3]);
 
+  /** The same for a point at a known distance in front of the camera. */
+  static void ViewPositionAtDistance(
+    const Projection& p, double u, double v, double depth, double position[3]);
+
   /**
    * A size x size tile of random 2D unit vectors (2 floats per texel, row
    * major), the seed's "random map". Deterministic for a seed on every platform

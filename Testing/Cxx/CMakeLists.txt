@@ -32,7 +32,10 @@ set(math_tests
 # Numerical-stability cases (docs/stability.md), labelled "stress".
 set(stress_tests
   TestAOStableUnderScaleAndOffset)
-set(all_tests ${image_tests} ${math_tests} ${stress_tests})
+# Volumes in the G-buffer (ray-cast depth and normals), labelled "volume".
+set(volume_tests
+  TestVolumeBoxMatchesMeshBox)
+set(all_tests ${image_tests} ${math_tests} ${stress_tests} ${volume_tests})
 
 set(test_files)
 foreach (test IN LISTS all_tests)
@@ -42,8 +45,9 @@ create_test_sourcelist(driver_sources PostFXCxxTests.cxx ${test_files})
 add_executable(PostFXCxxTests ${driver_sources} PostFXTestUtilities.cxx)
 target_link_libraries(PostFXCxxTests PRIVATE
   PostFX::RenderPasses PostFX::Filters PostFXDemoScene
-  VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl)
-vtk_module_autoinit(TARGETS PostFXCxxTests MODULES VTK::RenderingOpenGL2)
+  VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+  VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl)
+vtk_module_autoinit(TARGETS PostFXCxxTests MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
 set(baseline_dir "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 set(data_dir "${PROJECT_SOURCE_DIR}/../shared/data")
@@ -53,6 +57,10 @@ foreach (test IN LISTS image_tests)
   add_test(NAME PostFX.${test}
     COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}" -V "${baseline_dir}/${test}.png")
   set_tests_properties(PostFX.${test} PROPERTIES LABELS "image;render")
+endforeach ()
+foreach (test IN LISTS volume_tests)
+  add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")
+  set_tests_properties(PostFX.${test} PROPERTIES LABELS "volume;render")
 endforeach ()
 foreach (test IN LISTS stress_tests)
   add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")

@@ -1,0 +1,268 @@
+// A volume that is a solid box (opacity 1 inside) resting on a mesh floor must
+// enter the G-buffer like a mesh box of the same size: its view depth matches
+// the mesh box's within the ray caster's sample distance, and the contact
+// darkening it casts on the floor matches the mesh box's. A volume with zero
+// opacity everywhere writes no depth and gets no AO.
+#include "PostFXTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCubeSource.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXMath.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace
+{
+// The box [-1, 1] x [0, 1.5] x [-1, 1] on the floor y = 0.
+const double BoxBounds[6] = { -1.0, 1.0, 0.0, 1.5, -1.0, 1.0 };
+const double Spacing = 0.05;
+const double SampleDistance = 0.01;
+const double Radius = 0.6;
+const int Width = 320, Height = 240;
+
+// Point scalars 1 inside the box, 0 outside, with the grid offset by half a
+// spacing so the trilinear 0.5 level lies exactly on the box faces.
+vtkSmartPointer<vtkImageData> BoxField()
+{
+  vtkNew<vtkImageData> field;
+  const double margin = 2.5 * Spacing;
+  field->SetOrigin(BoxBounds[0] - margin, BoxBounds[2] - margin, BoxBounds[4] - margin);
+  field->SetSpacing(Spacing, Spacing, Spacing);
+  int dims[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double extent = BoxBounds[2 * axis + 1] - BoxBounds[2 * axis] + 2 * margin;
+    dims[axis] = static_cast<int>(std::lround(extent / Spacing)) + 1;
+  }
+  field->SetDimensions(dims);
+  field->AllocateScalars(VTK_FLOAT, 1);
+  float* values = static_cast<float*>(field->GetScalarPointer());
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        double p[3];
+        const int ijk[3] = { i, j, k };
+        field->GetPoint(field->ComputePointId(const_cast<int*>(ijk)), p);
+        bool inside = true;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          inside = inside && p[axis] > BoxBounds[2 * axis] && p[axis] < BoxBounds[2 * axis + 1];
+        }
+        *values++ = inside ? 1.f : 0.f;
+      }
+    }
+  }
+  return field.Get();
+}
+
+vtkSmartPointer<vtkVolume> BoxVolume(double opacityInside)
+{
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  mapper->SetInputData(BoxField());
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(SampleDistance);
+  vtkNew<vtkPiecewiseFunction> opacity; // a step at 0.5
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.499, 0.0);
+  opacity->AddPoint(0.501, opacityInside);
+  opacity->AddPoint(1.0, opacityInside);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.8, 0.8, 0.8);
+  color->AddRGBPoint(1.0, 0.8, 0.8, 0.8);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->GetProperty()->SetScalarOpacity(opacity);
+  volume->GetProperty()->SetColor(color);
+  volume->GetProperty()->SetInterpolationTypeToLinear();
+  volume->GetProperty()->ShadeOn();
+  return volume.Get();
+}
+
+vtkSmartPointer<vtkActor> BoxMesh()
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetBounds(BoxBounds);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  return actor.Get();
+}
+
+struct Capture
+{
+  vtkNew<vtkImageData> ViewDepth;
+  vtkNew<vtkImageData> Occlusion;
+};
+
+// Renders the floor plus `box` (nullptr: the floor alone) with Horizon AO.
+void Render(vtkRenderWindow* window, vtkRenderer* renderer, vtkProp* box, Capture& out)
+{
+  renderer->RemoveAllViewProps();
+  const double floorOrigin[3] = { -6, 0, -6 }, floorP1[3] = { 6, 0, -6 }, floorP2[3] = { -6, 0, 6 };
+  renderer->AddActor(PostFXTest::MakePlane(floorOrigin, floorP1, floorP2));
+  if (box)
+  {
+    renderer->AddViewProp(box);
+  }
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetDelegatePass(steps);
+  ao->SetMethod(vtkPostFXSSAOPass::Horizon);
+  ao->SetRadius(Radius);
+  renderer->SetPass(ao);
+  window->Render();
+  ao->ReadOcclusion(out.Occlusion);
+  ao->GetSceneGBuffer()->ReadViewDepth(out.ViewDepth);
+  renderer->SetPass(nullptr);
+  ao->ReleaseGraphicsResources(window);
+}
+
+float Value(vtkImageData* image, int x, int y)
+{
+  return static_cast<float*>(image->GetScalarPointer())[y * Width + x];
+}
+
+// World position of the surface seen at pixel (x, y) at view depth d.
+void WorldPoint(vtkRenderer* renderer, int x, int y, double d, double world[3])
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const vtkPostFXMath::Projection p = vtkPostFXMath::ProjectionFromMatrix(
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
+  double view[4] = { 0, 0, 0, 1 };
+  vtkPostFXMath::ViewPositionAtDistance(p, (x + 0.5) / Width, (y + 0.5) / Height, d, view);
+  vtkNew<vtkMatrix4x4> viewToWorld;
+  vtkMatrix4x4::Invert(camera->GetViewTransformMatrix(), viewToWorld);
+  double w[4];
+  viewToWorld->MultiplyPoint(view, w);
+  world[0] = w[0];
+  world[1] = w[1];
+  world[2] = w[2];
+}
+
+// Distance in the floor plane from (x, z) to the box's footprint.
+double FootprintDistance(double x, double z)
+{
+  const double dx = std::max(std::fabs(x) - BoxBounds[1], 0.0);
+  const double dz = std::max(std::fabs(z) - BoxBounds[5], 0.0);
+  return std::sqrt(dx * dx + dz * dz);
+}
+}
+
+int TestVolumeBoxMatchesMeshBox(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(3.5, 4.0, 6.0);
+  camera->SetFocalPoint(0, 0.5, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetClippingRange(1.0, 30.0);
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
+
+  Capture floorOnly, meshBox, volumeBox, clearVolume;
+  Render(window, renderer, nullptr, floorOnly);
+  Render(window, renderer, BoxMesh(), meshBox);
+  Render(window, renderer, BoxVolume(1.0), volumeBox);
+  Render(window, renderer, BoxVolume(0.0), clearVolume);
+
+  // Depth: box pixels away from silhouettes (all 3x3 neighbours on the box).
+  double maxDepthError = 0.0, sumDepthError = 0.0;
+  long boxPixels = 0;
+  // Contact band: floor pixels whose point lies within the AO radius of the
+  // box's footprint (and not under it).
+  double meshBand = 0.0, volumeBand = 0.0, bandDifference = 0.0;
+  long bandPixels = 0;
+  double clearDepthError = 0.0, clearOcclusionError = 0.0;
+  for (int y = 1; y < Height - 1; ++y)
+  {
+    for (int x = 1; x < Width - 1; ++x)
+    {
+      clearDepthError = std::max(clearDepthError,
+        static_cast<double>(std::fabs(Value(clearVolume.ViewDepth, x, y) - Value(floorOnly.ViewDepth, x, y))));
+      clearOcclusionError = std::max(clearOcclusionError,
+        static_cast<double>(std::fabs(Value(clearVolume.Occlusion, x, y) - Value(floorOnly.Occlusion, x, y))));
+      bool interior = true;
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const float mesh = Value(meshBox.ViewDepth, x + dx, y + dy);
+          interior = interior && mesh > 0.f &&
+            std::fabs(mesh - Value(floorOnly.ViewDepth, x + dx, y + dy)) > 1e-3f;
+        }
+      }
+      const float meshDepth = Value(meshBox.ViewDepth, x, y);
+      if (interior)
+      {
+        const double error = std::fabs(Value(volumeBox.ViewDepth, x, y) - meshDepth);
+        maxDepthError = std::max(maxDepthError, error);
+        sumDepthError += error;
+        ++boxPixels;
+        continue;
+      }
+      if (meshDepth <= 0.f || std::fabs(meshDepth - Value(floorOnly.ViewDepth, x, y)) > 1e-4f)
+      {
+        continue; // background or box
+      }
+      double world[3];
+      WorldPoint(renderer, x, y, meshDepth, world);
+      const double distance = FootprintDistance(world[0], world[2]);
+      if (distance > 0.02 && distance < Radius)
+      {
+        meshBand += Value(meshBox.Occlusion, x, y);
+        volumeBand += Value(volumeBox.Occlusion, x, y);
+        bandDifference += std::fabs(Value(meshBox.Occlusion, x, y) - Value(volumeBox.Occlusion, x, y));
+        ++bandPixels;
+      }
+    }
+  }
+  const double meanDepthError = boxPixels ? sumDepthError / boxPixels : 1e30;
+  meshBand /= std::max(bandPixels, 1L);
+  volumeBand /= std::max(bandPixels, 1L);
+  bandDifference /= std::max(bandPixels, 1L);
+  std::printf("box pixels %ld: view depth error max %.5f, mean %.5f (sample distance %.3f)\n",
+    boxPixels, maxDepthError, meanDepthError, SampleDistance);
+  std::printf("contact band %ld pixels: mean AO mesh box %.4f, volume box %.4f, mean |diff| %.4f\n",
+    bandPixels, meshBand, volumeBand, bandDifference);
+  std::printf("transparent volume vs floor only: max view depth diff %g, max AO diff %g\n",
+    clearDepthError, clearOcclusionError);
+
+  bool ok = true;
+  ok &= PostFXTest::Check(boxPixels > 5000, "the box covers the image centre");
+  // The crossing is bisected between the two samples that straddle it, so
+  // flat faces match to a small fraction of a sample (measured mean 0.0005,
+  // 0.05 sample distances). The largest errors sit on the box's edges, which
+  // trilinear interpolation of a voxelized box rounds off by up to about half
+  // a voxel (measured max 0.030 = 0.6 voxel spacings).
+  ok &= PostFXTest::Check(meanDepthError <= 0.1 * SampleDistance, "mean depth error within 0.1 sample");
+  ok &= PostFXTest::Check(maxDepthError <= 0.75 * Spacing, "max depth error (edges) within 0.75 voxel");
+  ok &= PostFXTest::Check(bandPixels > 1000, "the contact band is visible");
+  ok &= PostFXTest::Check(meshBand > 0.1, "the mesh box darkens the floor next to it");
+  // Measured: mean AO 0.1222 (mesh) vs 0.1196 (volume), mean |diff| 0.0034.
+  ok &= PostFXTest::Check(bandDifference <= 0.01, "contact darkening matches the mesh box");
+  ok &= PostFXTest::Check(clearDepthError == 0.0, "a transparent volume writes no depth");
+  ok &= PostFXTest::Check(clearOcclusionError == 0.0, "a transparent volume changes no AO");
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  return ok ? 0 : 1;
+}

@@ -1,19 +1,25 @@
-// postfx-view: render the default PostFX scene, or a mesh, with SSAO and bloom.
+// postfx-view: render the default PostFX scene, a mesh, a volume, or a volume
+// with meshes inside it, with SSAO and bloom.
 //
 //   postfx-view [--ao crytek|depth|hemisphere|horizon|off] [--bloom mipchain|seed|off] [--size WxH]
-//               [--output FILE.png|FILE.exr] [--input MESH] [--radius R]
-//               [--up x|y|z] [--ao-only] [--fxaa]
+//               [--output FILE.png|FILE.exr] [--input MESH|VOLUME]... [--radius R]
+//               [--up [-]x|y|z] [--ao-only] [--fxaa]
+//               [--tf ramp|skin|bone|glow|points:V:O,...] [--blend composite|mip|minip|average]
+//               [--iso VALUE] [--volume-threshold T] [--bloom-threshold T]
 //
 // With --output it renders once offscreen and writes the image; otherwise it
 // opens a window (keys: a = cycle AO method, b = cycle bloom, o = toggle the
 // AO-only view, q = quit).
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
+#include "PostFXVolumeScene.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkAppendPolyData.h"
 #include "vtkGenericDataObjectReader.h"
+#include "vtkImageData.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -28,15 +34,19 @@
 #include "vtkRenderer.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -59,19 +69,37 @@ struct Options
   int Width = 1024;
   int Height = 768;
   double Radius = -1.0; // < 0: the scene's suggestion
-  int Up = 1;           // the mesh's up axis: 0 = x, 1 = y, 2 = z
+  int Up = -1;          // up axis: 0 = x, 1 = y, 2 = z; < 0: y for meshes, z for volumes
+  int UpSign = 1;       // --up -z: the axis points down
   int Quality = vtkPostFXSSAOPass::High;
   std::string Output;
-  std::string Input;
+  std::vector<std::string> Inputs; // meshes and at most one volume
+  std::string TransferFunction = "ramp";
+  int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
+  double IsoValue = 0.0;
+  bool Iso = false;
+  double VolumeThreshold = 0.5;
+  double BloomThreshold = -1.0; // < 0: the pass's default
 };
+
+bool ParsePositive(const std::string& text, double low, double high, double& out)
+{
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' && out >= low && out <= high;
+}
 
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-view: " << problem << "\n"
             << "usage: postfx-view [--ao crytek|depth|hemisphere|horizon|off] [--bloom mipchain|seed|off] [--size WxH]\n"
-            << "                   [--output FILE.png|FILE.exr] [--input MESH.{ply,vtp,stl,obj,vtk}]\n"
+            << "                   [--output FILE.png|FILE.exr]\n"
+            << "                   [--input MESH.{ply,vtp,stl,obj,vtk} | VOLUME.{vti,mhd,mha,nrrd,nhdr,vtk} | headsq/quarter.1]...\n"
             << "                   [--radius WORLD_UNITS] [--quality low|medium|high|ultra]\n"
-            << "                   [--up x|y|z] [--ao-only] [--fxaa]\n";
+            << "                   [--up [-]x|y|z] [--ao-only] [--fxaa]\n"
+            << "                   [--tf " << PostFXDemo::TransferFunctionPresets() << "]\n"
+            << "                   [--blend composite|mip|minip|average] [--iso VALUE]\n"
+            << "                   [--volume-threshold 0.01..0.99] [--bloom-threshold T]\n";
   return 2;
 }
 
@@ -145,8 +173,61 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     }
     else if (flag == "--input")
     {
-      if (!value(options.Input))
+      if (!value(v))
         return false;
+      options.Inputs.push_back(v);
+    }
+    else if (flag == "--tf")
+    {
+      if (!value(options.TransferFunction))
+        return false;
+    }
+    else if (flag == "--blend")
+    {
+      if (!value(v))
+        return false;
+      const char* names[] = { "composite", "mip", "minip", "average" };
+      const auto found = std::find(std::begin(names), std::end(names), v);
+      if (found == std::end(names))
+      {
+        problem = "bad --blend '" + v + "' (composite, mip, minip or average)";
+        return false;
+      }
+      // vtkVolumeMapper's order: COMPOSITE, MAXIMUM_INTENSITY, MINIMUM_INTENSITY, AVERAGE_INTENSITY.
+      options.BlendMode = static_cast<int>(found - std::begin(names));
+    }
+    else if (flag == "--iso")
+    {
+      if (!value(v))
+        return false;
+      char* end = nullptr;
+      options.IsoValue = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(options.IsoValue))
+      {
+        problem = "bad --iso '" + v + "' (a scalar value of the volume)";
+        return false;
+      }
+      options.Iso = true;
+    }
+    else if (flag == "--volume-threshold")
+    {
+      if (!value(v))
+        return false;
+      if (!ParsePositive(v, 0.01, 0.99, options.VolumeThreshold))
+      {
+        problem = "bad --volume-threshold '" + v + "' (an opacity in [0.01, 0.99])";
+        return false;
+      }
+    }
+    else if (flag == "--bloom-threshold")
+    {
+      if (!value(v))
+        return false;
+      if (!ParsePositive(v, 0.0, 1e6, options.BloomThreshold))
+      {
+        problem = "bad --bloom-threshold '" + v + "' (a brightness >= 0)";
+        return false;
+      }
     }
     else if (flag == "--radius")
     {
@@ -177,12 +258,15 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     {
       if (!value(v))
         return false;
-      if (v != "x" && v != "y" && v != "z")
+      const bool down = !v.empty() && v[0] == '-';
+      const std::string axis = down ? v.substr(1) : v;
+      if (axis != "x" && axis != "y" && axis != "z")
       {
-        problem = "bad --up '" + v + "' (x, y or z)";
+        problem = "bad --up '" + v + "' (x, y, z, -x, -y or -z)";
         return false;
       }
-      options.Up = v[0] - 'x';
+      options.Up = axis[0] - 'x';
+      options.UpSign = down ? -1 : 1;
     }
     else if (flag == "--ao-only")
     {
@@ -276,6 +360,81 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& prob
     return nullptr;
   }
   return mesh;
+}
+
+// The scene from the inputs: the default scene, a mesh on a floor, or a volume
+// (with the meshes and --iso surface inside it). Returns the AO radius it suits.
+bool BuildScene(vtkRenderer* renderer, const Options& o, double& radius, std::string& problem)
+{
+  if (o.Inputs.empty())
+  {
+    if (o.Iso)
+    {
+      problem = "--iso needs a volume --input";
+      return false;
+    }
+    radius = PostFXDemo::BuildDefaultScene(renderer);
+    return true;
+  }
+  vtkSmartPointer<vtkImageData> image;
+  vtkNew<vtkAppendPolyData> meshes;
+  int meshCount = 0;
+  for (const std::string& input : o.Inputs)
+  {
+    if (PostFXDemo::IsVolumePath(input))
+    {
+      if (image)
+      {
+        problem = "one volume at a time ('" + input + "' is the second)";
+        return false;
+      }
+      image = PostFXDemo::ReadVolume(input, problem);
+      if (!image)
+      {
+        return false;
+      }
+    }
+    else
+    {
+      vtkSmartPointer<vtkPolyData> mesh = ReadMesh(input, problem);
+      if (!mesh)
+      {
+        return false;
+      }
+      meshes->AddInputData(mesh);
+      ++meshCount;
+    }
+  }
+  if (!image)
+  {
+    if (o.Iso)
+    {
+      problem = "--iso needs a volume --input";
+      return false;
+    }
+    meshes->Update();
+    radius = PostFXDemo::BuildMeshScene(renderer, meshes->GetOutput(), o.Up < 0 ? 1 : o.Up);
+    return true;
+  }
+  if (o.Iso)
+  {
+    meshes->AddInputData(PostFXDemo::Isosurface(image, o.IsoValue));
+    ++meshCount;
+  }
+  vtkSmartPointer<vtkVolume> volume =
+    PostFXDemo::MakeVolume(image, o.TransferFunction, o.BlendMode, problem);
+  if (!volume)
+  {
+    return false;
+  }
+  vtkSmartPointer<vtkPolyData> inside;
+  if (meshCount > 0)
+  {
+    meshes->Update();
+    inside = meshes->GetOutput();
+  }
+  radius = PostFXDemo::BuildVolumeScene(renderer, volume, inside, o.Up < 0 ? 2 : o.Up, o.UpSign);
+  return true;
 }
 
 // The pass chain, built in one place: [FXAA] <- [bloom] <- [SSAO] <- render steps.
@@ -384,21 +543,17 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   viewer.Renderer = renderer;
   double radius = 0.0;
-  if (o.Input.empty())
+  if (!BuildScene(renderer, o, radius, problem))
   {
-    radius = PostFXDemo::BuildDefaultScene(renderer);
-  }
-  else
-  {
-    vtkSmartPointer<vtkPolyData> mesh = ReadMesh(o.Input, problem);
-    if (!mesh)
-    {
-      std::cerr << "postfx-view: " << problem << "\n";
-      return 1;
-    }
-    radius = PostFXDemo::BuildMeshScene(renderer, mesh, o.Up);
+    std::cerr << "postfx-view: " << problem << "\n";
+    return 1;
   }
   viewer.Passes.AO->SetRadius(o.Radius > 0.0 ? o.Radius : radius);
+  viewer.Passes.AO->SetVolumeOpacityThreshold(o.VolumeThreshold);
+  if (o.BloomThreshold >= 0.0)
+  {
+    viewer.Passes.Bloom->SetThreshold(o.BloomThreshold);
+  }
   viewer.Passes.Apply(renderer, o);
 
   vtkNew<vtkRenderWindow> window;

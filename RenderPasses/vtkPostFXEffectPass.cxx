@@ -64,16 +64,20 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     return;
   }
 
-  // Normals are written where the meshes are drawn: by the innermost PostFX
+  // Geometry is written where the meshes are drawn: by the innermost PostFX
   // G-buffer of a directly chained group of effects.
-  const bool normals = this->NeedsGeometry() || this->GeometryRequestedByOuterEffect;
+  const bool geometry = this->NeedsGeometry() || this->GeometryRequestedByOuterEffect;
+  const double threshold = this->NeedsGeometry() ? this->GetCaptureVolumeOpacityThreshold()
+                                                 : this->VolumeOpacityThresholdOfOuterEffect;
   vtkPostFXEffectPass* innerEffect = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
   if (innerEffect)
   {
-    innerEffect->GeometryRequestedByOuterEffect = normals;
+    innerEffect->GeometryRequestedByOuterEffect = geometry;
+    innerEffect->VolumeOpacityThresholdOfOuterEffect = threshold;
   }
   this->GBuffer->SetDelegatePass(this->DelegatePass);
-  this->GBuffer->SetCaptureGeometry(normals && !innerEffect);
+  this->GBuffer->SetCaptureGeometry(geometry && !innerEffect);
+  this->GBuffer->SetVolumeOpacityThreshold(threshold);
   this->GBuffer->Render(s);
   if (!this->GBuffer->IsValid())
   {

@@ -49,7 +49,7 @@ public:
 
   /**
    * The G-buffer that saw the geometry: this pass's own, or, when the delegate
-   * is another PostFX effect, that effect's scene G-buffer. Normals are only
+   * is another PostFX effect, that effect's scene G-buffer. Geometry (normals, view depth) is only
    * ever written there (the outer captures see a full-screen quad, not
    * meshes), so effects read normals from it.
    */
@@ -59,8 +59,11 @@ protected:
   vtkPostFXEffectPass();
   ~vtkPostFXEffectPass() override;
 
-  /** Whether the effect reads the normal target this frame. */
+  /** Whether the effect reads the geometry targets (normal, view depth). */
   virtual bool NeedsGeometry() const = 0;
+
+  /** The volume opacity threshold the effect wants the geometry captured at. */
+  virtual double GetCaptureVolumeOpacityThreshold() const { return 0.5; }
 
   /**
    * Whether this frame needs the capture at all. When not, the delegate draws
@@ -80,6 +83,7 @@ protected:
   bool WarnedNoDelegate = false;
   // Set by an outer PostFX effect that reads this chain's normals.
   bool GeometryRequestedByOuterEffect = false;
+  double VolumeOpacityThresholdOfOuterEffect = 0.5;
 
 private:
   vtkPostFXEffectPass(const vtkPostFXEffectPass&) = delete;

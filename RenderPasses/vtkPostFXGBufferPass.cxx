@@ -246,7 +246,7 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   this->ClearTargets(region[2], region[3]);
   // The delegate's own clear (the background) must only touch the color:
   // normal-writing mappers switch to two draw buffers in SetShaderParameters.
-  this->FrameBuffer->ActivateDrawBuffers(1);
+  this->ActivateTargets(false);
 
   // The delegate renders into this FBO: a state carrying it makes VTK's camera
   // pass use the FBO's size and origin instead of the window viewport's.
@@ -265,7 +265,7 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
     this->PostRender(&fboState);
   }
 
-  this->FrameBuffer->ActivateDrawBuffers(1);
+  this->ActivateTargets(false);
   ostate->PopFramebufferBindings();
   this->Valid = true;
   ++this->NumberOfCaptures;
@@ -301,6 +301,18 @@ bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
 }
 
 //------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::ActivateTargets(bool geometry)
+{
+  // Always three entries, GL_NONE for the closed ones: VTK 9.1's draw-buffer
+  // cache compares only the first n entries, so shrinking from three buffers
+  // to one is skipped and shaders that do not write the geometry targets
+  // would leave garbage in them (seen with MIP volumes).
+  unsigned int buffers[3] = { GL_COLOR_ATTACHMENT0, geometry ? GL_COLOR_ATTACHMENT1 : GL_NONE,
+    geometry ? GL_COLOR_ATTACHMENT2 : GL_NONE };
+  this->FrameBuffer->GetContext()->GetState()->vtkDrawBuffers(3, buffers, this->FrameBuffer);
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXGBufferPass::ClearTargets(int width, int height)
 {
   // Black, far depth, "no normal" (zero vector) and a background view depth.
@@ -312,7 +324,7 @@ void vtkPostFXGBufferPass::ClearTargets(int width, int height)
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglViewport(0, 0, width, height);
   ostate->vtkglDepthMask(GL_TRUE);
-  this->FrameBuffer->ActivateDrawBuffers(this->CaptureGeometry ? 3 : 1);
+  this->ActivateTargets(this->CaptureGeometry);
   ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -353,14 +365,7 @@ bool vtkPostFXGBufferPass::InjectVolumeCapture(std::string& fragmentShader, vtkA
   if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
     blendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
   {
-    if (!this->WarnedVolumeBlendMode)
-    {
-      vtkWarningMacro("Volumes in MIP, MinIP, average, additive or slice blend mode have no "
-                      "surface: they get no ambient occlusion and do not occlude (use "
-                      "composite or isosurface blending for AO).");
-      this->WarnedVolumeBlendMode = true;
-    }
-    return false;
+    return false; // reported by vtkPostFXSSAOPass, the pass that reads the surface
   }
   // The ray-casting template's hooks: inside the sample loop after compositing,
   // and after the final color is written. Both exist in VTK 9.1's template; a
@@ -470,7 +475,7 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
   }
   // Shaders that write the geometry targets declare postfxParallel.
   const bool writesGeometry = program->IsUniformUsed("postfxParallel");
-  this->FrameBuffer->ActivateDrawBuffers(writesGeometry ? 3 : 1);
+  this->ActivateTargets(writesGeometry);
   if (writesGeometry)
   {
     program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);

@@ -159,6 +159,7 @@ protected:
   bool AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
   bool IsBoundForDrawing() const;
   void ClearTargets(int width, int height);
+  void ActivateTargets(bool geometry);
   bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
 
   vtkRenderPass* DelegatePass = nullptr;
@@ -167,7 +168,6 @@ protected:
   double VolumeOpacityThreshold = 0.5;
   bool CurrentParallel = false;     // camera projection of the frame being captured
   float CurrentDepthTerms[2] = {};  // its vtkPostFXMath::Projection DepthA, DepthB
-  bool WarnedVolumeBlendMode = false;
   bool WarnedMultiVolume = false;
   int NumberOfTargetCreations = 0;
   int NumberOfCaptures = 0;

@@ -5,6 +5,8 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -25,6 +27,25 @@
 #include "vtkPostFXDepthOnlyAOFS.h"
 #include "vtkPostFXHemisphereAOFS.h"
 #include "vtkPostFXHorizonAOFS.h"
+
+namespace
+{
+// Whether the prop puts a surface into the G-buffer: opaque geometry, or a
+// volume whose blend mode has a first surface along the ray (see
+// vtkPostFXGBufferPass). Translucent polygons and MIP-like volumes do not.
+bool HasSurfaceForAO(vtkProp* prop)
+{
+  // vtkVolume reports opaque geometry whatever its blend mode: ask its mapper.
+  if (vtkVolume* volume = vtkVolume::SafeDownCast(prop))
+  {
+    vtkVolumeMapper* mapper = vtkVolumeMapper::SafeDownCast(volume->GetMapper());
+    return mapper &&
+      (mapper->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND ||
+        mapper->GetBlendMode() == vtkVolumeMapper::ISOSURFACE_BLEND);
+  }
+  return prop->HasOpaqueGeometry() != 0;
+}
+}
 
 vtkStandardNewMacro(vtkPostFXSSAOPass);
 
@@ -57,6 +78,7 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Bias: " << this->Bias << "\n";
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "Intensity: " << this->Intensity << "\n";
+  os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
   os << indent << "OutputMode: " << (this->OutputMode == Composite ? "Composite" : "OcclusionOnly")
      << "\n";
@@ -110,16 +132,33 @@ vtkPostFXSSAOPass::Signature vtkPostFXSSAOPass::CurrentSignature(const vtkRender
     if (prop->GetVisibility())
     {
       signature.Props.emplace_back(prop, prop->GetRedrawMTime());
-      signature.AnyOpaque = signature.AnyOpaque || prop->HasOpaqueGeometry();
+      signature.AnyOpaque = signature.AnyOpaque || HasSurfaceForAO(prop);
     }
   }
   return signature;
 }
 
 //------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::WarnAboutVolumesWithoutSurface(const vtkRenderState* s)
+{
+  for (int i = 0; i < s->GetPropArrayCount() && !this->WarnedVolumeBlendMode; ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (prop->GetVisibility() && vtkVolume::SafeDownCast(prop) && !HasSurfaceForAO(prop))
+    {
+      vtkWarningMacro("A volume in MIP, MinIP, average, additive or slice blend mode has no "
+                      "surface: it gets no ambient occlusion and casts none (composite or "
+                      "isosurface blending get AO). Reported once.");
+      this->WarnedVolumeBlendMode = true;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkPostFXSSAOPass::NeedsCapture(const vtkRenderState* s)
 {
   this->SkippedFrameSize[0] = this->SkippedFrameSize[1] = 0;
+  this->WarnAboutVolumesWithoutSurface(s);
   if (this->OutputMode == OcclusionOnly)
   {
     return true; // the view must show the (empty) occlusion, not the scene
@@ -127,7 +166,7 @@ bool vtkPostFXSSAOPass::NeedsCapture(const vtkRenderState* s)
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
-    if (prop->GetVisibility() && prop->HasOpaqueGeometry())
+    if (prop->GetVisibility() && HasSurfaceForAO(prop))
     {
       return true;
     }

@@ -148,6 +148,17 @@ public:
 
   ///@{
   /**
+   * Accumulated opacity at which a volume (composite or isosurface blending)
+   * has its surface for AO: the depth and normal of the first point along each
+   * ray where the composited opacity reaches this value. Default 0.5; clamped
+   * to [0.01, 0.99]. See vtkPostFXGBufferPass and docs/design.md.
+   */
+  vtkSetClampMacro(VolumeOpacityThreshold, double, 0.01, 0.99);
+  vtkGetMacro(VolumeOpacityThreshold, double);
+  ///@}
+
+  ///@{
+  /**
    * Edge-aware 4x4 blur of the occlusion buffer (removes the random map's
    * pattern; never crosses depth jumps larger than half a radius). Default on.
    */
@@ -218,7 +229,9 @@ protected:
   ~vtkPostFXSSAOPass() override;
 
   bool NeedsGeometry() const override { return true; } // every method reads the view depth
+  double GetCaptureVolumeOpacityThreshold() const override { return this->VolumeOpacityThreshold; }
   bool NeedsCapture(const vtkRenderState* s) override;
+  void WarnAboutVolumesWithoutSurface(const vtkRenderState* s);
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   void ReleaseEffectResources(vtkWindow* w) override;
@@ -252,9 +265,11 @@ protected:
   double Bias = 0.05;
   double Scale = 1.0;
   double Intensity = 1.0;
+  double VolumeOpacityThreshold = 0.5;
   bool Blur = true;
   int OutputMode = Composite;
   bool WarnedZeroRadius = false;
+  bool WarnedVolumeBlendMode = false;
   bool ReuseUnchangedOcclusion = true;
   int NumberOfOcclusionComputations = 0;
   int NumberOfReusedOcclusions = 0;

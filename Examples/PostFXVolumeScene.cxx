@@ -1,0 +1,370 @@
+#include "PostFXVolumeScene.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkImageReader.h"
+#include "vtkLight.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkPointData.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkActor.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkSmartVolumeMapper.h"
+#include "vtkStructuredPoints.h"
+#include "vtkStructuredPointsReader.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+std::string Lower(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+std::string Extension(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  return Lower(path.substr(dot + 1));
+}
+
+bool Exists(const std::string& path)
+{
+  return std::ifstream(path).good();
+}
+
+// The headsq CT slices (VTK's classic data): "<folder>/quarter.1" .. ".93".
+// Returns the file prefix, or "" when `path` is not such a slice or folder.
+std::string HeadsqPrefix(const std::string& path)
+{
+  std::string folder = path;
+  const size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  if (name.rfind("quarter.", 0) == 0)
+  {
+    folder = slash == std::string::npos ? "." : path.substr(0, slash);
+  }
+  while (folder.size() > 1 && folder.back() == '/')
+  {
+    folder.pop_back();
+  }
+  return Exists(folder + "/quarter.1") && Exists(folder + "/quarter.93") ? folder + "/quarter" : "";
+}
+
+// True when a legacy .vtk file holds structured points (not a mesh).
+bool IsLegacyStructuredPoints(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < 4 && std::getline(file, line); ++i)
+  {
+    if (line.find("STRUCTURED_POINTS") != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void AddLights(vtkRenderer* renderer, const double center[3], const double toCamera[3], double size)
+{
+  vtkNew<vtkLight> key;
+  key->SetLightTypeToSceneLight();
+  key->SetPosition(center[0] + size * (toCamera[0] + 0.6), center[1] + size * toCamera[1],
+    center[2] + size * (toCamera[2] + 1.2));
+  key->SetFocalPoint(center[0], center[1], center[2]);
+  key->SetIntensity(0.9);
+  renderer->AddLight(key);
+  vtkNew<vtkLight> fill;
+  fill->SetLightTypeToHeadlight();
+  fill->SetIntensity(0.35);
+  renderer->AddLight(fill);
+}
+}
+
+//------------------------------------------------------------------------------
+bool PostFXDemo::IsVolumePath(const std::string& path)
+{
+  const std::string ext = Extension(path);
+  return ext == "vti" || ext == "mhd" || ext == "mha" || ext == "nrrd" || ext == "nhdr" ||
+    (ext == "vtk" && IsLegacyStructuredPoints(path)) || !HeadsqPrefix(path).empty();
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> PostFXDemo::ReadVolume(const std::string& path, std::string& problem)
+{
+  vtkSmartPointer<vtkImageData> image;
+  const std::string ext = Extension(path);
+  const std::string headsq = HeadsqPrefix(path);
+  if (!headsq.empty())
+  {
+    // 64 x 64 slices of 16-bit CT, 93 of them, 3.2 x 3.2 x 1.5 mm.
+    vtkNew<vtkImageReader> reader;
+    reader->SetFilePrefix(headsq.c_str());
+    reader->SetDataExtent(0, 63, 0, 63, 1, 93);
+    reader->SetDataByteOrderToLittleEndian();
+    reader->SetDataScalarTypeToUnsignedShort();
+    reader->SetDataSpacing(3.2, 3.2, 1.5);
+    reader->SetDataMask(0x7fff);
+    reader->FileLowerLeftOn(); // rows bottom-up: the face looks to -y, as in VTK's Medical examples
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else if (!Exists(path))
+  {
+    problem = "cannot open '" + path + "'";
+    return nullptr;
+  }
+  else if (ext == "vti")
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else if (ext == "mhd" || ext == "mha")
+  {
+    vtkNew<vtkMetaImageReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else if (ext == "nrrd" || ext == "nhdr")
+  {
+    vtkNew<vtkNrrdReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else if (ext == "vtk")
+  {
+    vtkNew<vtkStructuredPointsReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    image = reader->GetOutput();
+  }
+  else
+  {
+    problem = "unsupported volume type '." + ext + "' (vti, mhd, mha, nrrd, nhdr, vtk or headsq slices)";
+    return nullptr;
+  }
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (!image || !image->GetPointData()->GetScalars() || dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    problem = "'" + path + "' holds no 3D point scalars to show as a volume";
+    return nullptr;
+  }
+  return image;
+}
+
+//------------------------------------------------------------------------------
+const char* PostFXDemo::TransferFunctionPresets()
+{
+  return "ramp, skin, soft, bone, glow or points:V:O,V:O,...";
+}
+
+//------------------------------------------------------------------------------
+bool PostFXDemo::ApplyTransferFunction(
+  vtkVolumeProperty* property, const std::string& preset, const double range[2], std::string& problem)
+{
+  const double low = range[0], span = std::max(range[1] - range[0], 1e-30);
+  auto at = [&](double fraction) { return low + fraction * span; };
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkNew<vtkColorTransferFunction> color;
+  const std::string name = Lower(preset);
+  if (name.empty() || name == "ramp")
+  {
+    opacity->AddPoint(at(0.1), 0.0);
+    opacity->AddPoint(at(1.0), 0.8);
+    color->AddRGBPoint(at(0.1), 0.55, 0.45, 0.40);
+    color->AddRGBPoint(at(0.5), 0.85, 0.75, 0.65);
+    color->AddRGBPoint(at(1.0), 1.00, 0.98, 0.94);
+  }
+  else if (name == "skin")
+  {
+    opacity->AddPoint(at(0.08), 0.0);
+    opacity->AddPoint(at(0.14), 0.6);
+    opacity->AddPoint(at(1.0), 0.8);
+    color->AddRGBPoint(at(0.08), 0.80, 0.55, 0.45);
+    color->AddRGBPoint(at(0.3), 0.95, 0.78, 0.66);
+    color->AddRGBPoint(at(1.0), 1.00, 0.95, 0.90);
+  }
+  else if (name == "soft")
+  {
+    opacity->AddPoint(at(0.08), 0.0);
+    opacity->AddPoint(at(0.14), 0.08);
+    opacity->AddPoint(at(0.28), 0.08);
+    opacity->AddPoint(at(0.30), 0.0); // dense material is left to a mesh inside
+    color->AddRGBPoint(at(0.08), 0.80, 0.55, 0.45);
+    color->AddRGBPoint(at(0.3), 0.95, 0.78, 0.66);
+  }
+  else if (name == "bone" || name == "glow")
+  {
+    opacity->AddPoint(at(0.28), 0.0);
+    opacity->AddPoint(at(0.34), 0.9);
+    opacity->AddPoint(at(1.0), 1.0);
+    color->AddRGBPoint(at(0.28), 0.75, 0.62, 0.48);
+    color->AddRGBPoint(at(0.40), 0.95, 0.90, 0.80);
+    if (name == "glow")
+    {
+      color->AddRGBPoint(at(0.34), 0.45, 0.25, 0.12); // dim surface, bright dense band
+      color->AddRGBPoint(at(0.45), 1.0, 0.55, 0.20);
+      color->AddRGBPoint(at(0.60), 1.0, 1.0, 1.0);
+    }
+    color->AddRGBPoint(at(1.0), 1.0, 1.0, 1.0);
+  }
+  else if (name.rfind("points:", 0) == 0)
+  {
+    std::stringstream list(preset.substr(7));
+    std::string item;
+    int points = 0;
+    while (std::getline(list, item, ','))
+    {
+      double value = 0.0, alpha = 0.0;
+      char colon = 0;
+      std::stringstream pair(item);
+      if (!(pair >> value >> colon >> alpha) || colon != ':' || !std::isfinite(value) ||
+        !(alpha >= 0.0 && alpha <= 1.0))
+      {
+        problem = "bad transfer-function point '" + item + "' (VALUE:OPACITY, opacity in [0, 1])";
+        return false;
+      }
+      opacity->AddPoint(value, alpha);
+      ++points;
+    }
+    if (points < 2)
+    {
+      problem = "points: needs at least two VALUE:OPACITY pairs";
+      return false;
+    }
+    color->AddRGBPoint(range[0], 0.8, 0.8, 0.8);
+    color->AddRGBPoint(range[1], 1.0, 1.0, 1.0);
+  }
+  else
+  {
+    problem = "unknown transfer function '" + preset + "' (" + TransferFunctionPresets() + ")";
+    return false;
+  }
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkVolume> PostFXDemo::MakeVolume(
+  vtkImageData* image, const std::string& preset, int blendMode, std::string& problem)
+{
+  vtkNew<vtkVolume> volume;
+  double range[2];
+  image->GetScalarRange(range);
+  if (!ApplyTransferFunction(volume->GetProperty(), preset, range, problem))
+  {
+    return nullptr;
+  }
+  vtkNew<vtkSmartVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetBlendMode(blendMode);
+  mapper->SetRequestedRenderModeToGPU();
+  if (Lower(preset) == "glow")
+  {
+    // Scale the composited color by 1 / window: the brightest band leaves the
+    // [0, 1] range in PostFX's float targets, so the bloom picks it up.
+    mapper->SetFinalColorWindow(0.35);
+    mapper->SetFinalColorLevel(0.175);
+  }
+  volume->SetMapper(mapper);
+  vtkVolumeProperty* property = volume->GetProperty();
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOn();
+  property->SetAmbient(0.25);
+  property->SetDiffuse(0.75);
+  property->SetSpecular(0.15);
+  // Opacity per unit length of the smallest voxel side: the same look at any
+  // sample distance and any data unit.
+  double spacing[3];
+  image->GetSpacing(spacing);
+  property->SetScalarOpacityUnitDistance(
+    std::min({ std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2]) }));
+  return volume.Get();
+}
+
+//------------------------------------------------------------------------------
+double PostFXDemo::BuildVolumeScene(
+  vtkRenderer* renderer, vtkVolume* volume, vtkPolyData* mesh, int up, int upSign)
+{
+  up = std::min(std::max(up, 0), 2);
+  upSign = upSign < 0 ? -1 : 1;
+  renderer->SetBackground(0.10, 0.11, 0.14);
+  renderer->AddVolume(volume);
+  if (mesh)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(mesh);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.95, 0.88, 0.70);
+    renderer->AddActor(actor);
+  }
+  double bounds[6];
+  volume->GetBounds(bounds);
+  const double size = std::max(
+    { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-30 });
+  const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+
+  // From the front (-y, or -x when y is up), a little to the side and above.
+  const int depth = up == 1 ? 0 : 1;
+  const int side = 3 - up - depth;
+  double toCamera[3] = { 0, 0, 0 };
+  toCamera[depth] = -1.9;
+  toCamera[side] = 0.7;
+  toCamera[up] = 0.6 * upSign;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(center);
+  camera->SetPosition(center[0] + size * toCamera[0], center[1] + size * toCamera[1],
+    center[2] + size * toCamera[2]);
+  double viewUp[3] = { 0, 0, 0 };
+  viewUp[up] = upSign;
+  camera->SetViewUp(viewUp);
+  camera->SetViewAngle(35);
+  AddLights(renderer, center, toCamera, size);
+  renderer->ResetCameraClippingRange();
+  return 0.05 * size;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> PostFXDemo::Isosurface(vtkImageData* image, double value)
+{
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, value);
+  contour->ComputeNormalsOn();
+  contour->Update();
+  return contour->GetOutput();
+}

@@ -34,8 +34,16 @@ set(stress_tests
   TestAOStableUnderScaleAndOffset)
 # Volumes in the G-buffer (ray-cast depth and normals), labelled "volume".
 set(volume_tests
-  TestVolumeBoxMatchesMeshBox)
-set(all_tests ${image_tests} ${math_tests} ${stress_tests} ${volume_tests})
+  TestVolumeBoxMatchesMeshBox
+  TestVolumeMeshOrderingAndBloom)
+# Volume regression images (label "volume;image").
+set(volume_image_tests
+  TestVolumeCTHeadBone
+  TestVolumeCarotid
+  TestVolumeMIPWithAO
+  TestVolumeMRHeadSkin
+  TestVolumeMixedSceneAOBloom)
+set(all_tests ${image_tests} ${math_tests} ${stress_tests} ${volume_tests} ${volume_image_tests})
 
 set(test_files)
 foreach (test IN LISTS all_tests)
@@ -57,6 +65,11 @@ foreach (test IN LISTS image_tests)
   add_test(NAME PostFX.${test}
     COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}" -V "${baseline_dir}/${test}.png")
   set_tests_properties(PostFX.${test} PROPERTIES LABELS "image;render")
+endforeach ()
+foreach (test IN LISTS volume_image_tests)
+  add_test(NAME PostFX.${test}
+    COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}" -V "${baseline_dir}/${test}.png")
+  set_tests_properties(PostFX.${test} PROPERTIES LABELS "volume;image;render")
 endforeach ()
 foreach (test IN LISTS volume_tests)
   add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")

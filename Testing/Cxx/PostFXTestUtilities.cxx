@@ -1,8 +1,15 @@
 #include "PostFXTestUtilities.h"
 
+#include "PostFXVolumeScene.h"
+
 #include "PostFXDemoScene.h"
 
 #include "vtkActor.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
@@ -160,6 +167,74 @@ vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::str
     return nullptr;
   }
   return reader->GetOutput();
+}
+
+vtkSmartPointer<vtkImageData> ReadDataVolume(int argc, char* argv[], const std::string& relativePath)
+{
+  vtkNew<vtkTesting> testing;
+  testing->AddArguments(argc, argv);
+  const std::string path = std::string(testing->GetDataRoot()) + "/" + relativePath;
+  std::string problem;
+  vtkSmartPointer<vtkImageData> image = PostFXDemo::ReadVolume(path, problem);
+  if (!image)
+  {
+    std::cerr << problem << "\n";
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkVolume> MakeBoxVolume(
+  const double bounds[6], double spacing, double opacityInside, double sampleDistance)
+{
+  vtkNew<vtkImageData> field;
+  const double margin = 2.5 * spacing;
+  field->SetOrigin(bounds[0] - margin, bounds[2] - margin, bounds[4] - margin);
+  field->SetSpacing(spacing, spacing, spacing);
+  int dims[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double extent = bounds[2 * axis + 1] - bounds[2 * axis] + 2 * margin;
+    dims[axis] = static_cast<int>(std::lround(extent / spacing)) + 1;
+  }
+  field->SetDimensions(dims);
+  field->AllocateScalars(VTK_FLOAT, 1);
+  float* values = static_cast<float*>(field->GetScalarPointer());
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const double p[3] = { field->GetOrigin()[0] + i * spacing,
+          field->GetOrigin()[1] + j * spacing, field->GetOrigin()[2] + k * spacing };
+        bool inside = true;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          inside = inside && p[axis] > bounds[2 * axis] && p[axis] < bounds[2 * axis + 1];
+        }
+        *values++ = inside ? 1.f : 0.f;
+      }
+    }
+  }
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  mapper->SetInputData(field);
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(sampleDistance);
+  vtkNew<vtkPiecewiseFunction> opacity; // a step at 0.5
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.499, 0.0);
+  opacity->AddPoint(0.501, opacityInside);
+  opacity->AddPoint(1.0, opacityInside);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.8, 0.8, 0.8);
+  color->AddRGBPoint(1.0, 0.8, 0.8, 0.8);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->GetProperty()->SetScalarOpacity(opacity);
+  volume->GetProperty()->SetColor(color);
+  volume->GetProperty()->SetInterpolationTypeToLinear();
+  volume->GetProperty()->ShadeOn();
+  return volume.Get();
 }
 
 DefaultSceneWithAO::DefaultSceneWithAO()

@@ -16,6 +16,7 @@ class vtkImageData;
 class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
+class vtkVolume;
 
 namespace PostFXTest
 {
@@ -75,6 +76,12 @@ protected:
 vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath);
 
 /**
+ * Read a volume from the data root (-D) with PostFXDemo::ReadVolume, e.g.
+ * "volumes/headsq/quarter.1"; prints the problem and returns nullptr on failure.
+ */
+vtkSmartPointer<vtkImageData> ReadDataVolume(int argc, char* argv[], const std::string& relativePath);
+
+/**
  * The default procedural scene with the first link of the usual chain:
  * render steps -> Crytek SSAO at the scene's AO radius (not yet set on the
  * renderer: tests choose the top of the chain).
@@ -86,6 +93,15 @@ struct DefaultSceneWithAO
   vtkNew<vtkPostFXSSAOPass> AO;
   DefaultSceneWithAO();
 };
+
+/**
+ * A volume that is a solid box: point scalars 1 inside `bounds`, 0 outside, on
+ * a grid of `spacing` offset by half a spacing so the trilinear 0.5 level lies
+ * on the box faces; opacity `opacityInside` above 0.5 (a step), none below;
+ * GPU ray casting at a fixed `sampleDistance`, shaded, light gray.
+ */
+vtkSmartPointer<vtkVolume> MakeBoxVolume(
+  const double bounds[6], double spacing, double opacityInside, double sampleDistance);
 
 /** Fail-fast check: prints the message and returns false when !condition. */
 bool Check(bool condition, const std::string& message);

@@ -38,67 +38,6 @@ const double SampleDistance = 0.01;
 const double Radius = 0.6;
 const int Width = 320, Height = 240;
 
-// Point scalars 1 inside the box, 0 outside, with the grid offset by half a
-// spacing so the trilinear 0.5 level lies exactly on the box faces.
-vtkSmartPointer<vtkImageData> BoxField()
-{
-  vtkNew<vtkImageData> field;
-  const double margin = 2.5 * Spacing;
-  field->SetOrigin(BoxBounds[0] - margin, BoxBounds[2] - margin, BoxBounds[4] - margin);
-  field->SetSpacing(Spacing, Spacing, Spacing);
-  int dims[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double extent = BoxBounds[2 * axis + 1] - BoxBounds[2 * axis] + 2 * margin;
-    dims[axis] = static_cast<int>(std::lround(extent / Spacing)) + 1;
-  }
-  field->SetDimensions(dims);
-  field->AllocateScalars(VTK_FLOAT, 1);
-  float* values = static_cast<float*>(field->GetScalarPointer());
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        double p[3];
-        const int ijk[3] = { i, j, k };
-        field->GetPoint(field->ComputePointId(const_cast<int*>(ijk)), p);
-        bool inside = true;
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          inside = inside && p[axis] > BoxBounds[2 * axis] && p[axis] < BoxBounds[2 * axis + 1];
-        }
-        *values++ = inside ? 1.f : 0.f;
-      }
-    }
-  }
-  return field.Get();
-}
-
-vtkSmartPointer<vtkVolume> BoxVolume(double opacityInside)
-{
-  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
-  mapper->SetInputData(BoxField());
-  mapper->AutoAdjustSampleDistancesOff();
-  mapper->SetSampleDistance(SampleDistance);
-  vtkNew<vtkPiecewiseFunction> opacity; // a step at 0.5
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(0.499, 0.0);
-  opacity->AddPoint(0.501, opacityInside);
-  opacity->AddPoint(1.0, opacityInside);
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.8, 0.8, 0.8);
-  color->AddRGBPoint(1.0, 0.8, 0.8, 0.8);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->GetProperty()->SetScalarOpacity(opacity);
-  volume->GetProperty()->SetColor(color);
-  volume->GetProperty()->SetInterpolationTypeToLinear();
-  volume->GetProperty()->ShadeOn();
-  return volume.Get();
-}
-
 vtkSmartPointer<vtkActor> BoxMesh()
 {
   vtkNew<vtkCubeSource> cube;
@@ -183,8 +122,8 @@ int TestVolumeBoxMatchesMeshBox(int, char*[])
   Capture floorOnly, meshBox, volumeBox, clearVolume;
   Render(window, renderer, nullptr, floorOnly);
   Render(window, renderer, BoxMesh(), meshBox);
-  Render(window, renderer, BoxVolume(1.0), volumeBox);
-  Render(window, renderer, BoxVolume(0.0), clearVolume);
+  Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance), volumeBox);
+  Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 0.0, SampleDistance), clearVolume);
 
   // Depth: box pixels away from silhouettes (all 3x3 neighbours on the box).
   double maxDepthError = 0.0, sumDepthError = 0.0;

@@ -1,0 +1,12 @@
+// Horizon AO on a volume from ../shared/data (volumes/headsq/quarter.1, "bone" preset): the
+// ray caster's first surface (accumulated opacity 0.5) in the G-buffer.
+#include "PostFXVolumeTest.h"
+
+int TestVolumeCTHeadBone(int argc, char* argv[])
+{
+  PostFXTest::VolumeImageTest test;
+  test.Data = "volumes/headsq/quarter.1";
+  test.Preset = "bone";
+  test.UpSign = -1;
+  return test.Run(argc, argv);
+}

@@ -1,0 +1,12 @@
+// Horizon AO on a volume from ../shared/data (volumes/carotid.vtk, "bone" preset): the
+// ray caster's first surface (accumulated opacity 0.5) in the G-buffer.
+#include "PostFXVolumeTest.h"
+
+int TestVolumeCarotid(int argc, char* argv[])
+{
+  PostFXTest::VolumeImageTest test;
+  test.Data = "volumes/carotid.vtk";
+  test.Preset = "bone";
+  test.UpSign = 1;
+  return test.Run(argc, argv);
+}

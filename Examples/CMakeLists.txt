@@ -38,3 +38,22 @@ target_link_libraries(postfx-bench PRIVATE
 vtk_module_autoinit(TARGETS postfx-bench MODULES
   VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2)
 install(TARGETS postfx-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# postfx-volume-bench: the price of PostFX on a volume (CT head): plain, G-buffer
+# capture, Horizon AO. A program, not a test: see docs/benchmarks.md.
+add_executable(postfx-volume-bench
+  bench/postfx-volume-bench.cxx
+  bench/PostFXCharts.cxx
+  bench/PostFXFloorPass.cxx
+  bench/PostFXTimedPass.cxx
+  "${bench_floor_source}")
+target_include_directories(postfx-volume-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(postfx-volume-bench PRIVATE
+  "POSTFX_DATA_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data\"")
+target_link_libraries(postfx-volume-bench PRIVATE
+  PostFXDemoScene PostFX::RenderPasses
+  VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
+vtk_module_autoinit(TARGETS postfx-volume-bench MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2)
+install(TARGETS postfx-volume-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

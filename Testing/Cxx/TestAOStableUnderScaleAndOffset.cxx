@@ -10,6 +10,8 @@
 // rasterizer's own depth test z-fights (see below and docs/stability.md).
 #include "PostFXTestUtilities.h"
 
+#include "vtkVolume.h"
+
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
@@ -44,6 +46,7 @@ struct Placement
   double FarOverNear = 0.0; // > 0: clipping range [near, ratio * near], near = 0.5 (deep scene)
   bool Parallel = false;
   bool Asserted = true; // false: measured and printed only (a known limit, docs/stability.md)
+  bool Volume = false;   // add a solid box volume on the floor (compared with the volume reference)
 };
 
 // Occlusion of the scene under `placement` for `method`, 160x120.
@@ -83,6 +86,16 @@ vtkSmartPointer<vtkImageData> Occlusion(vtkRenderWindow* window, int method, con
 
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
+  if (p.Volume)
+  {
+    // Scaled and placed by its bounds and spacing, as data in other units arrives.
+    double bounds[6] = { -2.5, -1.5, 0.0, 1.0, -1.0, 0.0 };
+    for (int i = 0; i < 6; ++i)
+    {
+      bounds[i] = bounds[i] * p.Scale + p.Offset;
+    }
+    renderer->AddVolume(PostFXTest::MakeBoxVolume(bounds, 0.05 * p.Scale, 1.0, 0.01 * p.Scale));
+  }
   double eye[3] = { 0, 3, 7 }, focus[3] = { 0, 0.5, -1 };
   transform->TransformPoint(eye, eye);
   transform->TransformPoint(focus, focus);
@@ -133,7 +146,15 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
     // 3e-6 the 32-bit depth test itself resolves depth to about one unit at
     // the scene, so surfaces near each other z-fight and the visible surfaces
     // differ from the reference (docs/stability.md).
-    { "near/far 1e-7", 1, 0, 1e-7, 0.0, false, false } };
+    { "near/far 1e-7", 1, 0, 1e-7, 0.0, false, false },
+    // The same with a box volume on the floor, against the volume scene at scale 1.
+    { "vol. x1e-3", 1e-3, 0, 0.0, 0.0, false, true, true }, { "vol. x1e3", 1e3, 0, 0.0, 0.0, false, true, true },
+    { "vol. +1e4", 1, 1e4, 0.0, 0.0, false, true, true },
+    { "vol. n/f 1e-5", 1, 0, 1e-5, 0.0, false, true, true },
+    // Known limit of VTK 9.1's ray caster, not of PostFX: it marches in float
+    // data coordinates, and 1e6 from the origin its own color image of the
+    // box is already speckled (docs/stability.md).
+    { "vol. +1e6", 1, 1e6, 0.0, 0.0, false, false, true } };
   const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(nullptr, 160, 120);
   bool ok = true;
@@ -145,10 +166,13 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
   std::printf("\n");
   std::vector<vtkSmartPointer<vtkImageData>> reference;
   std::vector<vtkSmartPointer<vtkImageData>> parallelReference;
+  std::vector<vtkSmartPointer<vtkImageData>> volumeReference;
   for (int method = 0; method < 4; ++method)
   {
     parallelReference.push_back(Occlusion(window, method, { "reference", 1, 0, 0.0, 0.0, true }));
     reference.push_back(Occlusion(window, method, { "reference", 1, 0 }));
+    volumeReference.push_back(
+      Occlusion(window, method, { "reference", 1, 0, 0.0, 0.0, false, true, true }));
     PostFXTest::Statistics s = PostFXTest::Measure(reference.back(), 0, 0, 159, 119);
     ok &= PostFXTest::Check(s.Max > 0.1, std::string(names[method]) + " shows occlusion at scale 1");
   }
@@ -161,7 +185,9 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
       PostFXTest::Statistics s = PostFXTest::Measure(occlusion, 0, 0, 159, 119);
       vtkNew<vtkPostFXImageError> error;
       error->SetInputData(occlusion);
-      error->SetReferenceData(p.Parallel ? parallelReference[method] : reference[method]);
+      error->SetReferenceData(p.Volume ? volumeReference[method]
+          : p.Parallel               ? parallelReference[method]
+                                     : reference[method]);
       error->Update();
       std::printf("%12.1f", std::min(error->GetPSNR(), 999.0));
       ok &= PostFXTest::Check(s.NonFinite == 0, p.Name + ": finite occlusion");

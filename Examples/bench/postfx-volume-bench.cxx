@@ -1,0 +1,204 @@
+// postfx-volume-bench: what PostFX costs on a volume rendering.
+//
+//   postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] [--runs N]
+//
+// The CT head (headsq, "bone" preset) at 1024x768 by default, rendered by
+// VTK's GPU ray caster (a) without PostFX, (b) through the G-buffer capture
+// only (the geometry targets written by the volume shader, then one
+// full-screen copy to the window: PostFXFloorPass) and (c) with Horizon AO
+// (High). Frames interleave the configurations and turn the camera a little
+// each time (nothing may be reused), each timed between glFinish() calls
+// around the renderer's pass. Writes volume.csv (one row per configuration and
+// run: median and min frame ms, ratio to (a)) and volume.png (a chart).
+#include "PostFXCharts.h"
+#include "PostFXFloorPass.h"
+#include "PostFXTimedPass.h"
+#include "PostFXVolumeScene.h"
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkSmartVolumeMapper.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+const int WarmUpFrames = 2;
+
+struct Settings
+{
+  std::string Output;
+  std::string Data = POSTFX_DATA_DIR;
+  int Width = 1024, Height = 768;
+  int Frames = 8; // timed frames per configuration and run (after 2 warm-up frames)
+  int Runs = 3;
+};
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+int Usage(const std::string& problem)
+{
+  std::cerr << "postfx-volume-bench: " << problem << "\n"
+            << "usage: postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] [--runs N]\n";
+  return 2;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Settings settings;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    const bool hasValue = i + 1 < argc;
+    if (flag == "--output" && hasValue)
+      settings.Output = argv[++i];
+    else if (flag == "--data" && hasValue)
+      settings.Data = argv[++i];
+    else if (flag == "--size" && hasValue)
+    {
+      char x = 0;
+      std::istringstream in(argv[++i]);
+      if (!(in >> settings.Width >> x >> settings.Height) || settings.Width < 1 || settings.Height < 1)
+        return Usage("bad --size");
+    }
+    else if (flag == "--frames" && hasValue)
+      settings.Frames = std::max(1, std::atoi(argv[++i]));
+    else if (flag == "--runs" && hasValue)
+      settings.Runs = std::max(1, std::atoi(argv[++i]));
+    else
+      return Usage("unknown or incomplete flag '" + flag + "'");
+  }
+  if (settings.Output.empty())
+  {
+    return Usage("--output DIR is required");
+  }
+
+  std::string problem;
+  vtkSmartPointer<vtkImageData> image =
+    PostFXDemo::ReadVolume(settings.Data + "/volumes/headsq/quarter.1", problem);
+  vtkSmartPointer<vtkVolume> volume =
+    image ? PostFXDemo::MakeVolume(image, "bone", vtkVolumeMapper::COMPOSITE_BLEND, problem) : nullptr;
+  if (!volume)
+  {
+    std::cerr << "postfx-volume-bench: " << problem << "\n";
+    return 1;
+  }
+  // A fixed sample distance (VTK's default of 1 world unit, here 1 mm): the
+  // mapper must not trade samples for time between the configurations.
+  if (auto* mapper = vtkVolumeMapper::SafeDownCast(volume->GetMapper()))
+  {
+    if (auto* smart = vtkSmartVolumeMapper::SafeDownCast(mapper))
+    {
+      smart->AutoAdjustSampleDistancesOff();
+      smart->SetSampleDistance(1.0);
+    }
+  }
+  vtkNew<vtkRenderer> renderer;
+  const double radius = PostFXDemo::BuildVolumeScene(renderer, volume, nullptr, 2, -1);
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  window->SetSize(settings.Width, settings.Height);
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<PostFXFloorPass> capture;
+  capture->ReadNormals = true; // the geometry targets, as the AO methods read them
+  capture->SetDelegatePass(steps);
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetMethod(vtkPostFXSSAOPass::Horizon);
+  ao->SetQuality(vtkPostFXSSAOPass::High);
+  ao->SetRadius(radius);
+  ao->SetDelegatePass(steps);
+  struct Configuration
+  {
+    const char* Name;
+    vtkRenderPass* Pass;
+    std::vector<double> Milliseconds;
+  };
+  std::vector<Configuration> configurations = { { "volume", steps, {} },
+    { "volume+capture", capture, {} }, { "volume+capture+horizon_ao", ao, {} } };
+
+  vtkNew<PostFXTimedPass> timed;
+  renderer->SetPass(timed);
+  std::ofstream csv(settings.Output + "/volume.csv");
+  csv << "run,configuration,width,height,frames,median_ms,min_ms,ratio_median,ratio_min\n";
+  std::vector<PostFXBench::Series> series;
+  for (int run = 0; run < settings.Runs; ++run)
+  {
+    series.push_back({ "run " + std::to_string(run + 1), {}, {}, true, false });
+  }
+  for (int run = 0; run < settings.Runs; ++run)
+  {
+    for (Configuration& c : configurations)
+    {
+      c.Milliseconds.clear();
+    }
+    for (int frame = 0; frame < WarmUpFrames + settings.Frames; ++frame)
+    {
+      for (Configuration& c : configurations)
+      {
+        renderer->GetActiveCamera()->Azimuth(0.5); // a new view: nothing reusable
+        timed->SetDelegatePass(c.Pass);
+        window->Render();
+        if (frame >= WarmUpFrames)
+        {
+          c.Milliseconds.push_back(timed->GetLastCPUMilliseconds());
+        }
+      }
+    }
+    const double baseMedian = Median(configurations[0].Milliseconds);
+    const double baseMin = *std::min_element(
+      configurations[0].Milliseconds.begin(), configurations[0].Milliseconds.end());
+    for (size_t i = 0; i < configurations.size(); ++i)
+    {
+      const Configuration& c = configurations[i];
+      const double median = Median(c.Milliseconds);
+      const double min = *std::min_element(c.Milliseconds.begin(), c.Milliseconds.end());
+      csv << run << "," << c.Name << "," << settings.Width << "," << settings.Height << ","
+          << settings.Frames << "," << median << "," << min << "," << median / baseMedian << ","
+          << min / baseMin << "\n";
+      std::printf("run %d %-28s median %8.2f ms  min %8.2f ms  ratio %.3f (min %.3f)\n", run,
+        c.Name, median, min, median / baseMedian, min / baseMin);
+      series[run].X.push_back(static_cast<double>(i));
+      series[run].Y.push_back(median / baseMedian);
+    }
+  }
+  renderer->SetPass(nullptr);
+  timed->SetDelegatePass(nullptr);
+  capture->ReleaseGraphicsResources(window);
+  ao->ReleaseGraphicsResources(window);
+  steps->ReleaseGraphicsResources(window);
+
+  PostFXBench::ChartSpec spec;
+  spec.Title = "CT head volume, " + std::to_string(settings.Width) + "x" +
+    std::to_string(settings.Height) + ": frame time / plain volume frame (median per run)";
+  spec.XLabel = "0 = volume, 1 = + G-buffer capture, 2 = + Horizon AO (High)";
+  spec.YLabel = "ratio to the volume alone";
+  if (!PostFXBench::WriteChart(settings.Output + "/volume.png", spec, series, problem))
+  {
+    std::cerr << "postfx-volume-bench: " << problem << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << settings.Output << "/volume.csv and volume.png\n";
+  return 0;
+}

@@ -72,12 +72,13 @@ std::string HeadsqPrefix(const std::string& path)
   return Exists(folder + "/quarter.1") && Exists(folder + "/quarter.93") ? folder + "/quarter" : "";
 }
 
-// True when a legacy .vtk file holds structured points (not a mesh).
+// True when a legacy .vtk file holds structured points (not a mesh): the
+// DATASET line follows the version, title and format lines (blank lines allowed).
 bool IsLegacyStructuredPoints(const std::string& path)
 {
   std::ifstream file(path, std::ios::binary);
   std::string line;
-  for (int i = 0; i < 4 && std::getline(file, line); ++i)
+  for (int i = 0; i < 8 && std::getline(file, line); ++i)
   {
     if (line.find("STRUCTURED_POINTS") != std::string::npos)
     {
@@ -355,7 +356,7 @@ double PostFXDemo::BuildVolumeScene(
   camera->SetViewAngle(35);
   AddLights(renderer, center, toCamera, size);
   renderer->ResetCameraClippingRange();
-  return 0.05 * size;
+  return 0.08 * size;
 }
 
 //------------------------------------------------------------------------------

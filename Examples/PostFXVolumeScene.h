@@ -60,7 +60,7 @@ vtkSmartPointer<vtkVolume> MakeVolume(
  * Add `volume` (and `mesh`, when given, e.g. an isosurface inside it) with a
  * camera looking at the volume's front (-y side) with `up` (0 = x, 1 = y,
  * 2 = z) pointing `upSign` (+1 or -1). Returns a suitable AO radius (a few
- * percent of the volume's size).
+ * percent of the volume's size: 8%).
  */
 double BuildVolumeScene(
   vtkRenderer* renderer, vtkVolume* volume, vtkPolyData* mesh, int up = 2, int upSign = 1);

@@ -30,3 +30,23 @@ postfx_viewer_test(RejectsUnsupportedType 1 ARGS "--input ${CMAKE_CURRENT_SOURCE
   OUTPUT "unsupported file type")
 postfx_viewer_test(RejectsUnwritableOutput 1 ARGS "--size 32x32 --output /nonexistent-dir/x.png"
   OUTPUT "cannot write")
+
+# Volumes: every supported format in ../shared, presets, a mesh inside, bad input.
+postfx_viewer_test(HeadsqBoneVolume 0 ARGS "--input ${data}/volumes/headsq/quarter.1 --up -z --tf bone --ao horizon --size 160x120 --output ${out}/viewer-headsq.png"
+  OUTPUT "wrote" FILE "${out}/viewer-headsq.png")
+postfx_viewer_test(MRHeadMHD 0 ARGS "--input ${data}/volumes/HeadMRVolume.mhd --tf skin --size 160x120 --output ${out}/viewer-mr.png"
+  FILE "${out}/viewer-mr.png")
+postfx_viewer_test(HydrogenVTIWithPoints 0 ARGS "--input ${data}/volumes/hydrogen.vti --tf points:0.1:0,0.5:0.6,1:0.9 --size 160x120 --output ${out}/viewer-hydrogen.png"
+  FILE "${out}/viewer-hydrogen.png")
+postfx_viewer_test(CarotidLegacyVTKMIP 0 ARGS "--input ${data}/volumes/carotid.vtk --blend mip --size 160x120 --output ${out}/viewer-carotid.png"
+  OUTPUT "no surface" FILE "${out}/viewer-carotid.png")
+postfx_viewer_test(VolumeWithMeshAndIso 0 ARGS "--input ${data}/volumes/ironProt.vtk --input ${data}/meshes/bunny.ply --tf soft --iso 128 --size 160x120 --output ${out}/viewer-mixed.png"
+  FILE "${out}/viewer-mixed.png")
+postfx_viewer_test(RejectsBadTransferFunction 1 ARGS "--input ${data}/volumes/hydrogen.vti --tf neon --output ${out}/x.png"
+  OUTPUT "unknown transfer function 'neon'")
+postfx_viewer_test(RejectsBadOpacityPoint 1 ARGS "--input ${data}/volumes/hydrogen.vti --tf points:0.5:2 --output ${out}/x.png"
+  OUTPUT "bad transfer-function point")
+postfx_viewer_test(RejectsBadBlend 2 ARGS "--blend xray" OUTPUT "bad --blend 'xray'")
+postfx_viewer_test(RejectsIsoWithoutVolume 1 ARGS "--iso 3 --output ${out}/x.png" OUTPUT "--iso needs a volume")
+postfx_viewer_test(RejectsTwoVolumes 1 ARGS "--input ${data}/volumes/hydrogen.vti --input ${data}/volumes/carotid.vtk --output ${out}/x.png"
+  OUTPUT "one volume at a time")

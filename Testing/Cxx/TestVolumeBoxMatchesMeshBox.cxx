@@ -1,8 +1,9 @@
 // A volume that is a solid box (opacity 1 inside) resting on a mesh floor must
 // enter the G-buffer like a mesh box of the same size: its view depth matches
 // the mesh box's within the ray caster's sample distance, and the contact
-// darkening it casts on the floor matches the mesh box's. A volume with zero
-// opacity everywhere writes no depth and gets no AO.
+// darkening it casts on the floor matches the mesh box's; the same holds for
+// the box cut by a clipping plane and by the mapper's cropping, cut faces
+// included. A volume with zero opacity everywhere writes no depth and gets no AO.
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
@@ -14,6 +15,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPostFXGBufferPass.h"
@@ -26,6 +28,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -37,11 +40,16 @@ const double Spacing = 0.05;
 const double SampleDistance = 0.01;
 const double Radius = 0.6;
 const int Width = 320, Height = 240;
+// Clipped and cropped boxes: measured mean depth error 0.0013 (clip) and 0.0022
+// (crop: the mapper skips cropped samples, so the crossing on a cropped face
+// is only known to the sample before it), max 0.030 and 0.019 on the edges.
+const double CutMeanDepthBound = 0.4 * SampleDistance;
+const double CutMaxDepthBound = 0.75 * Spacing;
 
-vtkSmartPointer<vtkActor> BoxMesh()
+vtkSmartPointer<vtkActor> BoxMesh(const double bounds[6])
 {
   vtkNew<vtkCubeSource> cube;
-  cube->SetBounds(BoxBounds);
+  cube->SetBounds(bounds);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(cube->GetOutputPort());
   vtkNew<vtkActor> actor;
@@ -100,12 +108,75 @@ void WorldPoint(vtkRenderer* renderer, int x, int y, double d, double world[3])
   world[2] = w[2];
 }
 
-// Distance in the floor plane from (x, z) to the box's footprint.
-double FootprintDistance(double x, double z)
+// Distance in the floor plane from (x, z) to the footprint of a box.
+double FootprintDistance(const double bounds[6], double x, double z)
 {
-  const double dx = std::max(std::fabs(x) - BoxBounds[1], 0.0);
-  const double dz = std::max(std::fabs(z) - BoxBounds[5], 0.0);
+  const double dx = std::max({ bounds[0] - x, x - bounds[1], 0.0 });
+  const double dz = std::max({ bounds[4] - z, z - bounds[5], 0.0 });
   return std::sqrt(dx * dx + dz * dz);
+}
+
+struct Comparison
+{
+  double MaxDepthError = 0.0, MeanDepthError = 0.0;
+  long BoxPixels = 0;
+  double MeshBand = 0.0, VolumeBand = 0.0, BandDifference = 0.0;
+  long BandPixels = 0;
+};
+
+// The volume's capture against the mesh box of `bounds`: view depth on the
+// box away from silhouettes (all 3x3 neighbours on the box), and AO in the
+// contact band (floor points within the AO radius of the box's footprint).
+Comparison Compare(vtkRenderer* renderer, const double bounds[6], const Capture& floorOnly,
+  const Capture& meshBox, const Capture& volumeBox)
+{
+  Comparison c;
+  double sumDepthError = 0.0;
+  for (int y = 1; y < Height - 1; ++y)
+  {
+    for (int x = 1; x < Width - 1; ++x)
+    {
+      bool interior = true;
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const float mesh = Value(meshBox.ViewDepth, x + dx, y + dy);
+          interior = interior && mesh > 0.f &&
+            std::fabs(mesh - Value(floorOnly.ViewDepth, x + dx, y + dy)) > 1e-3f;
+        }
+      }
+      const float meshDepth = Value(meshBox.ViewDepth, x, y);
+      if (interior)
+      {
+        const double error = std::fabs(Value(volumeBox.ViewDepth, x, y) - meshDepth);
+        c.MaxDepthError = std::max(c.MaxDepthError, error);
+        sumDepthError += error;
+        ++c.BoxPixels;
+        continue;
+      }
+      if (meshDepth <= 0.f || std::fabs(meshDepth - Value(floorOnly.ViewDepth, x, y)) > 1e-4f)
+      {
+        continue; // background or box
+      }
+      double world[3];
+      WorldPoint(renderer, x, y, meshDepth, world);
+      const double distance = FootprintDistance(bounds, world[0], world[2]);
+      if (distance > 0.02 && distance < Radius)
+      {
+        c.MeshBand += Value(meshBox.Occlusion, x, y);
+        c.VolumeBand += Value(volumeBox.Occlusion, x, y);
+        c.BandDifference +=
+          std::fabs(Value(meshBox.Occlusion, x, y) - Value(volumeBox.Occlusion, x, y));
+        ++c.BandPixels;
+      }
+    }
+  }
+  c.MeanDepthError = c.BoxPixels ? sumDepthError / c.BoxPixels : 1e30;
+  c.MeshBand /= std::max(c.BandPixels, 1L);
+  c.VolumeBand /= std::max(c.BandPixels, 1L);
+  c.BandDifference /= std::max(c.BandPixels, 1L);
+  return c;
 }
 }
 
@@ -121,87 +192,84 @@ int TestVolumeBoxMatchesMeshBox(int, char*[])
 
   Capture floorOnly, meshBox, volumeBox, clearVolume;
   Render(window, renderer, nullptr, floorOnly);
-  Render(window, renderer, BoxMesh(), meshBox);
+  Render(window, renderer, BoxMesh(BoxBounds), meshBox);
   Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance), volumeBox);
   Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 0.0, SampleDistance), clearVolume);
+  const Comparison whole = Compare(renderer, BoxBounds, floorOnly, meshBox, volumeBox);
+  std::printf("box pixels %ld: view depth error max %.5f, mean %.5f (sample distance %.3f)\n",
+    whole.BoxPixels, whole.MaxDepthError, whole.MeanDepthError, SampleDistance);
+  std::printf("contact band %ld pixels: mean AO mesh box %.4f, volume box %.4f, mean |diff| %.4f\n",
+    whole.BandPixels, whole.MeshBand, whole.VolumeBand, whole.BandDifference);
 
-  // Depth: box pixels away from silhouettes (all 3x3 neighbours on the box).
-  double maxDepthError = 0.0, sumDepthError = 0.0;
-  long boxPixels = 0;
-  // Contact band: floor pixels whose point lies within the AO radius of the
-  // box's footprint (and not under it).
-  double meshBand = 0.0, volumeBand = 0.0, bandDifference = 0.0;
-  long bandPixels = 0;
   double clearDepthError = 0.0, clearOcclusionError = 0.0;
-  for (int y = 1; y < Height - 1; ++y)
+  for (int y = 0; y < Height; ++y)
   {
-    for (int x = 1; x < Width - 1; ++x)
+    for (int x = 0; x < Width; ++x)
     {
       clearDepthError = std::max(clearDepthError,
         static_cast<double>(std::fabs(Value(clearVolume.ViewDepth, x, y) - Value(floorOnly.ViewDepth, x, y))));
       clearOcclusionError = std::max(clearOcclusionError,
         static_cast<double>(std::fabs(Value(clearVolume.Occlusion, x, y) - Value(floorOnly.Occlusion, x, y))));
-      bool interior = true;
-      for (int dy = -1; dy <= 1; ++dy)
-      {
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const float mesh = Value(meshBox.ViewDepth, x + dx, y + dy);
-          interior = interior && mesh > 0.f &&
-            std::fabs(mesh - Value(floorOnly.ViewDepth, x + dx, y + dy)) > 1e-3f;
-        }
-      }
-      const float meshDepth = Value(meshBox.ViewDepth, x, y);
-      if (interior)
-      {
-        const double error = std::fabs(Value(volumeBox.ViewDepth, x, y) - meshDepth);
-        maxDepthError = std::max(maxDepthError, error);
-        sumDepthError += error;
-        ++boxPixels;
-        continue;
-      }
-      if (meshDepth <= 0.f || std::fabs(meshDepth - Value(floorOnly.ViewDepth, x, y)) > 1e-4f)
-      {
-        continue; // background or box
-      }
-      double world[3];
-      WorldPoint(renderer, x, y, meshDepth, world);
-      const double distance = FootprintDistance(world[0], world[2]);
-      if (distance > 0.02 && distance < Radius)
-      {
-        meshBand += Value(meshBox.Occlusion, x, y);
-        volumeBand += Value(volumeBox.Occlusion, x, y);
-        bandDifference += std::fabs(Value(meshBox.Occlusion, x, y) - Value(volumeBox.Occlusion, x, y));
-        ++bandPixels;
-      }
     }
   }
-  const double meanDepthError = boxPixels ? sumDepthError / boxPixels : 1e30;
-  meshBand /= std::max(bandPixels, 1L);
-  volumeBand /= std::max(bandPixels, 1L);
-  bandDifference /= std::max(bandPixels, 1L);
-  std::printf("box pixels %ld: view depth error max %.5f, mean %.5f (sample distance %.3f)\n",
-    boxPixels, maxDepthError, meanDepthError, SampleDistance);
-  std::printf("contact band %ld pixels: mean AO mesh box %.4f, volume box %.4f, mean |diff| %.4f\n",
-    bandPixels, meshBand, volumeBand, bandDifference);
   std::printf("transparent volume vs floor only: max view depth diff %g, max AO diff %g\n",
     clearDepthError, clearOcclusionError);
 
+  // The front half (z > 0) cut off by a clipping plane, and the left half
+  // (x < 0) kept by the mapper's cropping: each must match the mesh box of the
+  // part that remains, cut faces included.
+  const double clippedBounds[6] = { -1.0, 1.0, 0.0, 1.5, -1.0, 0.0 };
+  vtkSmartPointer<vtkVolume> clipped = PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(0, 0, 0);
+  plane->SetNormal(0, 0, -1); // keeps z <= 0
+  clipped->GetMapper()->AddClippingPlane(plane);
+  Capture clippedMesh, clippedVolume;
+  Render(window, renderer, BoxMesh(clippedBounds), clippedMesh);
+  Render(window, renderer, clipped, clippedVolume);
+  const Comparison clip = Compare(renderer, clippedBounds, floorOnly, clippedMesh, clippedVolume);
+
+  const double croppedBounds[6] = { -1.0, 0.0, 0.0, 1.5, -1.0, 1.0 };
+  vtkSmartPointer<vtkVolume> cropped = PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance);
+  auto* croppedMapper = vtkGPUVolumeRayCastMapper::SafeDownCast(cropped->GetMapper());
+  croppedMapper->CroppingOn();
+  croppedMapper->SetCroppingRegionPlanes(-2.0, 0.0, -1.0, 2.0, -2.0, 2.0);
+  croppedMapper->SetCroppingRegionFlagsToSubVolume();
+  Capture croppedMesh, croppedVolume;
+  Render(window, renderer, BoxMesh(croppedBounds), croppedMesh);
+  Render(window, renderer, cropped, croppedVolume);
+  const Comparison crop = Compare(renderer, croppedBounds, floorOnly, croppedMesh, croppedVolume);
+  for (const auto& named : { std::make_pair("clipped", &clip), std::make_pair("cropped", &crop) })
+  {
+    std::printf("%s: %ld box pixels, depth error max %.5f mean %.5f; band %ld px, AO mesh %.4f "
+                "volume %.4f, mean |diff| %.4f\n",
+      named.first, named.second->BoxPixels, named.second->MaxDepthError,
+      named.second->MeanDepthError, named.second->BandPixels, named.second->MeshBand,
+      named.second->VolumeBand, named.second->BandDifference);
+  }
+
   bool ok = true;
-  ok &= PostFXTest::Check(boxPixels > 5000, "the box covers the image centre");
+  ok &= PostFXTest::Check(whole.BoxPixels > 5000, "the box covers the image centre");
   // The crossing is bisected between the two samples that straddle it, so
   // flat faces match to a small fraction of a sample (measured mean 0.0005,
   // 0.05 sample distances). The largest errors sit on the box's edges, which
   // trilinear interpolation of a voxelized box rounds off by up to about half
   // a voxel (measured max 0.030 = 0.6 voxel spacings).
-  ok &= PostFXTest::Check(meanDepthError <= 0.1 * SampleDistance, "mean depth error within 0.1 sample");
-  ok &= PostFXTest::Check(maxDepthError <= 0.75 * Spacing, "max depth error (edges) within 0.75 voxel");
-  ok &= PostFXTest::Check(bandPixels > 1000, "the contact band is visible");
-  ok &= PostFXTest::Check(meshBand > 0.1, "the mesh box darkens the floor next to it");
+  ok &= PostFXTest::Check(whole.MeanDepthError <= 0.1 * SampleDistance, "mean depth error within 0.1 sample");
+  ok &= PostFXTest::Check(whole.MaxDepthError <= 0.75 * Spacing, "max depth error (edges) within 0.75 voxel");
+  ok &= PostFXTest::Check(whole.BandPixels > 1000, "the contact band is visible");
+  ok &= PostFXTest::Check(whole.MeshBand > 0.1, "the mesh box darkens the floor next to it");
   // Measured: mean AO 0.1222 (mesh) vs 0.1196 (volume), mean |diff| 0.0034.
-  ok &= PostFXTest::Check(bandDifference <= 0.01, "contact darkening matches the mesh box");
+  ok &= PostFXTest::Check(whole.BandDifference <= 0.01, "contact darkening matches the mesh box");
   ok &= PostFXTest::Check(clearDepthError == 0.0, "a transparent volume writes no depth");
   ok &= PostFXTest::Check(clearOcclusionError == 0.0, "a transparent volume changes no AO");
+  for (const Comparison* cut : { &clip, &crop })
+  {
+    ok &= PostFXTest::Check(cut->BoxPixels > 2000, "the cut box is visible");
+    ok &= PostFXTest::Check(cut->MeanDepthError <= CutMeanDepthBound, "cut box: mean depth error");
+    ok &= PostFXTest::Check(cut->MaxDepthError <= CutMaxDepthBound, "cut box: max depth error");
+    ok &= PostFXTest::Check(cut->BandDifference <= 0.01, "cut box: contact darkening matches");
+  }
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   return ok ? 0 : 1;
 }

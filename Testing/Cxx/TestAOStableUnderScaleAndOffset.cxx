@@ -10,6 +10,7 @@
 // rasterizer's own depth test z-fights (see below and docs/stability.md).
 #include "PostFXTestUtilities.h"
 
+#include "vtkPostFXGBufferPass.h"
 #include "vtkVolume.h"
 
 #include "vtkActor.h"
@@ -48,6 +49,8 @@ struct Placement
   bool Asserted = true; // false: measured and printed only (a known limit, docs/stability.md)
   bool Volume = false;   // add a solid box volume on the floor (compared with the volume reference)
 };
+
+long NonFiniteViewDepths = 0; // over every render of the test
 
 // Occlusion of the scene under `placement` for `method`, 160x120.
 vtkSmartPointer<vtkImageData> Occlusion(vtkRenderWindow* window, int method, const Placement& p)
@@ -127,6 +130,11 @@ vtkSmartPointer<vtkImageData> Occlusion(vtkRenderWindow* window, int method, con
   window->Render();
   vtkNew<vtkImageData> occlusion;
   ao->ReadOcclusion(occlusion);
+  // The G-buffer's view depth must be finite too (read back, not assumed).
+  vtkNew<vtkImageData> viewDepth;
+  ao->GetSceneGBuffer()->ReadViewDepth(viewDepth);
+  const int* size = viewDepth->GetDimensions();
+  NonFiniteViewDepths += PostFXTest::Measure(viewDepth, 0, 0, size[0] - 1, size[1] - 1).NonFinite;
   renderer->SetPass(nullptr);
   ao->ReleaseGraphicsResources(window);
   window->RemoveRenderer(renderer);
@@ -199,6 +207,7 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
     }
     std::printf(p.Asserted ? "\n" : "   (measured, not asserted)\n");
   }
+  ok &= PostFXTest::Check(NonFiniteViewDepths == 0, "finite G-buffer view depth everywhere");
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   return ok ? 0 : 1;
 }

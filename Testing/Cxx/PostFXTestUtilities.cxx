@@ -9,9 +9,12 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkOutputWindow.h"
+#include "vtkPostFXImageError.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkTesting.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
@@ -24,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 namespace PostFXTest
 {
@@ -175,5 +179,97 @@ bool Check(bool condition, const std::string& message)
     std::cerr << "FAILED: " << message << "\n";
   }
   return condition;
+}
+
+double MeanBrightness(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+  double sum = 0.0;
+  const vtkIdType values = pixels->GetNumberOfValues();
+  for (vtkIdType i = 0; i < values; ++i)
+  {
+    sum += pixels->GetValue(i);
+  }
+  return values ? sum / (255.0 * values) : 0.0;
+}
+
+double MaxAbsDifference(vtkImageData* image, vtkImageData* reference)
+{
+  int a[3], b[3];
+  image->GetDimensions(a);
+  reference->GetDimensions(b);
+  if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2] || !image->GetPointData()->GetScalars())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  vtkNew<vtkPostFXImageError> error;
+  error->SetInputData(image);
+  error->SetReferenceData(reference);
+  error->Update();
+  return error->GetMaxError();
+}
+
+vtkSmartPointer<vtkImageData> Occlusion(vtkPostFXSSAOPass* ao)
+{
+  vtkNew<vtkImageData> occlusion;
+  ao->ReadOcclusion(occlusion);
+  return occlusion.Get();
+}
+
+namespace
+{
+class CountingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CountingOutputWindow* New();
+  vtkTypeMacro(CountingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    if (this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_ERROR)
+    {
+      ++this->Errors;
+    }
+    else if (this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_WARNING ||
+      this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_GENERIC_WARNING)
+    {
+      ++this->Warnings;
+    }
+    this->Text += text;
+    std::cerr << text;
+  }
+  int Errors = 0;
+  int Warnings = 0;
+  std::string Text;
+};
+vtkStandardNewMacro(CountingOutputWindow);
+}
+
+MessageCounter::MessageCounter()
+  : Previous(vtkOutputWindow::GetInstance())
+  , Counting(vtkSmartPointer<CountingOutputWindow>::New())
+{
+  vtkOutputWindow::SetInstance(this->Counting);
+}
+
+MessageCounter::~MessageCounter()
+{
+  vtkOutputWindow::SetInstance(this->Previous);
+}
+
+int MessageCounter::GetErrors() const
+{
+  return static_cast<CountingOutputWindow*>(this->Counting.Get())->Errors;
+}
+
+int MessageCounter::GetWarnings() const
+{
+  return static_cast<CountingOutputWindow*>(this->Counting.Get())->Warnings;
+}
+
+std::string MessageCounter::GetText() const
+{
+  return static_cast<CountingOutputWindow*>(this->Counting.Get())->Text;
 }
 }

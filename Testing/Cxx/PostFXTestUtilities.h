@@ -13,6 +13,7 @@
 
 class vtkActor;
 class vtkImageData;
+class vtkOutputWindow;
 class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -89,6 +90,37 @@ struct DefaultSceneWithAO
 
 /** Fail-fast check: prints the message and returns false when !condition. */
 bool Check(bool condition, const std::string& message);
+
+/**
+ * Mean of the window's RGB values in [0, 1], read back as 8-bit (cheap even at
+ * 4096x4096, where a float read-back would take 256 MB).
+ */
+double MeanBrightness(vtkRenderWindow* window);
+
+/** Largest absolute difference of the first components (+inf if the sizes differ). */
+double MaxAbsDifference(vtkImageData* image, vtkImageData* reference);
+
+/** The occlusion of `ao`'s last frame (an empty image before the first). */
+vtkSmartPointer<vtkImageData> Occlusion(vtkPostFXSSAOPass* ao);
+
+/**
+ * Counts the errors and warnings VTK prints while it lives (it replaces the
+ * global vtkOutputWindow and restores the previous one), still printing them.
+ */
+class MessageCounter
+{
+public:
+  MessageCounter();
+  ~MessageCounter();
+  int GetErrors() const;
+  int GetWarnings() const;
+  /** Text of every message counted so far. */
+  std::string GetText() const;
+
+private:
+  vtkSmartPointer<vtkOutputWindow> Previous;
+  vtkSmartPointer<vtkOutputWindow> Counting;
+};
 }
 
 #endif

@@ -31,7 +31,8 @@ set(math_tests
   TestViewportsAndChainOrder)
 # Numerical-stability cases (docs/stability.md), labelled "stress".
 set(stress_tests
-  TestAOStableUnderScaleAndOffset)
+  TestAOStableUnderScaleAndOffset
+  TestWindowSizesAndResizeStorm)
 set(all_tests ${image_tests} ${math_tests} ${stress_tests})
 
 set(test_files)

@@ -125,6 +125,7 @@ void vtkPostFXQuad::DrawOutput(const vtkRenderState* s)
   vtkOpenGLState::ScopedglScissor scissorBoxSaver(ostate);
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
   vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
   vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
@@ -132,7 +133,18 @@ void vtkPostFXQuad::DrawOutput(const vtkRenderState* s)
   ostate->vtkglViewport(region[0], region[1], region[2], region[3]);
   ostate->vtkglScissor(region[0], region[1], region[2], region[3]);
   ostate->vtkglEnable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_BLEND);
+  if (s->GetRenderer()->Transparent())
+  {
+    // A renderer on an upper layer keeps the layers below where it draws
+    // nothing. The captured color is premultiplied (cleared to 0, then drawn
+    // with VTK's blending), so "over" is (1, 1 - alpha).
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  else
+  {
+    ostate->vtkglDisable(GL_BLEND);
+  }
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_ALWAYS);
   ostate->vtkglDepthMask(GL_TRUE);

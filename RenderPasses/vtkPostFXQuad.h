@@ -61,8 +61,10 @@ public:
   /**
    * Draw with the current program into the framebuffer the caller had bound,
    * over the region the pass covers for state `s` (see
-   * vtkPostFXGBufferPass::GetTargetRegion), without blending and with depth
-   * written from the shader (gl_FragDepth) unconditionally.
+   * vtkPostFXGBufferPass::GetTargetRegion), with depth written from the
+   * shader (gl_FragDepth) unconditionally. It replaces the color there, or,
+   * for a renderer on an upper layer (vtkRenderer::Transparent()), draws the
+   * premultiplied captured color over the layers below.
    */
   void DrawOutput(const vtkRenderState* s);
 

@@ -32,6 +32,7 @@ set(math_tests
 # Numerical-stability cases (docs/stability.md), labelled "stress".
 set(stress_tests
   TestAOStableUnderScaleAndOffset
+  TestSeveralWindowsAndLayers
   TestWindowSizesAndResizeStorm)
 set(all_tests ${image_tests} ${math_tests} ${stress_tests})
 
@@ -43,8 +44,9 @@ create_test_sourcelist(driver_sources PostFXCxxTests.cxx ${test_files})
 add_executable(PostFXCxxTests ${driver_sources} PostFXTestUtilities.cxx)
 target_link_libraries(PostFXCxxTests PRIVATE
   PostFX::RenderPasses PostFX::Filters PostFXDemoScene
-  VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl)
-vtk_module_autoinit(TARGETS PostFXCxxTests MODULES VTK::RenderingOpenGL2)
+  VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl
+  VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS PostFXCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 set(baseline_dir "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 set(data_dir "${PROJECT_SOURCE_DIR}/../shared/data")

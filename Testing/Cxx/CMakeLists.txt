@@ -32,6 +32,7 @@ set(math_tests
 # Numerical-stability cases (docs/stability.md), labelled "stress".
 set(stress_tests
   TestAOStableUnderScaleAndOffset
+  TestAOWithTranslucencyMSAAAndFXAA
   TestSeveralWindowsAndLayers
   TestWindowSizesAndResizeStorm)
 set(all_tests ${image_tests} ${math_tests} ${stress_tests})

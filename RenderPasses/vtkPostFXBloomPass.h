@@ -27,6 +27,9 @@
  *   output = color + Strength * k * sum * sum with k = 0.012 when the pixel's
  *   red is below 0.3, 0.009 below 0.5, else 0.0075. Its spread is given in
  *   texture units, so it depends on the window size.
+ *
+ * Numeric settings are clamped to the ranges given below; NaN is ignored
+ * with a warning (the rule is in vtkPostFXEffectPass).
  */
 #ifndef vtkPostFXBloomPass_h
 #define vtkPostFXBloomPass_h
@@ -69,7 +72,7 @@ public:
    * Multiplier of the light the bloom adds; 1 reproduces the report. Default 1;
    * clamped to [0, 100]. 0 passes the delegate's image through unchanged.
    */
-  vtkSetClampMacro(Strength, double, 0.0, 100.0);
+  vtkPostFXSetClampMacro(Strength, double, 0.0, 100.0);
   vtkGetMacro(Strength, double);
   ///@}
 
@@ -78,7 +81,7 @@ public:
    * MipChain: luminance above which light blooms. Default 1 (only HDR light,
    * brighter than display white, blooms); clamped to [0, 1e6].
    */
-  vtkSetClampMacro(Threshold, double, 0.0, 1e6);
+  vtkPostFXSetClampMacro(Threshold, double, 0.0, 1e6);
   vtkGetMacro(Threshold, double);
   ///@}
 
@@ -87,7 +90,7 @@ public:
    * MipChain: width of the soft knee around the threshold, as a fraction of
    * the threshold (0 = hard cut). Default 0.5; clamped to [0, 1].
    */
-  vtkSetClampMacro(Knee, double, 0.0, 1.0);
+  vtkPostFXSetClampMacro(Knee, double, 0.0, 1.0);
   vtkGetMacro(Knee, double);
   ///@}
 
@@ -97,7 +100,7 @@ public:
    * smaller side (it sets the number of mip levels). Default 0.1; clamped to
    * [0.001, 1].
    */
-  vtkSetClampMacro(Radius, double, 0.001, 1.0);
+  vtkPostFXSetClampMacro(Radius, double, 0.001, 1.0);
   vtkGetMacro(Radius, double);
   ///@}
 
@@ -128,7 +131,7 @@ public:
    * value; clamped to [0, 0.05]. One texel (1 / width) makes the kernel an
    * exact 6 x 8 pixel footprint.
    */
-  vtkSetClampMacro(SeedTapSpacing, double, 0.0, 0.05);
+  vtkPostFXSetClampMacro(SeedTapSpacing, double, 0.0, 0.05);
   vtkGetMacro(SeedTapSpacing, double);
   ///@}
 

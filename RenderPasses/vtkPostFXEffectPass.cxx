@@ -89,6 +89,17 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+void vtkPostFXEffectPass::IgnoreNotANumber(const char* setter, double kept)
+{
+  if (!this->WarnedNotANumber)
+  {
+    vtkWarningMacro(<< setter << "(NaN) ignored: the value stays " << kept
+                    << ". (Warned once per pass; later NaN arguments are ignored silently.)");
+    this->WarnedNotANumber = true;
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkPostFXGBufferPass* vtkPostFXEffectPass::GetSceneGBuffer()
 {
   vtkPostFXEffectPass* innerEffect = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);

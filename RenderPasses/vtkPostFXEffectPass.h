@@ -22,12 +22,40 @@
  * When the G-buffer cannot be captured (unsupported float targets), the
  * delegate is rendered directly: the user sees the plain scene, never a black
  * frame.
+ *
+ * Numeric settings of the effects are clamped to their documented ranges
+ * (+/-Inf go to the ends). A NaN argument is ignored: the setting keeps its
+ * current value, the pass is not modified, and it warns (the first time only).
  */
 #ifndef vtkPostFXEffectPass_h
 #define vtkPostFXEffectPass_h
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkImageProcessingPass.h"
+
+#include <cmath> // For std::isnan
+
+/**
+ * vtkSetClampMacro plus the PostFX rule for NaN (see above): vtkSetClampMacro
+ * alone would store NaN, since every comparison with NaN is false.
+ */
+#define vtkPostFXSetClampMacro(name, type, min, max)                                               \
+  virtual void Set##name(type _arg)                                                                \
+  {                                                                                                \
+    if (std::isnan(_arg))                                                                          \
+    {                                                                                              \
+      this->IgnoreNotANumber("Set" #name, this->name);                                             \
+      return;                                                                                      \
+    }                                                                                              \
+    const type clamped = _arg < min ? min : (_arg > max ? max : _arg);                             \
+    if (this->name != clamped)                                                                     \
+    {                                                                                              \
+      this->name = clamped;                                                                        \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  virtual type Get##name##MinValue() { return min; }                                               \
+  virtual type Get##name##MaxValue() { return max; }
 
 class vtkOpenGLRenderWindow;
 class vtkPostFXGBufferPass;
@@ -76,8 +104,12 @@ protected:
   /** Release the effect's own GL objects (the G-buffer is handled here). */
   virtual void ReleaseEffectResources(vtkWindow* w) = 0;
 
+  /** A setter was given NaN: warn (once per pass) that `kept` stays. */
+  void IgnoreNotANumber(const char* setter, double kept);
+
   vtkPostFXGBufferPass* GBuffer = nullptr;
   bool WarnedNoDelegate = false;
+  bool WarnedNotANumber = false;
   // Set by an outer PostFX effect that reads this chain's normals.
   bool NormalsRequestedByOuterEffect = false;
 

@@ -33,6 +33,9 @@
  * renderer->SetPass(ao);
  * @endcode
  *
+ * Numeric settings are clamped to the ranges given below; NaN is ignored
+ * with a warning (the rule is in vtkPostFXEffectPass).
+ *
  * Translucent geometry is rendered by the delegate into the same color
  * target; it writes no depth, so it neither occludes nor changes where
  * occlusion is computed, but its color is darkened with the opaque surface
@@ -115,7 +118,7 @@ public:
    * 0 disables occlusion (a warning is printed once). A few percent of the
    * scene's diagonal is a good start.
    */
-  vtkSetClampMacro(Radius, double, 0.0, 1e30);
+  vtkPostFXSetClampMacro(Radius, double, 0.0, 1e30);
   vtkGetMacro(Radius, double);
   ///@}
 
@@ -125,7 +128,7 @@ public:
    * DepthOnly: minimum height above the tangent plane, in radii.
    * Default 0.05; clamped to [0, 1].
    */
-  vtkSetClampMacro(Bias, double, 0.0, 1.0);
+  vtkPostFXSetClampMacro(Bias, double, 0.0, 1.0);
   vtkGetMacro(Bias, double);
   ///@}
 
@@ -134,7 +137,7 @@ public:
    * Distance falloff: a sample at distance d contributes 1 / (1 + Scale d/Radius).
    * Dimensionless (distance is measured in radii). Default 1; clamped to [0, 1000].
    */
-  vtkSetClampMacro(Scale, double, 0.0, 1000.0);
+  vtkPostFXSetClampMacro(Scale, double, 0.0, 1000.0);
   vtkGetMacro(Scale, double);
   ///@}
 
@@ -142,7 +145,7 @@ public:
   /**
    * Multiplier of the averaged occlusion. Default 1; clamped to [0, 100].
    */
-  vtkSetClampMacro(Intensity, double, 0.0, 100.0);
+  vtkPostFXSetClampMacro(Intensity, double, 0.0, 100.0);
   vtkGetMacro(Intensity, double);
   ///@}
 

@@ -33,6 +33,7 @@ set(math_tests
 set(stress_tests
   TestAOStableUnderScaleAndOffset
   TestAOWithTranslucencyMSAAAndFXAA
+  TestBadParametersStillRender
   TestSeveralWindowsAndLayers
   TestWindowSizesAndResizeStorm)
 set(all_tests ${image_tests} ${math_tests} ${stress_tests})

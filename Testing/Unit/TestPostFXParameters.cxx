@@ -1,11 +1,23 @@
-// Setters clamp to their documented ranges; PrintSelf lists every setting.
+// Setters clamp to their documented ranges (negative, zero, huge and infinite
+// arguments included), ignore NaN with one warning per pass, and PrintSelf
+// lists every setting.
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPostFXBloomPass.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
+#include <limits>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
 {
@@ -137,4 +149,193 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   {
     EXPECT_NE(bloomText.str().find(name), std::string::npos) << name;
   }
+}
+
+namespace
+{
+// One numeric setting of an effect pass, with its documented range.
+struct Setting
+{
+  const char* Name;
+  double Min;
+  double Max;
+  std::function<void(double)> Set;
+  std::function<double()> Get;
+  std::function<double()> GetMin;
+  std::function<double()> GetMax;
+};
+
+#define POSTFX_SETTING(pass, name, min, max)                                                       \
+  Setting                                                                                          \
+  {                                                                                                \
+    #name, min, max, [pass](double v) { pass->Set##name(v); }, [pass] { return pass->Get##name(); }, \
+      [pass] { return pass->Get##name##MinValue(); }, [pass] { return pass->Get##name##MaxValue(); } \
+  }
+
+std::vector<Setting> SSAOSettings(vtkPostFXSSAOPass* ao)
+{
+  return { POSTFX_SETTING(ao, Radius, 0.0, 1e30), POSTFX_SETTING(ao, Bias, 0.0, 1.0),
+    POSTFX_SETTING(ao, Scale, 0.0, 1000.0), POSTFX_SETTING(ao, Intensity, 0.0, 100.0) };
+}
+
+std::vector<Setting> BloomSettings(vtkPostFXBloomPass* bloom)
+{
+  return { POSTFX_SETTING(bloom, Strength, 0.0, 100.0), POSTFX_SETTING(bloom, Threshold, 0.0, 1e6),
+    POSTFX_SETTING(bloom, Knee, 0.0, 1.0), POSTFX_SETTING(bloom, Radius, 0.001, 1.0),
+    POSTFX_SETTING(bloom, SeedTapSpacing, 0.0, 0.05) };
+}
+
+// Counts the warnings an object emits (and keeps them off the test log).
+struct WarningCounter
+{
+  int Count = 0;
+  vtkNew<vtkCallbackCommand> Command;
+  explicit WarningCounter(vtkObject* watched)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      ++static_cast<WarningCounter*>(self)->Count;
+    });
+    watched->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+};
+
+const double Inf = std::numeric_limits<double>::infinity();
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+
+void ExpectClampsAsDocumented(const std::vector<Setting>& settings)
+{
+  for (const Setting& s : settings)
+  {
+    SCOPED_TRACE(s.Name);
+    EXPECT_EQ(s.GetMin(), s.Min);
+    EXPECT_EQ(s.GetMax(), s.Max);
+    const std::pair<double, double> cases[] = { { -Inf, s.Min }, { -1e300, s.Min }, { -1.0, s.Min },
+      { -0.0, std::max(s.Min, 0.0) }, { 0.0, std::max(s.Min, 0.0) }, { 1e300, s.Max }, { Inf, s.Max },
+      { 0.5 * (s.Min + s.Max), 0.5 * (s.Min + s.Max) } };
+    for (const auto& c : cases)
+    {
+      s.Set(c.first);
+      EXPECT_EQ(s.Get(), c.second) << "Set" << s.Name << "(" << c.first << ")";
+    }
+  }
+}
+
+// NaN keeps the value and the MTime; the pass warns once whatever the setter.
+void ExpectNaNIgnored(vtkObject* pass, const std::vector<Setting>& settings)
+{
+  WarningCounter warnings(pass);
+  for (const Setting& s : settings)
+  {
+    SCOPED_TRACE(s.Name);
+    const double valid = s.Min + 0.25 * (std::min(s.Max, 1e6) - s.Min);
+    s.Set(valid);
+    const vtkMTimeType before = pass->GetMTime();
+    s.Set(NaN);
+    EXPECT_EQ(s.Get(), valid) << "Set" << s.Name << "(NaN) keeps the previous value";
+    EXPECT_EQ(pass->GetMTime(), before) << "Set" << s.Name << "(NaN) does not modify the pass";
+  }
+  EXPECT_EQ(warnings.Count, 1) << "one warning per pass, not one per NaN";
+}
+}
+
+TEST(PostFXParameters, SSAONumericSettersClampNegativeZeroHugeAndInfinite)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ExpectClampsAsDocumented(SSAOSettings(ao));
+}
+
+TEST(PostFXParameters, BloomNumericSettersClampNegativeZeroHugeAndInfinite)
+{
+  vtkNew<vtkPostFXBloomPass> bloom;
+  ExpectClampsAsDocumented(BloomSettings(bloom));
+}
+
+TEST(PostFXParameters, SSAOSettersIgnoreNaNWithOneWarning)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ExpectNaNIgnored(ao, SSAOSettings(ao));
+}
+
+TEST(PostFXParameters, BloomSettersIgnoreNaNWithOneWarning)
+{
+  vtkNew<vtkPostFXBloomPass> bloom;
+  ExpectNaNIgnored(bloom, BloomSettings(bloom));
+}
+
+TEST(PostFXParameters, NaNFirstKeepsTheDefault)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  WarningCounter warnings(ao);
+  ao->SetRadius(NaN);
+  EXPECT_DOUBLE_EQ(ao->GetRadius(), 0.5);
+  EXPECT_EQ(warnings.Count, 1);
+}
+
+TEST(PostFXParameters, EnumSettersClampTheWholeIntRange)
+{
+  const int low = std::numeric_limits<int>::min(), high = std::numeric_limits<int>::max();
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetMethod(low);
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Crytek);
+  ao->SetMethod(high);
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Horizon);
+  ao->SetQuality(low);
+  EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::Low);
+  ao->SetQuality(high);
+  EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::Ultra);
+  ao->SetOutputMode(low);
+  EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::Composite);
+  ao->SetOutputMode(high);
+  EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::OcclusionOnly);
+  vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetMethod(low);
+  EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::Seed);
+  bloom->SetMethod(high);
+  EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::MipChain);
+}
+
+TEST(PostFXParameters, SwitchesAndPassSetters)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->BlurOff();
+  EXPECT_FALSE(ao->GetBlur());
+  ao->SetBlur(true);
+  EXPECT_TRUE(ao->GetBlur());
+  ao->ReuseUnchangedOcclusionOff();
+  EXPECT_FALSE(ao->GetReuseUnchangedOcclusion());
+  ao->SetDelegatePass(nullptr);
+  EXPECT_EQ(ao->GetDelegatePass(), nullptr);
+
+  vtkNew<vtkPostFXGBufferPass> gbuffer;
+  EXPECT_TRUE(gbuffer->GetCaptureNormals());
+  gbuffer->CaptureNormalsOff();
+  EXPECT_FALSE(gbuffer->GetCaptureNormals());
+  EXPECT_EQ(gbuffer->GetNormalTexture(), nullptr);
+  vtkNew<vtkRenderStepsPass> steps;
+  gbuffer->SetDelegatePass(steps);
+  EXPECT_EQ(gbuffer->GetDelegatePass(), steps.Get());
+  gbuffer->SetDelegatePass(nullptr);
+  EXPECT_EQ(gbuffer->GetDelegatePass(), nullptr);
+  EXPECT_EQ(steps->GetReferenceCount(), 1) << "the G-buffer let go of its delegate";
+
+  vtkNew<vtkPostFXPass> postfx;
+  postfx->AmbientOcclusionOff();
+  postfx->BloomOff();
+  EXPECT_FALSE(postfx->GetAmbientOcclusion());
+  EXPECT_FALSE(postfx->GetBloom());
+  vtkRenderPass* defaultScene = postfx->GetScenePass();
+  ASSERT_NE(defaultScene, nullptr);
+  EXPECT_TRUE(defaultScene->IsA("vtkRenderStepsPass"));
+  postfx->SetScenePass(steps);
+  EXPECT_EQ(postfx->GetScenePass(), steps.Get());
+  EXPECT_EQ(steps->GetReferenceCount(), 2);
+  postfx->SetScenePass(steps); // the same again: no change
+  EXPECT_EQ(steps->GetReferenceCount(), 2);
+  postfx->SetScenePass(nullptr); // restores a default scene pass
+  ASSERT_NE(postfx->GetScenePass(), nullptr);
+  EXPECT_TRUE(postfx->GetScenePass()->IsA("vtkRenderStepsPass"));
+  EXPECT_EQ(steps->GetReferenceCount(), 1);
+  EXPECT_NE(postfx->GetSSAOPass(), nullptr);
+  EXPECT_NE(postfx->GetBloomPass(), nullptr);
 }

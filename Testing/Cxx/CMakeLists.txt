@@ -34,6 +34,7 @@ set(stress_tests
   TestAOStableUnderScaleAndOffset
   TestAOWithTranslucencyMSAAAndFXAA
   TestBadParametersStillRender
+  TestCreateRenderDestroyCycles
   TestSeveralWindowsAndLayers
   TestWindowSizesAndResizeStorm)
 set(all_tests ${image_tests} ${math_tests} ${stress_tests})

@@ -1,0 +1,231 @@
+// 1000 cycles of: create the chain (render steps -> Horizon SSAO -> MipChain
+// bloom), render one frame of the default scene in a 64x64 window, release
+// (SetPass(nullptr), ReleaseGraphicsResources) and destroy it. Nothing grows:
+// - GL objects: the live textures, framebuffers, buffers, programs, shaders,
+//   vertex arrays and queries (glIs* over every name handed out so far) after
+//   the last cycle exceed those after cycle 100 by at most 2 of each kind (a
+//   leak of one object per cycle would add 900); the count is shown to see a
+//   deliberate leak of 8 textures. (Cycle 100, not earlier: VTK's mappers
+//   create their reusable GPU timer queries, 2 each, once, around frame 100.)
+// - memory: the median resident set (sampled every 10 cycles after
+//   malloc_trim) of cycles 900-1000 exceeds that of cycles 100-200 by at most
+//   6 MiB (leaking one released chain per cycle adds about 27 KiB a cycle,
+//   24 MiB over the 900; measured growth without a leak: 0 to 2 MiB, once);
+// - no pass reports being destroyed before ReleaseGraphicsResources, and no
+//   other error or warning is printed, also when the last chain is released
+//   by finalizing its window instead (the other documented way);
+// - every 100th frame: no GL error, finite occlusion, not black.
+#include "PostFXTestUtilities.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPostFXBloomPass.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtk_glew.h"
+
+#include "PostFXDemoScene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+#include <malloc.h>
+#include <unistd.h>
+
+namespace
+{
+constexpr int Cycles = 1000;
+constexpr int Side = 64;
+constexpr int ObjectSlack = 2;
+constexpr double RSSBoundMiB = 6.0;
+
+// GL objects alive in the window's context, counted by asking glIs* about
+// every name up to the next one the driver hands out (Mesa reuses deleted
+// buffer and program names but not texture or framebuffer names, so the next
+// name alone would only show how many were ever made).
+struct LiveObjects
+{
+  int Textures = 0, Framebuffers = 0, Buffers = 0, Programs = 0, Shaders = 0, VertexArrays = 0,
+      Queries = 0;
+  GLuint NextTexture = 0; // the highest name in use so far, plus one
+};
+
+LiveObjects CountLiveObjects(vtkRenderWindow* window)
+{
+  window->MakeCurrent();
+  GLuint names[4];
+  glGenTextures(1, names);
+  glGenFramebuffers(1, names + 1);
+  glGenBuffers(1, names + 2);
+  names[3] = glCreateProgram(); // programs and shaders share their names
+  glDeleteTextures(1, names);
+  glDeleteFramebuffers(1, names + 1);
+  glDeleteBuffers(1, names + 2);
+  glDeleteProgram(names[3]);
+  // Every other kind of name stays far below these (no kind is made more often).
+  const GLuint limit = std::max({ names[0], names[1], names[2], names[3] }) + 64;
+  LiveObjects live;
+  live.NextTexture = names[0];
+  for (GLuint name = 1; name < limit; ++name)
+  {
+    live.Textures += glIsTexture(name) ? 1 : 0;
+    live.Framebuffers += glIsFramebuffer(name) ? 1 : 0;
+    live.Buffers += glIsBuffer(name) ? 1 : 0;
+    live.Programs += glIsProgram(name) ? 1 : 0;
+    live.Shaders += glIsShader(name) ? 1 : 0;
+    live.VertexArrays += glIsVertexArray(name) ? 1 : 0;
+    live.Queries += glIsQuery(name) ? 1 : 0;
+  }
+  return live;
+}
+
+double Median(std::vector<double> values)
+{
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// Resident memory, after glibc has returned its cached free memory
+// (malloc_trim): what the process holds, not what the allocator keeps.
+double ResidentMiB()
+{
+  malloc_trim(0);
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// One cycle; `check` adds the per-frame checks.
+bool Cycle(vtkRenderer* renderer, double radius, bool check)
+{
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetMethodToHorizon();
+  ao->SetRadius(radius);
+  ao->SetDelegatePass(steps);
+  vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetMethodToMipChain();
+  bloom->SetDelegatePass(ao);
+  renderer->SetPass(bloom);
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  window->Render();
+  bool ok = true;
+  if (check)
+  {
+    const PostFXTest::Statistics s =
+      PostFXTest::Measure(PostFXTest::Occlusion(ao), 0, 0, Side - 1, Side - 1);
+    ok &= PostFXTest::CountGLErrors(window, "cycle") == 0;
+    ok &= PostFXTest::Check(s.NonFinite == 0 && s.Max > 0.0, "finite occlusion, some of it");
+    ok &= PostFXTest::Check(PostFXTest::MeanBrightness(window) > 0.05, "not black");
+  }
+  renderer->SetPass(nullptr);
+  bloom->ReleaseGraphicsResources(window);
+  return ok;
+}
+
+bool NoGrowth(const LiveObjects& now, const LiveObjects& early, int slack)
+{
+  return now.Textures <= early.Textures + slack && now.Framebuffers <= early.Framebuffers + slack &&
+    now.Buffers <= early.Buffers + slack && now.Programs <= early.Programs + slack &&
+    now.Shaders <= early.Shaders + slack && now.VertexArrays <= early.VertexArrays + slack &&
+    now.Queries <= early.Queries + slack;
+}
+
+void PrintLive(const char* when, const LiveObjects& n)
+{
+  std::printf("%-22s live textures %d, framebuffers %d, buffers %d, programs %d, shaders %d, "
+              "vertex arrays %d, queries %d (next texture name %u)\n",
+    when, n.Textures, n.Framebuffers, n.Buffers, n.Programs, n.Shaders, n.VertexArrays, n.Queries,
+    n.NextTexture);
+}
+
+// A deliberate leak of 8 textures must show in the count.
+bool CountSeesALeak(vtkRenderWindow* window, const LiveObjects& before)
+{
+  window->MakeCurrent();
+  GLuint leaked[8];
+  glGenTextures(8, leaked);
+  for (GLuint name : leaked)
+  {
+    glBindTexture(GL_TEXTURE_2D, name); // a generated name is an object once bound
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  const LiveObjects after = CountLiveObjects(window);
+  glDeleteTextures(8, leaked);
+  std::printf("after leaking 8 textures on purpose: %d live (was %d)\n", after.Textures, before.Textures);
+  return PostFXTest::Check(after.Textures == before.Textures + 8, "the count sees leaked textures");
+}
+
+// A chain released by finalizing its window, not by the caller; a pass
+// destroyed unreleased would report an error (counted by the caller).
+void ReleasedByTheWindow()
+{
+  vtkNew<vtkRenderer> renderer;
+  const double radius = PostFXDemo::BuildDefaultScene(renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetMethodToHorizon();
+  ao->SetRadius(radius);
+  ao->SetDelegatePass(steps);
+  vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetDelegatePass(ao);
+  renderer->SetPass(bloom);
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Side, Side);
+  window->Render();
+  window->Finalize(); // releases the renderers' passes; the passes go at the end of the scope
+}
+}
+
+int TestCreateRenderDestroyCycles(int, char*[])
+{
+  PostFXTest::MessageCounter messages;
+  vtkNew<vtkRenderer> renderer;
+  const double radius = PostFXDemo::BuildDefaultScene(renderer);
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Side, Side);
+
+  bool ok = true;
+  LiveObjects early;
+  std::vector<double> earlyMemory, lateMemory; // every 10 cycles in 100-200 and 900-1000
+  const auto start = std::chrono::steady_clock::now();
+  for (int cycle = 1; cycle <= Cycles; ++cycle)
+  {
+    ok &= Cycle(renderer, radius, cycle % 100 == 0);
+    if (cycle == 100)
+    {
+      early = CountLiveObjects(window);
+    }
+    if (cycle % 10 == 0 && cycle >= 100 && cycle <= 200)
+    {
+      earlyMemory.push_back(ResidentMiB());
+    }
+    if (cycle % 10 == 0 && cycle >= Cycles - 100)
+    {
+      lateMemory.push_back(ResidentMiB());
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const LiveObjects last = CountLiveObjects(window);
+  PrintLive("after cycle 100:", early);
+  PrintLive("after the last cycle:", last);
+  const double growth = Median(lateMemory) - Median(earlyMemory);
+  std::printf("%d cycles in %.1f s (%.1f ms each); median resident set %.2f MiB in cycles 100-200, "
+              "%.2f MiB in cycles %d-%d (%+.2f MiB)\n",
+    Cycles, seconds, 1000.0 * seconds / Cycles, Median(earlyMemory), Median(lateMemory), Cycles - 100,
+    Cycles, growth);
+  ok &= PostFXTest::Check(NoGrowth(last, early, ObjectSlack), "no growth in live GL objects");
+  ok &= PostFXTest::Check(growth <= RSSBoundMiB, "no growth in resident memory");
+  ok &= CountSeesALeak(window, last);
+
+  window = nullptr; // the cycles' window goes first
+  ReleasedByTheWindow();
+  std::printf("errors %d, warnings %d\n", messages.GetErrors(), messages.GetWarnings());
+  ok &= PostFXTest::Check(messages.GetErrors() == 0 && messages.GetWarnings() == 0,
+    "no pass destroyed unreleased, no other error or warning");
+  return ok ? 0 : 1;
+}

@@ -56,11 +56,14 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     return; // zero-size viewport: nothing visible to process
   }
 
-  if (!this->NeedsCapture(s))
+  if (this->CaptureUnsupported || !this->NeedsCapture(s))
   {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-    this->RenderedWithoutCapture(s);
+    if (!this->CaptureUnsupported)
+    {
+      this->RenderedWithoutCapture(s);
+    }
     return;
   }
 
@@ -77,7 +80,13 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
   this->GBuffer->Render(s);
   if (!this->GBuffer->IsValid())
   {
-    // Already reported by the G-buffer: show the plain scene instead.
+    // The G-buffer reported why (the driver cannot render to float targets):
+    // show the plain scene, and do not try again in this context, so that
+    // the failure is reported once and later frames cost nothing extra.
+    vtkWarningMacro("The effect is off: its G-buffer needs float render targets (RGBA16F), "
+                    "which this OpenGL driver does not provide. The plain scene is drawn instead. "
+                    "Use a driver with OpenGL 3.0 float render targets, or remove the pass.");
+    this->CaptureUnsupported = true;
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
@@ -109,6 +118,7 @@ vtkPostFXGBufferPass* vtkPostFXEffectPass::GetSceneGBuffer()
 //------------------------------------------------------------------------------
 void vtkPostFXEffectPass::ReleaseGraphicsResources(vtkWindow* w)
 {
+  this->CaptureUnsupported = false; // the next context may provide float targets
   this->Superclass::ReleaseGraphicsResources(w);
   this->GBuffer->ReleaseGraphicsResources(w);
   this->ReleaseEffectResources(w);

@@ -21,7 +21,9 @@
  * effect), normals are captured once, by the innermost G-buffer, and shared.
  * When the G-buffer cannot be captured (unsupported float targets), the
  * delegate is rendered directly: the user sees the plain scene, never a black
- * frame.
+ * frame. The failure is reported once (an error from the G-buffer, a warning
+ * saying what to do) and the effect stays off in that context, until
+ * ReleaseGraphicsResources().
  *
  * Numeric settings of the effects are clamped to their documented ranges
  * (+/-Inf go to the ends). A NaN argument is ignored: the setting keeps its
@@ -110,6 +112,7 @@ protected:
   vtkPostFXGBufferPass* GBuffer = nullptr;
   bool WarnedNoDelegate = false;
   bool WarnedNotANumber = false;
+  bool CaptureUnsupported = false; // the G-buffer failed in this context
   // Set by an outer PostFX effect that reads this chain's normals.
   bool NormalsRequestedByOuterEffect = false;
 

@@ -35,6 +35,7 @@ set(stress_tests
   TestAOWithTranslucencyMSAAAndFXAA
   TestBadParametersStillRender
   TestCreateRenderDestroyCycles
+  TestMissingFloatTargets
   TestSeveralWindowsAndLayers
   TestWindowSizesAndResizeStorm)
 set(all_tests ${image_tests} ${math_tests} ${stress_tests})
@@ -64,6 +65,10 @@ foreach (test IN LISTS stress_tests)
   add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")
   set_tests_properties(PostFX.${test} PROPERTIES LABELS "stress;render")
 endforeach ()
+# A driver without float render targets, simulated by Mesa (see the test).
+set_tests_properties(PostFX.TestMissingFloatTargets PROPERTIES
+  ENVIRONMENT "MESA_EXTENSION_OVERRIDE=-GL_ARB_texture_float;MESA_GL_VERSION_OVERRIDE=3.3"
+  SKIP_RETURN_CODE 125)
 foreach (test IN LISTS math_tests)
   add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")
   set_tests_properties(PostFX.${test} PROPERTIES LABELS "render")

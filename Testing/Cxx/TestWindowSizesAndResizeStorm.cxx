@@ -1,9 +1,9 @@
 // Window sizes: reports the driver's limits (GL_MAX_TEXTURE_SIZE,
 // GL_MAX_VIEWPORT_DIMS, GL_MAX_RENDERBUFFER_SIZE), renders the default scene
 // through SSAO under MipChain bloom at 4096x4096 (or the largest square the
-// limits allow), one frame per AO method, then a storm of 50 seeded random
-// sizes in a row (1x1, 1-pixel strips and odd sizes included), the method
-// changing every frame. Every frame must have: no GL error, AO and bloom
+// limits allow), one frame per AO method (quality Low), then a storm of 50
+// seeded random sizes in a row (1x1, 1-pixel strips and odd sizes included),
+// the method changing every frame. Every frame must have: no GL error, AO and bloom
 // targets of the window's size, a finite occlusion in [0, 1] and a picture
 // that is not black (mean brightness > 0.05; the background alone is 0.12).
 #include "PostFXTestUtilities.h"
@@ -67,11 +67,16 @@ struct Chain
 };
 
 // Renders one frame at width x height and checks it; `label` names the frame.
-bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height, const std::string& label)
+// Returns the seconds the frame took in `seconds` and its mean in `brightness`.
+bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height,
+  const std::string& label, double& seconds, double& brightness)
 {
   window->SetSize(width, height);
   const int bloomCaptures = chain.Bloom->GetGBuffer()->GetNumberOfCaptures();
+  const double start = Seconds();
   window->Render();
+  window->WaitForCompletion();
+  seconds = Seconds() - start;
   bool ok = PostFXTest::CountGLErrors(window, label) == 0;
 
   int aoSize[2], bloomSize[2];
@@ -91,7 +96,7 @@ bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height
   const PostFXTest::Statistics s = PostFXTest::Measure(occlusion, 0, 0, width - 1, height - 1);
   ok &= PostFXTest::Check(s.NonFinite == 0 && s.Min >= 0.0 && s.Max <= 1.0,
     label + ": finite occlusion in [0, 1]");
-  const double brightness = PostFXTest::MeanBrightness(window);
+  brightness = PostFXTest::MeanBrightness(window);
   ok &= PostFXTest::Check(brightness > MinimumBrightness, label + ": picture not black");
   if (!ok)
   {
@@ -101,18 +106,24 @@ bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height
   return ok;
 }
 
-// One frame per AO method at side x side; prints the time of each.
+// One frame per AO method at side x side; prints the time of each. Quality
+// Low keeps Hemisphere and Horizon cheap on a software rasterizer (the sample
+// counts change nothing about the targets' sizes).
 bool LargeWindow(vtkRenderWindow* window, Chain& chain, int side)
 {
   bool ok = true;
+  chain.Scene.AO->SetQuality(vtkPostFXSSAOPass::Low);
   for (int method = vtkPostFXSSAOPass::Crytek; method <= vtkPostFXSSAOPass::Horizon; ++method)
   {
     chain.Scene.AO->SetMethod(method);
     const double start = Seconds();
-    ok &= RenderAndCheck(window, chain, side, side, std::to_string(side) + "^2 " + MethodNames[method]);
-    std::printf("%dx%d %-10s %6.2f s (frame and checks), brightness %.3f\n", side, side,
-      MethodNames[method], Seconds() - start, PostFXTest::MeanBrightness(window));
+    double frame = 0.0, brightness = 0.0;
+    ok &= RenderAndCheck(window, chain, side, side, std::to_string(side) + "^2 " + MethodNames[method],
+      frame, brightness);
+    std::printf("%dx%d %-10s frame %5.2f s, with the checks %5.2f s, brightness %.3f\n", side, side,
+      MethodNames[method], frame, Seconds() - start, brightness);
   }
+  chain.Scene.AO->SetQuality(vtkPostFXSSAOPass::High);
   return ok;
 }
 
@@ -134,6 +145,7 @@ bool ResizeStorm(vtkRenderWindow* window, Chain& chain)
 {
   bool ok = true;
   int frame = 0;
+  double darkest = 1.0;
   const double start = Seconds();
   for (const auto& size : StormSizes())
   {
@@ -141,11 +153,13 @@ bool ResizeStorm(vtkRenderWindow* window, Chain& chain)
     chain.Scene.AO->SetMethod(method);
     const std::string label = "storm frame " + std::to_string(frame) + " (" +
       std::to_string(size.first) + "x" + std::to_string(size.second) + ", " + MethodNames[method] + ")";
-    ok &= RenderAndCheck(window, chain, size.first, size.second, label);
+    double seconds = 0.0, brightness = 0.0;
+    ok &= RenderAndCheck(window, chain, size.first, size.second, label, seconds, brightness);
+    darkest = std::min(darkest, brightness);
     ++frame;
   }
-  std::printf("resize storm: %d frames in %.2f s, %d AO target resizes\n", frame,
-    Seconds() - start, chain.Scene.AO->GetGBuffer()->GetNumberOfTargetResizes());
+  std::printf("resize storm: %d frames in %.2f s, %d AO target resizes, darkest frame %.3f\n", frame,
+    Seconds() - start, chain.Scene.AO->GetGBuffer()->GetNumberOfTargetResizes(), darkest);
   return ok;
 }
 }

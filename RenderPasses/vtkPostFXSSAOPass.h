@@ -39,7 +39,13 @@
  * Translucent geometry is rendered by the delegate into the same color
  * target; it writes no depth, so it neither occludes nor changes where
  * occlusion is computed, but its color is darkened with the opaque surface
- * behind it.
+ * behind it. Known limit (docs/stability.md): translucent surfaces also write
+ * the normal target, so the methods that read normals (all but DepthOnly)
+ * use the translucent surface's normal there; DepthOnly is exact. Depth
+ * peeling needs a vtkDualDepthPeelingPass as the scene's translucent pass
+ * (under a pass chain the renderer's UseDepthPeeling is ignored), and works
+ * with DepthOnly only. MSAA does not antialias the output (the G-buffer is
+ * single-sampled); chain vtkOpenGLFXAAPass after the effects instead.
  */
 #ifndef vtkPostFXSSAOPass_h
 #define vtkPostFXSSAOPass_h

@@ -9,8 +9,10 @@
 //   create their reusable GPU timer queries, 2 each, once, around frame 100.)
 // - memory: the median resident set (sampled every 10 cycles after
 //   malloc_trim) of cycles 900-1000 exceeds that of cycles 100-200 by at most
-//   6 MiB (leaking one released chain per cycle adds about 27 KiB a cycle,
-//   24 MiB over the 900; measured growth without a leak: 0 to 2 MiB, once);
+//   12 MiB, half of what leaking one released chain per cycle adds (27 KiB a
+//   cycle, 24 MiB over the 900). The bound is that wide because llvmpipe's
+//   heap grows in steps of 1.5-3 MiB at random frames even with no PostFX
+//   object made (docs/stability.md: the cycles measured 0 to +6.5 MiB);
 // - no pass reports being destroyed before ReleaseGraphicsResources, and no
 //   other error or warning is printed, also when the last chain is released
 //   by finalizing its window instead (the other documented way);
@@ -42,7 +44,7 @@ namespace
 constexpr int Cycles = 1000;
 constexpr int Side = 64;
 constexpr int ObjectSlack = 2;
-constexpr double RSSBoundMiB = 6.0;
+constexpr double RSSBoundMiB = 12.0;
 
 // GL objects alive in the window's context, counted by asking glIs* about
 // every name up to the next one the driver hands out (Mesa reuses deleted

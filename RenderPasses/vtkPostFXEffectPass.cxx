@@ -56,11 +56,14 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     return; // zero-size viewport: nothing visible to process
   }
 
-  if (!this->NeedsCapture(s))
+  if (this->CaptureUnsupported || !this->NeedsCapture(s))
   {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-    this->RenderedWithoutCapture(s);
+    if (!this->CaptureUnsupported)
+    {
+      this->RenderedWithoutCapture(s);
+    }
     return;
   }
 
@@ -81,7 +84,13 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
   this->GBuffer->Render(s);
   if (!this->GBuffer->IsValid())
   {
-    // Already reported by the G-buffer: show the plain scene instead.
+    // The G-buffer reported why (the driver cannot render to float targets):
+    // show the plain scene, and do not try again in this context, so that
+    // the failure is reported once and later frames cost nothing extra.
+    vtkWarningMacro("The effect is off: its G-buffer needs float render targets (RGBA16F), "
+                    "which this OpenGL driver does not provide. The plain scene is drawn instead. "
+                    "Use a driver with OpenGL 3.0 float render targets, or remove the pass.");
+    this->CaptureUnsupported = true;
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
@@ -90,6 +99,17 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
 
   this->RenderEffect(s, renWin);
   vtkOpenGLCheckErrorMacro("failed after rendering a PostFX effect");
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEffectPass::IgnoreNotANumber(const char* setter, double kept)
+{
+  if (!this->WarnedNotANumber)
+  {
+    vtkWarningMacro(<< setter << "(NaN) ignored: the value stays " << kept
+                    << ". (Warned once per pass; later NaN arguments are ignored silently.)");
+    this->WarnedNotANumber = true;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -102,6 +122,7 @@ vtkPostFXGBufferPass* vtkPostFXEffectPass::GetSceneGBuffer()
 //------------------------------------------------------------------------------
 void vtkPostFXEffectPass::ReleaseGraphicsResources(vtkWindow* w)
 {
+  this->CaptureUnsupported = false; // the next context may provide float targets
   this->Superclass::ReleaseGraphicsResources(w);
   this->GBuffer->ReleaseGraphicsResources(w);
   this->ReleaseEffectResources(w);

@@ -74,9 +74,20 @@ public:
    * (composite and isosurface blend modes). Lower values put the AO surface on
    * the faint front of a soft transfer function, higher values deeper in.
    * Default 0.5: the depth at which half of the light along the ray has been
-   * absorbed. Clamped to [0.01, 0.99] (VTK stops rays at 0.996).
+   * absorbed. Clamped to [0.01, 0.99] (VTK stops rays at 0.996); NaN is ignored.
    */
-  vtkSetClampMacro(VolumeOpacityThreshold, double, 0.01, 0.99);
+  virtual void SetVolumeOpacityThreshold(double threshold)
+  {
+    if (threshold == threshold) // not NaN
+    {
+      threshold = threshold < 0.01 ? 0.01 : (threshold > 0.99 ? 0.99 : threshold);
+      if (threshold != this->VolumeOpacityThreshold)
+      {
+        this->VolumeOpacityThreshold = threshold;
+        this->Modified();
+      }
+    }
+  }
   vtkGetMacro(VolumeOpacityThreshold, double);
   ///@}
 

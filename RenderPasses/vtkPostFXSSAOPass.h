@@ -33,10 +33,19 @@
  * renderer->SetPass(ao);
  * @endcode
  *
+ * Numeric settings are clamped to the ranges given below; NaN is ignored
+ * with a warning (the rule is in vtkPostFXEffectPass).
+ *
  * Translucent geometry is rendered by the delegate into the same color
  * target; it writes no depth, so it neither occludes nor changes where
  * occlusion is computed, but its color is darkened with the opaque surface
- * behind it.
+ * behind it. Known limit (docs/stability.md): translucent surfaces also write
+ * the normal target, so the methods that read normals (all but DepthOnly)
+ * use the translucent surface's normal there; DepthOnly is exact. Depth
+ * peeling needs a vtkDualDepthPeelingPass as the scene's translucent pass
+ * (under a pass chain the renderer's UseDepthPeeling is ignored), and works
+ * with DepthOnly only. MSAA does not antialias the output (the G-buffer is
+ * single-sampled); chain vtkOpenGLFXAAPass after the effects instead.
  */
 #ifndef vtkPostFXSSAOPass_h
 #define vtkPostFXSSAOPass_h
@@ -115,7 +124,7 @@ public:
    * 0 disables occlusion (a warning is printed once). A few percent of the
    * scene's diagonal is a good start.
    */
-  vtkSetClampMacro(Radius, double, 0.0, 1e30);
+  vtkPostFXSetClampMacro(Radius, double, 0.0, 1e30);
   vtkGetMacro(Radius, double);
   ///@}
 
@@ -125,7 +134,7 @@ public:
    * DepthOnly: minimum height above the tangent plane, in radii.
    * Default 0.05; clamped to [0, 1].
    */
-  vtkSetClampMacro(Bias, double, 0.0, 1.0);
+  vtkPostFXSetClampMacro(Bias, double, 0.0, 1.0);
   vtkGetMacro(Bias, double);
   ///@}
 
@@ -134,7 +143,7 @@ public:
    * Distance falloff: a sample at distance d contributes 1 / (1 + Scale d/Radius).
    * Dimensionless (distance is measured in radii). Default 1; clamped to [0, 1000].
    */
-  vtkSetClampMacro(Scale, double, 0.0, 1000.0);
+  vtkPostFXSetClampMacro(Scale, double, 0.0, 1000.0);
   vtkGetMacro(Scale, double);
   ///@}
 
@@ -142,7 +151,7 @@ public:
   /**
    * Multiplier of the averaged occlusion. Default 1; clamped to [0, 100].
    */
-  vtkSetClampMacro(Intensity, double, 0.0, 100.0);
+  vtkPostFXSetClampMacro(Intensity, double, 0.0, 100.0);
   vtkGetMacro(Intensity, double);
   ///@}
 
@@ -153,7 +162,7 @@ public:
    * ray where the composited opacity reaches this value. Default 0.5; clamped
    * to [0.01, 0.99]. See vtkPostFXGBufferPass and docs/design.md.
    */
-  vtkSetClampMacro(VolumeOpacityThreshold, double, 0.01, 0.99);
+  vtkPostFXSetClampMacro(VolumeOpacityThreshold, double, 0.01, 0.99);
   vtkGetMacro(VolumeOpacityThreshold, double);
   ///@}
 

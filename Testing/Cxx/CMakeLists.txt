@@ -31,7 +31,13 @@ set(math_tests
   TestViewportsAndChainOrder)
 # Numerical-stability cases (docs/stability.md), labelled "stress".
 set(stress_tests
-  TestAOStableUnderScaleAndOffset)
+  TestAOStableUnderScaleAndOffset
+  TestAOWithTranslucencyMSAAAndFXAA
+  TestBadParametersStillRender
+  TestCreateRenderDestroyCycles
+  TestMissingFloatTargets
+  TestSeveralWindowsAndLayers
+  TestWindowSizesAndResizeStorm)
 # Volumes in the G-buffer (ray-cast depth and normals), labelled "volume".
 set(volume_tests
   TestVolumeBoxMatchesMeshBox
@@ -54,8 +60,9 @@ add_executable(PostFXCxxTests ${driver_sources} PostFXTestUtilities.cxx)
 target_link_libraries(PostFXCxxTests PRIVATE
   PostFX::RenderPasses PostFX::Filters PostFXDemoScene
   VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
-  VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl)
-vtk_module_autoinit(TARGETS PostFXCxxTests MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+  VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS PostFXCxxTests MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
 set(baseline_dir "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 set(data_dir "${PROJECT_SOURCE_DIR}/../shared/data")
@@ -79,6 +86,10 @@ foreach (test IN LISTS stress_tests)
   add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")
   set_tests_properties(PostFX.${test} PROPERTIES LABELS "stress;render")
 endforeach ()
+# A driver without float render targets, simulated by Mesa (see the test).
+set_tests_properties(PostFX.TestMissingFloatTargets PROPERTIES
+  ENVIRONMENT "MESA_EXTENSION_OVERRIDE=-GL_ARB_texture_float;MESA_GL_VERSION_OVERRIDE=3.3"
+  SKIP_RETURN_CODE 125)
 foreach (test IN LISTS math_tests)
   add_test(NAME PostFX.${test} COMMAND PostFXCxxTests ${test} -D "${data_dir}" -T "${temp_dir}")
   set_tests_properties(PostFX.${test} PROPERTIES LABELS "render")

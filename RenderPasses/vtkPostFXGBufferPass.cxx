@@ -1,7 +1,11 @@
 #include "vtkPostFXGBufferPass.h"
 
+#include "vtkDualDepthPeelingPass.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
+#include "vtkProp.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -12,6 +16,8 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkSmartPointer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkCamera.h"
@@ -25,6 +31,7 @@
 #include "vtkPostFXMath.h"
 #include "vtkVolumeMapper.h"
 
+#include <functional>
 #include <string>
 
 vtkStandardNewMacro(vtkPostFXGBufferPass);
@@ -47,6 +54,27 @@ float BackgroundDepthCode(bool parallel)
 bool IsVolumeMapper(vtkAbstractMapper* mapper)
 {
   return vtkOpenGLGPUVolumeRayCastMapper::SafeDownCast(mapper) != nullptr;
+}
+
+// True when another render pass also shapes this prop's shader (e.g.
+// vtkDualDepthPeelingPass during the translucent step): its shader writes its
+// own color outputs, which the geometry writes would overwrite.
+bool SharedWithOtherPasses(vtkProp* prop)
+{
+  vtkInformation* info = prop ? prop->GetPropertyKeys() : nullptr;
+  vtkInformationObjectBaseVectorKey* key = vtkOpenGLRenderPass::RenderPasses();
+  if (!info || !info->Has(key))
+  {
+    return false;
+  }
+  for (int i = 0; i < info->Length(key); ++i)
+  {
+    if (!vtkPostFXGBufferPass::SafeDownCast(info->Get(key, i)))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 vtkTextureObject* NewTarget(vtkOpenGLRenderWindow* renWin)
@@ -105,6 +133,21 @@ void vtkPostFXGBufferPass::GetTargetRegion(const vtkRenderState* s, int region[4
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
+  // The depth format must equal that of the depth copies VTK's passes blit
+  // from the bound framebuffer (a blit between formats fails, and what they
+  // draw vanishes): VTK 9.1's vtkOpenGLGPUVolumeRayCastMapper copies into
+  // DEPTH_COMPONENT32 (which also resolves window depth near 1 256 times finer
+  // than float), vtkDualDepthPeelingPass into DEPTH_COMPONENT32F.
+  const int depthFormat = this->DelegateUsesDualDepthPeeling() ? vtkTextureObject::Float32
+                                                               : vtkTextureObject::Fixed32;
+  if (this->DepthTexture && depthFormat != this->DepthFormat)
+  {
+    this->FrameBuffer->RemoveDepthAttachment();
+    this->DepthTexture->ReleaseGraphicsResources(renWin);
+    this->DepthTexture->Delete();
+    this->DepthTexture = nullptr;
+  }
+  this->DepthFormat = depthFormat;
   if (!this->FrameBuffer)
   {
     this->FrameBuffer = vtkOpenGLFramebufferObject::New();
@@ -153,12 +196,7 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
     // texel centres, where filtering returns the texel itself.
     this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
     this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    // 32-bit fixed point: the format of the depth copy that VTK 9.1's
-    // vtkOpenGLGPUVolumeRayCastMapper blits from the bound framebuffer to end
-    // its rays at opaque geometry. A blit between other formats fails and the
-    // volumes vanish (TestVolumeBoxMatchesMeshBox). It also resolves window
-    // depth near 1 256 times finer than a 32-bit float would.
-    this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Fixed32);
+    this->DepthTexture->AllocateDepth(width, height, this->DepthFormat);
     ++this->NumberOfTargetCreations;
   }
   if (this->Size[0] != width || this->Size[1] != height)
@@ -177,6 +215,55 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   this->Size[0] = width;
   this->Size[1] = height;
   return true;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Closes the G-buffer's geometry targets, then renders its delegate: put in
+// front of vtkDualDepthPeelingPass, whose final full-screen blend into the
+// G-buffer would otherwise also write into the normal and view-depth targets
+// the last opaque mapper left open.
+class CloseGeometryTargetsPass : public vtkRenderPass
+{
+public:
+  static CloseGeometryTargetsPass* New();
+  vtkTypeMacro(CloseGeometryTargetsPass, vtkRenderPass);
+  vtkSmartPointer<vtkRenderPass> Delegate;
+  std::function<void()> Close;
+  void Render(const vtkRenderState* s) override
+  {
+    this->Close();
+    this->Delegate->Render(s);
+    this->NumberOfRenderedProps = this->Delegate->GetNumberOfRenderedProps();
+  }
+  void ReleaseGraphicsResources(vtkWindow* w) override { this->Delegate->ReleaseGraphicsResources(w); }
+};
+vtkStandardNewMacro(CloseGeometryTargetsPass);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::RenderDelegate(const vtkRenderState* s)
+{
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  if (!this->CaptureGeometry || !this->DelegateUsesDualDepthPeeling())
+  {
+    this->DelegatePass->Render(s);
+    return;
+  }
+  vtkNew<CloseGeometryTargetsPass> closer;
+  closer->Delegate = steps->GetTranslucentPass();
+  closer->Close = [this]() { this->ActivateTargets(false); };
+  steps->SetTranslucentPass(closer);
+  steps->Render(s);
+  steps->SetTranslucentPass(closer->Delegate);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::DelegateUsesDualDepthPeeling() const
+{
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  return steps && vtkDualDepthPeelingPass::SafeDownCast(steps->GetTranslucentPass());
 }
 
 //------------------------------------------------------------------------------
@@ -258,7 +345,7 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   {
     this->PreRender(&fboState);
   }
-  this->DelegatePass->Render(&fboState);
+  this->RenderDelegate(&fboState);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   if (this->CaptureGeometry)
   {
@@ -337,9 +424,9 @@ void vtkPostFXGBufferPass::ClearTargets(int width, int height)
 
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::PreReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
-  if (!this->CaptureGeometry)
+  if (!this->CaptureGeometry || SharedWithOtherPasses(prop))
   {
     return true;
   }
@@ -474,7 +561,14 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
     return true;
   }
   // Shaders that write the geometry targets declare postfxParallel.
-  const bool writesGeometry = program->IsUniformUsed("postfxParallel");
+  // Translucent geometry is drawn without depth writes: it must not replace
+  // the geometry of the opaque surface behind it either (AO is computed on
+  // opaque surfaces and volumes). Volumes never write depth, and do write
+  // their surface.
+  unsigned char depthWrites = 1;
+  this->FrameBuffer->GetContext()->GetState()->vtkglGetBooleanv(GL_DEPTH_WRITEMASK, &depthWrites);
+  const bool writesGeometry = program->IsUniformUsed("postfxParallel") &&
+    (depthWrites != 0 || IsVolumeMapper(mapper));
   this->ActivateTargets(writesGeometry);
   if (writesGeometry)
   {

@@ -11,7 +11,7 @@
  * | color 0    | RGBA16F            | the lit scene, HDR (values above 1 kept)        |
  * | color 1    | RGBA16F (geometry) | view-space unit normal; (0,0,0) if unknown      |
  * | color 2    | R32F (geometry)    | view depth code: 1/d (perspective) or d (parallel) |
- * | depth      | DEPTH_COMPONENT32F | window-space depth (for later depth tests)      |
+ * | depth      | DEPTH_COMPONENT32  | window-space depth (for later depth tests; 32F under dual depth peeling) |
  *
  * The geometry targets (normal and view depth, d = distance in front of the
  * camera) come from shader replacement through the vtkOpenGLRenderPass hooks,
@@ -171,12 +171,15 @@ protected:
   bool IsBoundForDrawing() const;
   void ClearTargets(int width, int height);
   void ActivateTargets(bool geometry);
+  bool DelegateUsesDualDepthPeeling() const;
+  void RenderDelegate(const vtkRenderState* s);
   bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
 
   vtkRenderPass* DelegatePass = nullptr;
   bool CaptureGeometry = true;
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
+  int DepthFormat = 0; // a vtkTextureObject depth format, chosen in AllocateTargets
   bool CurrentParallel = false;     // camera projection of the frame being captured
   float CurrentDepthTerms[2] = {};  // its vtkPostFXMath::Projection DepthA, DepthB
   bool WarnedMultiVolume = false;

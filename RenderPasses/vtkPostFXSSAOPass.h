@@ -16,7 +16,7 @@
  *   and d = |S-P| / Radius; the mean is multiplied by Intensity.
  * - DepthOnly: the seed's "other track": depth differences on a square of 16
  *   neighbours, measured against the tangent plane estimated from the depth
- *   buffer; reads no normals (the normal target is then not written at all).
+ *   buffer; reads no normals (only the G-buffer's view depth).
  * - Hemisphere: cosine-weighted rays about the normal, ray-marched in screen
  *   space against the depth buffer; estimates the reference quantity (the
  *   cosine-weighted fraction of the hemisphere blocked within the radius).
@@ -39,13 +39,11 @@
  * Translucent geometry is rendered by the delegate into the same color
  * target; it writes no depth, so it neither occludes nor changes where
  * occlusion is computed, but its color is darkened with the opaque surface
- * behind it. Known limit (docs/stability.md): translucent surfaces also write
- * the normal target, so the methods that read normals (all but DepthOnly)
- * use the translucent surface's normal there; DepthOnly is exact. Depth
- * peeling needs a vtkDualDepthPeelingPass as the scene's translucent pass
- * (under a pass chain the renderer's UseDepthPeeling is ignored), and works
- * with DepthOnly only. MSAA does not antialias the output (the G-buffer is
- * single-sampled); chain vtkOpenGLFXAAPass after the effects instead.
+ * behind it: every method computes the AO of the opaque surfaces (and
+ * volumes) alone. Depth peeling needs a vtkDualDepthPeelingPass as the
+ * scene's translucent pass (under a pass chain the renderer's
+ * UseDepthPeeling is ignored). MSAA does not antialias the output (the
+ * G-buffer is single-sampled); chain vtkOpenGLFXAAPass after the effects.
  */
 #ifndef vtkPostFXSSAOPass_h
 #define vtkPostFXSSAOPass_h

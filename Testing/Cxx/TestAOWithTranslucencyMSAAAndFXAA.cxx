@@ -18,12 +18,13 @@
 // 5. DepthOnly with MSAA 8, dual depth peeling and the plane at once: not black.
 // No GL error anywhere.
 //
-// Known limits, measured and printed but not asserted (docs/stability.md):
-// the methods that read normals (Crytek, Hemisphere, Horizon) see the normal
-// of a translucent surface instead of the opaque one behind it, and under a
-// vtkDualDepthPeelingPass their G-buffer normals are overwritten even with
-// nothing translucent. DepthOnly reads no normals and is asserted everywhere.
-// FXAA on a multisampled window is black with or without PostFX (VTK 9.1).
+// Every AO method is asserted in every case: translucent fragments (drawn
+// without depth writes) leave the G-buffer's geometry targets alone, shaders
+// shared with vtkDualDepthPeelingPass get no geometry writes, and its final
+// blend runs with the geometry targets closed (vtkPostFXGBufferPass). (These
+// were measured limits before: errors up to 0.86.) Known limit, measured and
+// printed but not asserted: FXAA on a multisampled window is black with or
+// without PostFX (VTK 9.1).
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
@@ -189,11 +190,10 @@ double DarkenedDifference(const Frame& frame)
   return worst;
 }
 
-// Whether a case is asserted or only measured (a known limit, see the top).
-bool Asserted(int method, Peeling peel, bool translucent)
+// Whether a case is asserted or only measured (see the top: all are now).
+bool Asserted(int, Peeling, bool)
 {
-  const bool readsNormals = method != vtkPostFXSSAOPass::DepthOnly;
-  return !(readsNormals && (translucent || peel == Peeling::DualDepthPeeling));
+  return true;
 }
 
 bool MatchesReference(const Frame& frame, const Frame& reference, const std::string& label, bool asserted = true)

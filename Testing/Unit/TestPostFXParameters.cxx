@@ -308,9 +308,9 @@ TEST(PostFXParameters, SwitchesAndPassSetters)
   EXPECT_EQ(ao->GetDelegatePass(), nullptr);
 
   vtkNew<vtkPostFXGBufferPass> gbuffer;
-  EXPECT_TRUE(gbuffer->GetCaptureNormals());
-  gbuffer->CaptureNormalsOff();
-  EXPECT_FALSE(gbuffer->GetCaptureNormals());
+  EXPECT_TRUE(gbuffer->GetCaptureGeometry());
+  gbuffer->CaptureGeometryOff();
+  EXPECT_FALSE(gbuffer->GetCaptureGeometry());
   EXPECT_EQ(gbuffer->GetNormalTexture(), nullptr);
   vtkNew<vtkRenderStepsPass> steps;
   gbuffer->SetDelegatePass(steps);

@@ -3,8 +3,10 @@
 #include "PostFXDemoScene.h"
 
 #include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -175,5 +177,44 @@ bool Check(bool condition, const std::string& message)
     std::cerr << "FAILED: " << message << "\n";
   }
   return condition;
+}
+
+const char* MethodName(int method)
+{
+  static const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
+  return method >= 0 && method < 4 ? names[method] : "unknown";
+}
+
+void PixelRay(vtkRenderer* renderer, int width, int height, int i, int j, double origin[3],
+  double direction[3])
+{
+  vtkNew<vtkMatrix4x4> clipToWorld;
+  clipToWorld->DeepCopy(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    static_cast<double>(width) / height, -1, 1));
+  clipToWorld->Invert();
+  const double x = 2.0 * (i + 0.5) / width - 1.0, y = 2.0 * (j + 0.5) / height - 1.0;
+  double ends[2][3];
+  for (int end = 0; end < 2; ++end)
+  {
+    const double ndc[4] = { x, y, end == 0 ? -1.0 : 1.0, 1.0 };
+    double world[4];
+    clipToWorld->MultiplyPoint(ndc, world);
+    for (int k = 0; k < 3; ++k)
+    {
+      ends[end][k] = world[k] / world[3];
+    }
+  }
+  double length = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    origin[k] = ends[0][k];
+    direction[k] = ends[1][k] - ends[0][k];
+    length += direction[k] * direction[k];
+  }
+  length = std::sqrt(length);
+  for (int k = 0; k < 3; ++k)
+  {
+    direction[k] /= length;
+  }
 }
 }

@@ -89,6 +89,21 @@ struct DefaultSceneWithAO
 
 /** Fail-fast check: prints the message and returns false when !condition. */
 bool Check(bool condition, const std::string& message);
+
+/** The four AO methods, in enum order, and their names. */
+constexpr int AOMethods[] = { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
+  vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon };
+const char* MethodName(int method);
+
+/**
+ * The world-space ray through the centre of pixel (i, j) (row 0 at the bottom)
+ * of a width x height view of the renderer's active camera, built from the
+ * camera's composite projection as the GPU uses it: `origin` on the near
+ * plane, `direction` a unit vector. Geometry tests use it to classify pixels
+ * analytically (which surface a pixel sees, and where).
+ */
+void PixelRay(vtkRenderer* renderer, int width, int height, int i, int j, double origin[3],
+  double direction[3]);
 }
 
 #endif

@@ -15,6 +15,7 @@ set(image_tests
 set(math_tests
   TestAOCreaseDarkerThanOpenFloor
   TestAOFacingPlaneUnoccluded
+  TestAOGrazingPlaneUnoccluded
   TestAONoHaloOnDistantWall
   TestBloomBandCoefficients
   TestBloomBlackStaysBlack

@@ -1,0 +1,119 @@
+// No self-occlusion at grazing angles: a large flat plane (200 x 200 AO radii)
+// seen at 80, 85 and 88 degrees from its normal has nothing that could occlude
+// it (its reference AO is exactly 0), so the accurate methods must read a mean
+// AO below 0.02 over the plane's pixels (the quality issue's target). The seed
+// methods are measured and printed, not asserted.
+//
+// Plane pixels are found analytically (PostFXTest::PixelRay against y = 0).
+// Measured (200x150, AO radius 0.5, camera 5 from the looked-at point, default
+// settings), mean AO over the plane at 80 / 85 / 88 degrees:
+//   Horizon:    0 / 0 / 2e-9 (max 3e-6)
+//   Hemisphere: 0.0118 / 0.0081 / 0.0056, all of it in a thin band at the far
+//               edge (max 0.42-0.47), where a texel spans many radii in depth
+//               and the snapped lookups place steps "behind" the plane
+//   Crytek:     0 / 0 / 0;  DepthOnly: 0 / 3e-6 / 0 (max 0.005)
+// Checked to fail: with Horizon's samples snapped to texel centres the mean is
+// 0.040-0.043; with Hemisphere's start offset (Bias) removed, 0.046-0.094.
+#include "PostFXTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+const int Width = 200, Height = 150;
+const double HalfSize = 50.0; // the plane is [-50, 50]^2 at y = 0
+const double AORadius = 0.5;
+
+std::vector<vtkIdType> PlanePixels(vtkRenderer* renderer)
+{
+  std::vector<vtkIdType> pixels;
+  for (int j = 0; j < Height; ++j)
+  {
+    for (int i = 0; i < Width; ++i)
+    {
+      double o[3], d[3];
+      PostFXTest::PixelRay(renderer, Width, Height, i, j, o, d);
+      if (!(d[1] < 0.0))
+      {
+        continue;
+      }
+      const double t = -o[1] / d[1];
+      if (std::abs(o[0] + t * d[0]) < HalfSize && std::abs(o[2] + t * d[2]) < HalfSize)
+      {
+        pixels.push_back(static_cast<vtkIdType>(j) * Width + i);
+      }
+    }
+  }
+  return pixels;
+}
+}
+
+int TestAOGrazingPlaneUnoccluded(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  const double origin[3] = { -HalfSize, 0, -HalfSize }, p1[3] = { HalfSize, 0, -HalfSize },
+               p2[3] = { -HalfSize, 0, HalfSize };
+  renderer->AddActor(PostFXTest::MakePlane(origin, p1, p2));
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetDelegatePass(steps);
+  ao->SetRadius(AORadius);
+  renderer->SetPass(ao);
+
+  bool ok = true;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  for (double degrees : { 80.0, 85.0, 88.0 })
+  {
+    const double angle = vtkMath::RadiansFromDegrees(degrees), distance = 5.0;
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(0, distance * std::cos(angle), distance * std::sin(angle));
+    camera->SetViewUp(0, 1, 0);
+    renderer->ResetCameraClippingRange();
+    window->Render(); // the clipping range and aspect as rendered
+    const std::vector<vtkIdType> plane = PlanePixels(renderer);
+    ok &= PostFXTest::Check(plane.size() > Width * Height / 3, "the plane fills the lower half");
+    for (int method : PostFXTest::AOMethods)
+    {
+      ao->SetMethod(method);
+      window->Render();
+      vtkNew<vtkImageData> occlusion;
+      ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
+      vtkDataArray* values = occlusion->GetPointData()->GetScalars();
+      double sum = 0.0, max = 0.0;
+      for (vtkIdType index : plane)
+      {
+        const double v = values->GetComponent(index, 0);
+        sum += v;
+        max = std::max(max, v);
+      }
+      const double mean = sum / plane.size();
+      std::cout << degrees << " deg, " << PostFXTest::MethodName(method) << ": mean " << mean
+                << ", max " << max << " over " << plane.size() << " plane pixels\n";
+      ok &= PostFXTest::Check(std::isfinite(mean), "finite occlusion");
+      if (method == vtkPostFXSSAOPass::Hemisphere || method == vtkPostFXSSAOPass::Horizon)
+      {
+        ok &= PostFXTest::Check(mean < 0.02, "grazing plane: mean AO < 0.02");
+      }
+    }
+  }
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  renderer->SetPass(nullptr);
+  ao->ReleaseGraphicsResources(window);
+  return ok ? 0 : 1;
+}

@@ -5,9 +5,19 @@ set(image_tests
   TestBloomOverSSAOWithFXAA
   TestCrytekBunny
   TestCrytekDefaultScene
+  TestDepthOnlyBunny
   TestDepthOnlyDefaultScene
+  TestDepthOnlyOcclusionOnlyView
   TestHemisphereBunny
+  TestHemisphereLowDefaultScene
+  TestHemisphereMediumDefaultScene
+  TestHemisphereHighDefaultScene
+  TestHemisphereUltraDefaultScene
+  TestHorizonBunny
   TestHorizonDefaultScene
+  TestHorizonLowDefaultScene
+  TestHorizonMediumDefaultScene
+  TestHorizonUltraDefaultScene
   TestMipChainBloomDefaultScene
   TestMipChainBloomToneMapped
   TestOcclusionOnlyView

@@ -6,6 +6,10 @@
 
 #include "PostFXTestUtilities.h"
 
+#include "PostFXDemoScene.h"
+
+#include "vtkPolyData.h"
+#include "vtkPostFXSSAOPass.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -31,6 +35,40 @@ inline int RunImageTest(int argc, char* argv[], vtkRenderer* renderer, vtkRender
   renderer->SetPass(nullptr);
   top->ReleaseGraphicsResources(window);
   return (result == vtkTesting::PASSED && errors == 0) ? 0 : 1;
+}
+
+/**
+ * The AO-only view (white = open) of the default scene for one AO method and
+ * quality preset (the preset matters for Hemisphere and Horizon only).
+ */
+inline int RunDefaultSceneAOImageTest(int argc, char* argv[], int method, int quality)
+{
+  DefaultSceneWithAO scene;
+  scene.AO->SetMethod(method);
+  scene.AO->SetQuality(quality);
+  scene.AO->SetOutputModeToOcclusionOnly();
+  return RunImageTest(argc, argv, scene.Renderer, scene.AO);
+}
+
+/**
+ * The Stanford bunny from the data root (-D), AO composited, for one AO
+ * method and quality preset.
+ */
+inline int RunBunnyAOImageTest(int argc, char* argv[], int method, int quality)
+{
+  vtkSmartPointer<vtkPolyData> bunny = ReadDataMesh(argc, argv, "meshes/bunny.ply");
+  if (!bunny)
+  {
+    return 1;
+  }
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetRadius(PostFXDemo::BuildMeshScene(renderer, bunny));
+  ao->SetMethod(method);
+  ao->SetQuality(quality);
+  ao->SetDelegatePass(steps);
+  return RunImageTest(argc, argv, renderer, ao);
 }
 }
 

@@ -1,23 +1,8 @@
 // Crytek AO on a real scanned mesh: the Stanford bunny from ../shared/data.
-#include "PostFXDemoScene.h"
 #include "PostFXImageTest.h"
-
-#include "vtkNew.h"
-#include "vtkPolyData.h"
-#include "vtkPostFXSSAOPass.h"
-#include "vtkRenderStepsPass.h"
 
 int TestCrytekBunny(int argc, char* argv[])
 {
-  vtkSmartPointer<vtkPolyData> bunny = PostFXTest::ReadDataMesh(argc, argv, "meshes/bunny.ply");
-  if (!bunny)
-  {
-    return 1;
-  }
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetRadius(PostFXDemo::BuildMeshScene(renderer, bunny));
-  ao->SetDelegatePass(steps);
-  return PostFXTest::RunImageTest(argc, argv, renderer, ao);
+  return PostFXTest::RunBunnyAOImageTest(
+    argc, argv, vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::High);
 }

@@ -13,6 +13,9 @@ uniform float radius;         // world units
 uniform float bias;           // subtracted from N.V (self-occlusion guard)
 uniform float scale;          // distance falloff per radius
 uniform float intensity;
+uniform int frameIndex;       // progressive mode: frames averaged so far (0 otherwise)
+
+const float PI = 3.14159265;
 
 float occlusionBy(vec2 uv, vec3 position, vec3 normal)
 {
@@ -41,7 +44,12 @@ void main()
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  vec2 randomVector = texture(randomMap, texCoord * randomTiling).xy;
+  // From frame to frame (progressive mode) the random vector turns by the
+  // golden angle sequence (R1), so an average of frames is the seed estimator
+  // averaged over rotations, its own randomisation; frame 0 is the seed's.
+  float turn = 2.0 * PI * fract(float(frameIndex) * 0.6180339887);
+  vec2 randomVector = mat2(cos(turn), sin(turn), -sin(turn), cos(turn)) *
+    texture(randomMap, texCoord * randomTiling).xy;
   vec2 sampleRadius = projectedLengthUV(radius, -position.z);
 
   const vec2 baseOffsets[4] = vec2[4](vec2(1.0, 0.0), vec2(-1.0, 0.0), vec2(0.0, 1.0), vec2(0.0, -1.0));

@@ -14,6 +14,9 @@ uniform float radius;    // world units
 uniform float bias;      // minimum height above the tangent plane, per radius
 uniform float scale;     // distance falloff per radius
 uniform float intensity;
+uniform int frameIndex;  // progressive mode: frames averaged so far (0 otherwise)
+
+const float PI = 3.14159265;
 
 // A depth that is affine in screen space on any plane: 1/z in perspective, z in parallel.
 float planeDepth(float depth)
@@ -60,7 +63,12 @@ void main()
   }
   float center = planeDepth(depth);
   vec2 gradient = planeDepthGradient(center);
-  vec2 randomVector = texture(randomMap, texCoord * randomTiling).xy;
+  // From frame to frame (progressive mode) the random vector turns by the
+  // golden angle sequence (R1), so an average of frames is the seed estimator
+  // averaged over rotations, its own randomisation; frame 0 is the seed's.
+  float turn = 2.0 * PI * fract(float(frameIndex) * 0.6180339887);
+  vec2 randomVector = mat2(cos(turn), sin(turn), -sin(turn), cos(turn)) *
+    texture(randomMap, texCoord * randomTiling).xy;
   vec2 sampleRadius = projectedLengthUV(radius, depth);
 
   const vec2 square[8] = vec2[8](vec2(1.0, 0.0), vec2(1.0, 1.0), vec2(0.0, 1.0), vec2(-1.0, 1.0),

@@ -16,7 +16,7 @@ uniform float intensity;
 uniform int directionCount;
 uniform int stepCount;
 uniform vec2 viewportPixels;
-uniform int frameIndex;
+uniform int frameIndex;      // progressive mode: frames averaged so far (0 otherwise)
 
 const float PI = 3.14159265;
 
@@ -33,10 +33,15 @@ void main()
   vec3 tangent = normalize(cross(helper, normal));
   vec3 bitangent = cross(normal, tangent);
 
+  // Per-pixel rotation of the direction set and step offset, moved along the
+  // R3 sequence (Roberts 2018) from frame to frame: frame 0 is the plain
+  // per-pixel noise, and a progressive average covers (rotation, offset) evenly.
   vec2 pixel = texCoord * viewportPixels;
-  vec2 rotation = vec2(gradientNoise(pixel + float(frameIndex) * vec2(7.31, 3.17)),
-    gradientNoise(pixel.yx + vec2(13.0, 7.0) + float(frameIndex) * vec2(2.13, 9.71)));
-  float jitter = gradientNoise(pixel + vec2(29.0, 17.0));
+  vec3 noise = fract(vec3(gradientNoise(pixel), gradientNoise(pixel.yx + vec2(13.0, 7.0)),
+    gradientNoise(pixel + vec2(29.0, 17.0))) +
+    float(frameIndex) * vec3(0.8191725134, 0.6710436067, 0.5497004779));
+  vec2 rotation = noise.xy;
+  float jitter = noise.z;
   vec3 origin = position + normal * (bias * radius);
 
   float blocked = 0.0;

@@ -18,7 +18,7 @@ uniform float intensity;
 uniform int sliceCount;
 uniform int stepCount;
 uniform vec2 viewportPixels; // G-buffer size
-uniform int frameIndex;      // decorrelates the noise between frames (progressive mode)
+uniform int frameIndex;      // progressive mode: frames averaged so far (0 otherwise)
 
 const float PI = 3.14159265;
 
@@ -41,9 +41,15 @@ void main()
     return;
   }
 
+  // Per-pixel slice rotation and step offset, moved along the R2 sequence
+  // (Roberts 2018) from frame to frame: frame 0 is the plain per-pixel noise,
+  // and the first frames of a progressive average cover (rotation, offset)
+  // evenly instead of at random.
   vec2 pixel = texCoord * viewportPixels;
-  float sliceNoise = gradientNoise(pixel + float(frameIndex) * vec2(7.31, 3.17));
-  float stepNoise = gradientNoise(pixel.yx + vec2(11.0, 5.0) + float(frameIndex) * vec2(2.13, 9.71));
+  vec2 noise = fract(vec2(gradientNoise(pixel), gradientNoise(pixel.yx + vec2(11.0, 5.0))) +
+    float(frameIndex) * vec2(0.7548776662, 0.5698402910));
+  float sliceNoise = noise.x;
+  float stepNoise = noise.y;
   float falloffRange = max(falloff * radius, 1e-30);
 
   // Ratio of sums: each slice's visibility over its unoccluded value. The

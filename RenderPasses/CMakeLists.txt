@@ -11,6 +11,7 @@ set(nowrap_classes
 
 # Each shader stays a plain .glsl file and is embedded as a C string.
 set(shaders
+  vtkPostFXAOAccumulateFS
   vtkPostFXAOBlurFS
   vtkPostFXAOCompositeFS
   vtkPostFXBloomCompositeFS

@@ -19,6 +19,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkPostFXAOAccumulateFS.h"
 #include "vtkPostFXAOBlurFS.h"
 #include "vtkPostFXAOCompositeFS.h"
 #include "vtkPostFXCrytekAOFS.h"
@@ -33,6 +34,7 @@ vtkPostFXSSAOPass::vtkPostFXSSAOPass()
   : OcclusionQuad(new vtkPostFXQuad)
   , BlurQuad(new vtkPostFXQuad)
   , CompositeQuad(new vtkPostFXQuad)
+  , AccumulateQuad(new vtkPostFXQuad)
 {
 }
 
@@ -62,6 +64,9 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ReuseUnchangedOcclusion: " << (this->ReuseUnchangedOcclusion ? "On" : "Off")
      << "\n";
+  os << indent << "Progressive: " << (this->Progressive ? "On" : "Off") << "\n";
+  os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
+  os << indent << "NumberOfAccumulatedFrames: " << this->NumberOfAccumulatedFrames << "\n";
   os << indent << "NumberOfOcclusionComputations: " << this->NumberOfOcclusionComputations << "\n";
   os << indent << "NumberOfReusedOcclusions: " << this->NumberOfReusedOcclusions << "\n";
   os << indent << "NumberOfSkippedOcclusions: " << this->NumberOfSkippedOcclusions << "\n";
@@ -94,7 +99,7 @@ void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
 int vtkPostFXSSAOPass::GetNumberOfShaderBuilds() const
 {
   return this->OcclusionQuad->GetNumberOfBuilds() + this->BlurQuad->GetNumberOfBuilds() +
-    this->CompositeQuad->GetNumberOfBuilds();
+    this->CompositeQuad->GetNumberOfBuilds() + this->AccumulateQuad->GetNumberOfBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -148,6 +153,27 @@ void vtkPostFXSSAOPass::RenderedWithoutCapture(const vtkRenderState* s)
   ++this->NumberOfSkippedOcclusions;
 }
 
+namespace
+{
+// A single-channel 32-bit float target for the progressive average: a half
+// float's 11 bits would round away a late frame's share (1/64 of a change
+// under 2^-6 is below half an ulp near 1).
+vtkTextureObject* NewAverageTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  vtkTextureObject* tex = vtkTextureObject::New();
+  tex->SetContext(renWin);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Linear);
+  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  tex->SetInternalFormat(GL_R32F);
+  tex->SetFormat(GL_RED);
+  tex->SetDataType(GL_FLOAT);
+  tex->Allocate2D(width, height, 1, VTK_FLOAT);
+  return tex;
+}
+}
+
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
@@ -178,6 +204,11 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
     this->BlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
     this->HalfBlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
   }
+  if (this->Accumulates() && !this->AverageTexture)
+  {
+    this->AverageTexture = NewAverageTarget(renWin, width, height);
+    this->PreviousAverageTexture = NewAverageTarget(renWin, width, height);
+  }
   if (static_cast<int>(this->OcclusionTexture->GetWidth()) != width ||
     static_cast<int>(this->OcclusionTexture->GetHeight()) != height)
   {
@@ -188,6 +219,11 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   {
     this->BlurredTexture->Resize(width, height);
     this->HalfBlurredTexture->Resize(width, height);
+  }
+  if (this->AverageTexture)
+  {
+    this->AverageTexture->Resize(width, height);
+    this->PreviousAverageTexture->Resize(width, height);
   }
 }
 
@@ -210,9 +246,16 @@ void vtkPostFXSSAOPass::ClearOcclusion()
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+vtkTextureObject* vtkPostFXSSAOPass::FrameOcclusion() const
 {
   return this->Blur ? this->BlurredTexture : this->OcclusionTexture;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+{
+  return this->Accumulates() && this->AverageTexture ? this->AverageTexture
+                                                     : this->FrameOcclusion();
 }
 
 //------------------------------------------------------------------------------
@@ -228,22 +271,34 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   this->AllocateTargets(renWin, size[0], size[1]);
 
   Signature signature = this->CurrentSignature(s);
-  if (this->ReuseUnchangedOcclusion && this->OcclusionValid && signature == this->LastSignature)
+  const bool unchanged = this->OcclusionValid && signature == this->LastSignature;
+  const bool refine = unchanged && signature.AnyOpaque && this->Accumulates() &&
+    this->NumberOfAccumulatedFrames < this->MaximumAccumulatedFrames;
+  if (unchanged && this->ReuseUnchangedOcclusion && !refine)
   {
     ++this->NumberOfReusedOcclusions;
   }
   else if (!signature.AnyOpaque)
   {
     // Translucent geometry neither occludes nor is occluded: nothing to compute.
+    this->NumberOfAccumulatedFrames = 0;
     this->ClearOcclusion();
     ++this->NumberOfSkippedOcclusions;
   }
   else
   {
+    if (!refine)
+    {
+      this->NumberOfAccumulatedFrames = 0; // a change (or no progressive mode): start again
+    }
     this->ComputeOcclusion(renWin, s);
     if (this->Blur)
     {
       this->BlurOcclusion(renWin, s);
+    }
+    if (this->Accumulates())
+    {
+      this->AccumulateOcclusion(renWin);
     }
     ++this->NumberOfOcclusionComputations;
   }
@@ -301,7 +356,8 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   float pixels[2] = { static_cast<float>(size[0]), static_cast<float>(size[1]) };
   program->SetUniform2f("viewportPixels", pixels);
   program->SetUniformf("falloff", 0.2f); // docs/algorithms.md: fade over the last 20% of the radius
-  program->SetUniformi("frameIndex", 0);
+  // Progressive mode: new noise for each frame averaged (0 otherwise).
+  program->SetUniformi("frameIndex", this->NumberOfAccumulatedFrames);
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 
@@ -355,6 +411,28 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
     normals->Deactivate();
   }
   depth->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::AccumulateOcclusion(vtkOpenGLRenderWindow* renWin)
+{
+  vtkShaderProgram* program = this->AccumulateQuad->Use(renWin, vtkPostFXAOAccumulateFS, this);
+  if (!program)
+  {
+    return;
+  }
+  // Ping-pong: the last average is read while the new one is written.
+  std::swap(this->AverageTexture, this->PreviousAverageTexture);
+  vtkTextureObject* frame = this->FrameOcclusion();
+  frame->Activate();
+  this->PreviousAverageTexture->Activate();
+  program->SetUniformi("frameOcclusion", frame->GetTextureUnit());
+  program->SetUniformi("previousAverage", this->PreviousAverageTexture->GetTextureUnit());
+  program->SetUniformf("frameWeight", 1.f / (this->NumberOfAccumulatedFrames + 1));
+  this->AccumulateQuad->DrawInto(this->EffectFrameBuffer, this->AverageTexture);
+  this->PreviousAverageTexture->Deactivate();
+  frame->Deactivate();
+  ++this->NumberOfAccumulatedFrames;
 }
 
 //------------------------------------------------------------------------------
@@ -425,6 +503,7 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   this->OcclusionQuad->ReleaseGraphicsResources(w);
   this->BlurQuad->ReleaseGraphicsResources(w);
   this->CompositeQuad->ReleaseGraphicsResources(w);
+  this->AccumulateQuad->ReleaseGraphicsResources(w);
   if (this->EffectFrameBuffer)
   {
     this->EffectFrameBuffer->ReleaseGraphicsResources(w);
@@ -432,7 +511,8 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
     this->EffectFrameBuffer = nullptr;
   }
   for (vtkTextureObject** tex :
-    { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture })
+    { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture,
+      &this->AverageTexture, &this->PreviousAverageTexture })
   {
     if (*tex)
     {

@@ -25,6 +25,10 @@
  *   samples, no halos (samples past the radius fade out).
  * Hemisphere and Horizon take their sample counts from SetQuality().
  *
+ * Progressive mode (SetProgressive) refines a still view: each frame in which
+ * nothing changed computes the occlusion again with new noise and averages it
+ * in, until MaximumAccumulatedFrames frames are averaged.
+ *
  * @code
  * vtkNew<vtkRenderStepsPass> steps;
  * vtkNew<vtkPostFXSSAOPass> ao;
@@ -184,6 +188,39 @@ public:
 
   ///@{
   /**
+   * Progressive refinement of a still view. While nothing that the occlusion
+   * depends on changes (the same test as ReuseUnchangedOcclusion, which must
+   * be on), each new frame computes the occlusion again with the per-pixel
+   * noise moved along a low-discrepancy sequence (the shaders' frameIndex) and
+   * folds it into a running average, average = mix(average, new, 1/(n+1))
+   * for the n frames already averaged; the composite and ReadOcclusion() show
+   * the average. Any change starts again from n = 0, whose frame is exactly
+   * the non-progressive one. After MaximumAccumulatedFrames frames the
+   * average is reused as is. The average removes noise, not the method's
+   * bias; docs/algorithms.md has the measured convergence. Default off.
+   */
+  vtkSetMacro(Progressive, bool);
+  vtkGetMacro(Progressive, bool);
+  vtkBooleanMacro(Progressive, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Frames averaged at most in progressive mode, after which a still view
+   * costs what a reused frame costs. Default 64; clamped to [1, 65536].
+   */
+  vtkSetClampMacro(MaximumAccumulatedFrames, int, 1, 65536);
+  vtkGetMacro(MaximumAccumulatedFrames, int);
+  ///@}
+
+  /**
+   * Frames averaged into the occlusion of the last frame (1 right after a
+   * change); 0 when Progressive is off or the frame had no opaque geometry.
+   */
+  vtkGetMacro(NumberOfAccumulatedFrames, int);
+
+  ///@{
+  /**
    * Work done so far, observable for tests and benchmarks: frames whose
    * occlusion was computed, reused (nothing changed), or skipped because no
    * visible prop had opaque geometry (translucent-only scenes get no AO; the
@@ -227,7 +264,10 @@ protected:
   void ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
+  void AccumulateOcclusion(vtkOpenGLRenderWindow* renWin);
   vtkTextureObject* FinalOcclusion() const;
+  vtkTextureObject* FrameOcclusion() const;
+  bool Accumulates() const { return this->Progressive && this->ReuseUnchangedOcclusion; }
   void ClearOcclusion();
 
   // What the occlusion of a frame depends on (see ReuseUnchangedOcclusion).
@@ -256,6 +296,9 @@ protected:
   int OutputMode = Composite;
   bool WarnedZeroRadius = false;
   bool ReuseUnchangedOcclusion = true;
+  bool Progressive = false;
+  int MaximumAccumulatedFrames = 64;
+  int NumberOfAccumulatedFrames = 0;
   int NumberOfOcclusionComputations = 0;
   int NumberOfReusedOcclusions = 0;
   int NumberOfSkippedOcclusions = 0;
@@ -268,9 +311,14 @@ protected:
   vtkTextureObject* OcclusionTexture = nullptr;
   vtkTextureObject* BlurredTexture = nullptr;
   vtkTextureObject* HalfBlurredTexture = nullptr; // after the x pass of the blur
+  // Progressive mode: the running average (32-bit float, so that late frames'
+  // small contributions are not rounded away), and the previous one to read.
+  vtkTextureObject* AverageTexture = nullptr;
+  vtkTextureObject* PreviousAverageTexture = nullptr;
   std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
   std::unique_ptr<vtkPostFXQuad> BlurQuad;
   std::unique_ptr<vtkPostFXQuad> CompositeQuad;
+  std::unique_ptr<vtkPostFXQuad> AccumulateQuad;
 
 private:
   vtkPostFXSSAOPass(const vtkPostFXSSAOPass&) = delete;

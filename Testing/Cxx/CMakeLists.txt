@@ -27,6 +27,7 @@ set(math_tests
   TestAOFacingPlaneUnoccluded
   TestAOGrazingPlaneUnoccluded
   TestAONoHaloOnDistantWall
+  TestAOProgressiveConverges
   TestBloomBandCoefficients
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint

@@ -19,6 +19,9 @@ TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
   EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::Composite);
   EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::High);
   EXPECT_TRUE(ao->GetReuseUnchangedOcclusion());
+  EXPECT_FALSE(ao->GetProgressive());
+  EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 64);
+  EXPECT_EQ(ao->GetNumberOfAccumulatedFrames(), 0);
 }
 
 TEST(PostFXParameters, QualityPresetsGrowWithQuality)
@@ -72,6 +75,10 @@ TEST(PostFXParameters, SSAOSettersClamp)
   EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Crytek);
   ao->SetOutputMode(9);
   EXPECT_EQ(ao->GetOutputMode(), vtkPostFXSSAOPass::OcclusionOnly);
+  ao->SetMaximumAccumulatedFrames(0);
+  EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 1);
+  ao->SetMaximumAccumulatedFrames(1 << 20);
+  EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 65536);
 }
 
 TEST(PostFXParameters, BloomLevelsFollowTheRadiusNotTheResolution)
@@ -125,7 +132,8 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   ao->Print(aoText);
   for (const char* name :
     { "Method", "Quality", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode",
-      "ReuseUnchangedOcclusion", "GBuffer", "CaptureNormals" })
+      "ReuseUnchangedOcclusion", "Progressive", "MaximumAccumulatedFrames",
+      "NumberOfAccumulatedFrames", "GBuffer", "CaptureNormals" })
   {
     EXPECT_NE(aoText.str().find(name), std::string::npos) << name;
   }

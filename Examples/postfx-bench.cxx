@@ -1,12 +1,16 @@
 // postfx-bench: time against error for every AO method, against a ray-traced
 // reference, with VTK's own vtkSSAOPass as the yardstick, all in one process.
 //
-//   postfx-bench [--quick] [--images] --output DIR [--data DIR]
+//   postfx-bench [--quick] [--images] [--effects-only | --progressive-only] --output DIR
+//                [--data DIR]
 //
 // Writes DIR/results.csv and PNG charts: pareto-<scene>.png (AO time against
 // RMSE, Pareto front dashed), scaling-pixels.png and scaling-triangles.png;
 // and DIR/effects.csv: bloom methods (time and spread), the cost of enabled
 // effects with nothing to do, unchanged frames, and the price of capturing.
+// --progressive-only writes DIR/progressive.csv and progressive-<scene>.png,
+// progressive-noise-<scene>.png instead: the progressive mode's error against
+// the reference, and its noise, against the number of frames averaged.
 //
 // AO time is the glFinish-fenced time of a frame with the AO pass minus that of
 // the same frame without it, medians and minima over repetitions interleaved
@@ -88,6 +92,10 @@ struct Settings
   std::vector<long> TriangleCounts = { 10000, 100000, 1000000, 10000000 };
   bool Images = false;      // also write the AO images compared (PNG, white = open)
   bool EffectsOnly = false; // only the effects and skipping measurements
+  // Progressive mode: error against frames averaged (--progressive-only)
+  bool ProgressiveOnly = false;
+  int ProgressiveFrames = 32;
+  int ProgressiveReferenceRays = 1024; // its own noise floor must sit below the curves
 };
 
 // One AO configuration of the sweep.
@@ -423,36 +431,44 @@ void WriteCSV(const std::string& path, const std::vector<Row>& rows)
   }
 }
 
-// The reference AO, the mask of compared pixels, and each method's error.
-void MeasureErrors(vtkRenderWindow* window, Scene& scene, const std::vector<Method>& methods,
-  const Settings& settings, std::map<std::string, Row>& errors)
+// What a scene's AO is compared with: the ray-traced reference at the error
+// size, the pixels compared, and the plain render (for vtkSSAOPass's ratio).
+struct Comparison
+{
+  vtkSmartPointer<vtkImageData> Reference; // occlusion as scalars
+  vtkSmartPointer<vtkImageData> Mask;
+  vtkSmartPointer<vtkFloatArray> Plain;
+};
+
+// Renders the scene plainly through `steps` (the window must hold the
+// scene's renderer, at the error size) and traces the reference with `rays`
+// rays per pixel.
+Comparison Compare(vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps,
+  const Settings& settings, int rays)
 {
   const int w = settings.ErrorWidth, h = settings.ErrorHeight;
-  window->SetSize(w, h);
-  window->AddRenderer(scene.Renderer);
-
-  vtkNew<vtkRenderStepsPass> steps;
   scene.Renderer->SetPass(steps);
   window->Render(); // sets up camera clipping range as the GPU sees it
-  vtkSmartPointer<vtkFloatArray> plain = ReadColor(window);
+  Comparison c;
+  c.Plain = ReadColor(window);
 
   const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkPostFXReferenceAO> reference;
   reference->SetRenderer(scene.Renderer);
   reference->SetImageSize(w, h);
   reference->SetRadius(scene.Radius);
-  reference->SetRaysPerPixel(settings.ReferenceRays);
+  reference->SetRaysPerPixel(rays);
   reference->Update();
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "  reference " << w << "x" << h << " x " << settings.ReferenceRays << " rays: "
-            << std::fixed << std::setprecision(1) << seconds << " s\n";
+  std::cout << "  reference " << w << "x" << h << " x " << rays << " rays: " << std::fixed
+            << std::setprecision(1) << seconds << " s\n";
   vtkImageData* referenceImage = reference->GetOutput();
-  std::string imageError;
   if (settings.Images)
   {
     vtkNew<vtkFloatArray> values;
     values->DeepCopy(referenceImage->GetPointData()->GetArray("Occlusion"));
+    std::string imageError;
     PostFXDemo::WriteGrayImage(values->GetPointer(0), w, h, true,
       settings.Output + "/ao-" + scene.Name + "-reference.png", imageError);
   }
@@ -465,13 +481,35 @@ void MeasureErrors(vtkRenderWindow* window, Scene& scene, const std::vector<Meth
   for (vtkIdType i = 0; i < w * h; ++i)
   {
     const double luminance =
-      plain->GetComponent(i, 0) + plain->GetComponent(i, 1) + plain->GetComponent(i, 2);
+      c.Plain->GetComponent(i, 0) + c.Plain->GetComponent(i, 1) + c.Plain->GetComponent(i, 2);
     mask->SetValue(i, covered && covered->GetComponent(i, 0) > 0 && luminance > 0.06 ? 1 : 0);
   }
-  vtkNew<vtkImageData> referenceOcclusion;
-  referenceOcclusion->SetDimensions(w, h, 1);
-  referenceOcclusion->GetPointData()->SetScalars(
-    referenceImage->GetPointData()->GetArray("Occlusion"));
+  c.Mask = ScalarImage(w, h, mask);
+  c.Reference = ScalarImage(w, h, referenceImage->GetPointData()->GetArray("Occlusion"));
+  return c;
+}
+
+// RMSE and SSIM of `occlusion` against the comparison's reference.
+vtkSmartPointer<vtkPostFXImageError> ErrorOf(vtkImageData* occlusion, const Comparison& c)
+{
+  vtkNew<vtkPostFXImageError> error;
+  error->SetInputData(occlusion);
+  error->SetReferenceData(c.Reference);
+  error->SetMaskData(c.Mask);
+  error->Update();
+  return error.Get();
+}
+
+// Each method's error against the scene's reference.
+void MeasureErrors(vtkRenderWindow* window, Scene& scene, const std::vector<Method>& methods,
+  const Settings& settings, std::map<std::string, Row>& errors)
+{
+  const int w = settings.ErrorWidth, h = settings.ErrorHeight;
+  window->SetSize(w, h);
+  window->AddRenderer(scene.Renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  const Comparison comparison = Compare(window, scene, steps, settings, settings.ReferenceRays);
+  std::string imageError;
 
   for (const Method& method : methods)
   {
@@ -489,7 +527,8 @@ void MeasureErrors(vtkRenderWindow* window, Scene& scene, const std::vector<Meth
     }
     else
     {
-      occlusion->DeepCopy(ScalarImage(w, h, OcclusionFromRatio(ReadColor(window), plain)));
+      occlusion->DeepCopy(
+        ScalarImage(w, h, OcclusionFromRatio(ReadColor(window), comparison.Plain)));
     }
     if (settings.Images)
     {
@@ -500,11 +539,7 @@ void MeasureErrors(vtkRenderWindow* window, Scene& scene, const std::vector<Meth
       PostFXDemo::WriteGrayImage(values->GetPointer(0), w, h, true,
         settings.Output + "/ao-" + scene.Name + "-" + name + ".png", imageError);
     }
-    vtkNew<vtkPostFXImageError> error;
-    error->SetInputData(occlusion);
-    error->SetReferenceData(referenceOcclusion);
-    error->SetMaskData(ScalarImage(w, h, mask));
-    error->Update();
+    vtkSmartPointer<vtkPostFXImageError> error = ErrorOf(occlusion, comparison);
     Row& r = errors[method.Name + "|" + method.Preset + "|" + method.Params];
     r.RMSE = error->GetRMSE();
     r.MAE = error->GetMeanAbsoluteError();
@@ -665,6 +700,157 @@ void ScalingChart(const std::string& path, const std::string& title, const std::
   {
     std::cerr << "postfx-bench: " << error << "\n";
   }
+}
+
+// ---------------------------------------------------------------------------
+// Progressive mode: error against the number of frames averaged.
+struct ProgressiveRow
+{
+  std::string Scene, Method, Preset;
+  bool Blur = true;
+  int Frame = 0;       // frames rendered since the view stopped changing
+  int Accumulated = 0; // GetNumberOfAccumulatedFrames() after it
+  double RMSE = NaN, SSIM = NaN;
+  double Noise = NaN; // RMS distance to the same configuration's converged average
+};
+
+// Each method (seed methods, Hemisphere and Horizon at High), blur on and
+// off, in progressive mode over settings.ProgressiveFrames still frames: the
+// error against the reference, and the noise left (the distance to the
+// average of twice as many frames, which the average converges to).
+void MeasureProgressive(vtkRenderWindow* window, Scene& scene, const Settings& settings,
+  std::vector<ProgressiveRow>& rows)
+{
+  const int w = settings.ErrorWidth, h = settings.ErrorHeight;
+  window->SetSize(w, h);
+  window->AddRenderer(scene.Renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  const Comparison comparison =
+    Compare(window, scene, steps, settings, settings.ProgressiveReferenceRays);
+  for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
+         vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  {
+    for (bool blur : { true, false })
+    {
+      vtkNew<vtkPostFXSSAOPass> ao;
+      ao->SetMethod(method);
+      ao->SetQuality(vtkPostFXSSAOPass::High);
+      ao->SetBlur(blur);
+      ao->SetRadius(scene.Radius);
+      ao->ProgressiveOn();
+      ao->SetMaximumAccumulatedFrames(2 * settings.ProgressiveFrames);
+      ao->SetDelegatePass(steps);
+      scene.Renderer->SetPass(ao);
+      ProgressiveRow r;
+      r.Scene = scene.Name;
+      static const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
+      r.Method = names[method];
+      r.Preset = method >= vtkPostFXSSAOPass::Hemisphere ? "High" : "seed";
+      r.Blur = blur;
+      std::vector<vtkSmartPointer<vtkImageData>> averages;
+      for (int frame = 1; frame <= 2 * settings.ProgressiveFrames; ++frame)
+      {
+        window->Render();
+        vtkNew<vtkImageData> occlusion;
+        ao->ReadOcclusion(occlusion);
+        if (frame > settings.ProgressiveFrames)
+        {
+          continue;
+        }
+        averages.push_back(occlusion);
+        vtkSmartPointer<vtkPostFXImageError> error = ErrorOf(occlusion, comparison);
+        r.Frame = frame;
+        r.Accumulated = ao->GetNumberOfAccumulatedFrames();
+        r.RMSE = error->GetRMSE();
+        r.SSIM = error->GetSSIM();
+        rows.push_back(r);
+      }
+      vtkNew<vtkImageData> converged;
+      ao->ReadOcclusion(converged);
+      Comparison own = comparison;
+      own.Reference = converged;
+      for (int frame = 1; frame <= settings.ProgressiveFrames; ++frame)
+      {
+        rows[rows.size() - settings.ProgressiveFrames + frame - 1].Noise =
+          ErrorOf(averages[frame - 1], own)->GetRMSE();
+      }
+      const ProgressiveRow& first = rows[rows.size() - settings.ProgressiveFrames];
+      const ProgressiveRow& last = rows.back();
+      std::cout << "  " << std::left << std::setw(11) << r.Method << (blur ? "blur    " : "no blur ")
+                << "rmse " << std::setprecision(4) << first.RMSE << " (1 frame) -> " << last.RMSE
+                << " (" << last.Accumulated << " frames); noise " << first.Noise << " -> "
+                << last.Noise << "\n";
+      scene.Renderer->SetPass(nullptr);
+      ao->ReleaseGraphicsResources(window);
+    }
+  }
+  steps->ReleaseGraphicsResources(window);
+  window->RemoveRenderer(scene.Renderer);
+}
+
+void WriteProgressiveCSV(const std::string& path, const std::vector<ProgressiveRow>& rows)
+{
+  std::ofstream csv(path);
+  csv << "scene,method,preset,blur,frame,accumulated,rmse,ssim,noise\n";
+  for (const ProgressiveRow& r : rows)
+  {
+    csv << r.Scene << ',' << r.Method << ',' << r.Preset << ',' << (r.Blur ? 1 : 0) << ','
+        << r.Frame << ',' << r.Accumulated << ',' << Number(r.RMSE) << ',' << Number(r.SSIM) << ','
+        << Number(r.Noise) << '\n';
+  }
+}
+
+// One line per configuration of `scene`: `y` against the frames averaged.
+void ProgressiveChart(const std::string& path, const std::string& scene,
+  const std::vector<ProgressiveRow>& rows, const std::string& title, const std::string& yLabel,
+  const std::function<double(const ProgressiveRow&)>& y)
+{
+  std::map<std::string, PostFXBench::Series> byConfiguration;
+  for (const ProgressiveRow& r : rows)
+  {
+    if (r.Scene != scene)
+    {
+      continue;
+    }
+    const std::string name = r.Method + " " + r.Preset + (r.Blur ? "" : " no blur");
+    PostFXBench::Series& s = byConfiguration[name];
+    s.Name = name;
+    s.Line = true;
+    s.X.push_back(r.Frame);
+    s.Y.push_back(y(r));
+  }
+  std::vector<PostFXBench::Series> series;
+  for (auto& entry : byConfiguration)
+  {
+    series.push_back(entry.second);
+  }
+  PostFXBench::ChartSpec spec;
+  spec.Title = title;
+  spec.XLabel = "frames averaged";
+  spec.YLabel = yLabel;
+  spec.LogX = true;
+  spec.LogY = true;
+  std::string error;
+  if (!PostFXBench::WriteChart(path, spec, series, error))
+  {
+    std::cerr << "postfx-bench: " << error << "\n";
+  }
+}
+
+void ProgressiveCharts(const std::string& dir, const std::string& scene,
+  const std::vector<ProgressiveRow>& rows, const Settings& settings)
+{
+  const std::string size =
+    std::to_string(settings.ErrorWidth) + "x" + std::to_string(settings.ErrorHeight);
+  ProgressiveChart(dir + "/progressive-" + scene + ".png", scene, rows,
+    "Progressive AO: error vs frames averaged, scene '" + scene + "', " + size,
+    "RMSE vs ray-traced reference (" + std::to_string(settings.ProgressiveReferenceRays) +
+      " rays)",
+    [](const ProgressiveRow& r) { return r.RMSE; });
+  ProgressiveChart(dir + "/progressive-noise-" + scene + ".png", scene, rows,
+    "Progressive AO: noise left vs frames averaged, scene '" + scene + "', " + size,
+    "RMS distance to the " + std::to_string(2 * settings.ProgressiveFrames) + "-frame average",
+    [](const ProgressiveRow& r) { return std::max(r.Noise, 1e-5); });
 }
 
 // ---------------------------------------------------------------------------
@@ -949,7 +1135,8 @@ void WriteEffectsCSV(const std::string& path, const std::vector<EffectRow>& rows
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-bench: " << problem << "\n"
-            << "usage: postfx-bench [--quick] [--images] [--effects-only] --output DIR [--data DIR]\n";
+            << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only] "
+               "--output DIR [--data DIR]\n";
   return 2;
 }
 }
@@ -971,6 +1158,10 @@ int main(int argc, char* argv[])
     else if (flag == "--effects-only")
     {
       settings.EffectsOnly = true;
+    }
+    else if (flag == "--progressive-only")
+    {
+      settings.ProgressiveOnly = true;
     }
     else if ((flag == "--output" || flag == "--data") && i + 1 < argc)
     {
@@ -995,6 +1186,8 @@ int main(int argc, char* argv[])
     settings.ErrorHeight = 96;
     settings.ReferenceRays = 32;
     settings.TriangleCounts = { 1000, 10000 };
+    settings.ProgressiveFrames = 4;
+    settings.ProgressiveReferenceRays = 32;
   }
   std::error_code ec;
   std::filesystem::create_directories(settings.Output, ec);
@@ -1008,6 +1201,20 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
+  if (settings.ProgressiveOnly)
+  {
+    std::vector<ProgressiveRow> rows;
+    std::vector<Scene> scenes = Scenes(settings);
+    for (Scene& scene : scenes)
+    {
+      std::cout << "scene " << scene.Name << " (AO radius " << scene.Radius << "), progressive\n";
+      MeasureProgressive(window, scene, settings, rows);
+      ProgressiveCharts(settings.Output, scene.Name, rows, settings);
+    }
+    WriteProgressiveCSV(settings.Output + "/progressive.csv", rows);
+    std::cout << "wrote " << settings.Output << "/progressive.csv and charts\n";
+    return 0;
+  }
   const std::vector<Method> methods = Methods();
   std::vector<Row> rows;
   std::vector<Scene> scenes = settings.EffectsOnly ? std::vector<Scene>() : Scenes(settings);

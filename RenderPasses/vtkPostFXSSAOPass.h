@@ -236,8 +236,9 @@ public:
   ///@}
 
   /**
-   * Copy the last frame's occlusion (after the blur when Blur is on; 0 =
-   * unoccluded, 1 = fully occluded) into `image`: one float component, the size
+   * Copy the last frame's occlusion (after the blur when Blur is on, the
+   * running average in progressive mode; 0 = unoccluded, 1 = fully occluded)
+   * into `image`: one float component, the size
    * of the renderer's viewport, pixel (0, 0) at the bottom left. Background
    * pixels hold 0, and so does every pixel of a frame without opaque
    * geometry. Returns false (and leaves `image` empty) before the first frame.

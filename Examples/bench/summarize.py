@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Turn postfx-bench's results.csv and effects.csv into the Markdown tables of
-docs/benchmarks.md:  python3 Examples/bench/summarize.py DIR"""
+"""Turn postfx-bench's results.csv and effects.csv (and progressive.csv, from
+--progressive-only) into the Markdown tables of docs/benchmarks.md:
+python3 Examples/bench/summarize.py DIR"""
 import csv
 import math
+import os
 import sys
 
 
@@ -13,7 +15,41 @@ def number(text):
         return math.nan
 
 
+def progressive(directory):
+    rows = list(csv.DictReader(open(f"{directory}/progressive.csv")))
+    scenes = sorted({r["scene"] for r in rows}, key=lambda s: (s != "default", s))
+    frames = max(int(r["frame"]) for r in rows)
+    shown = sorted({f for f in (1, 4, 16, frames) if f <= frames})
+    print("### Progressive mode: error against frames averaged\n")
+    print("| scene | method | blur | RMSE at " + " / ".join(str(f) for f in shown) +
+          " frames | 16 vs 1 | 16 vs 1 frame with blur | noise at 1 / 16 | noise 16 vs 1 |")
+    print("|---|---|---|---|---|---|---|---|")
+    for scene in scenes:
+        configs = []
+        for r in rows:
+            key = (r["method"], r["preset"], r["blur"])
+            if r["scene"] == scene and key not in configs:
+                configs.append(key)
+        for method, preset, blur in configs:
+            curve = {int(r["frame"]): r for r in rows if r["scene"] == scene and
+                     (r["method"], r["preset"], r["blur"]) == (method, preset, blur)}
+            blurred = {int(r["frame"]): r for r in rows if r["scene"] == scene and
+                       (r["method"], r["preset"], r["blur"]) == (method, preset, "1")}
+            last = min(16, frames)
+            rmse = [number(curve[f]["rmse"]) for f in shown]
+            noise = (number(curve[1]["noise"]), number(curve[last]["noise"]))
+            print(f"| {scene} | {method} {preset} | {'on' if blur == '1' else 'off'} | " +
+                  " / ".join(f"{v:.4f}" for v in rmse) +
+                  f" | {number(curve[last]['rmse']) / rmse[0]:.2f}x"
+                  f" | {number(curve[last]['rmse']) / number(blurred[1]['rmse']):.2f}x"
+                  f" | {noise[0]:.4f} / {noise[1]:.4f} | {noise[1] / noise[0]:.2f}x |")
+
+
 def main(directory):
+    if os.path.exists(f"{directory}/progressive.csv"):
+        progressive(directory)
+    if not os.path.exists(f"{directory}/results.csv"):
+        return
     rows = list(csv.DictReader(open(f"{directory}/results.csv")))
     error_rows = [r for r in rows if r["rmse"] not in ("nan", "")]
     scenes = sorted({r["scene"] for r in error_rows}, key=lambda s: (s != "default", s))

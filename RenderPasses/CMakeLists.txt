@@ -14,6 +14,8 @@ set(shaders
   vtkPostFXAOAccumulateFS
   vtkPostFXAOBlurFS
   vtkPostFXAOCompositeFS
+  vtkPostFXAODownsampleFS
+  vtkPostFXAOUpsampleFS
   vtkPostFXBloomCompositeFS
   vtkPostFXBloomDownsampleFS
   vtkPostFXBloomPrefilterFS

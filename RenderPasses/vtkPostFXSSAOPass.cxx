@@ -22,6 +22,8 @@
 #include "vtkPostFXAOAccumulateFS.h"
 #include "vtkPostFXAOBlurFS.h"
 #include "vtkPostFXAOCompositeFS.h"
+#include "vtkPostFXAODownsampleFS.h"
+#include "vtkPostFXAOUpsampleFS.h"
 #include "vtkPostFXCrytekAOFS.h"
 #include "vtkPostFXDepthOnlyAOFS.h"
 #include "vtkPostFXHemisphereAOFS.h"
@@ -35,6 +37,8 @@ vtkPostFXSSAOPass::vtkPostFXSSAOPass()
   , BlurQuad(new vtkPostFXQuad)
   , CompositeQuad(new vtkPostFXQuad)
   , AccumulateQuad(new vtkPostFXQuad)
+  , DownsampleQuad(new vtkPostFXQuad)
+  , UpsampleQuad(new vtkPostFXQuad)
 {
 }
 
@@ -65,6 +69,7 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReuseUnchangedOcclusion: " << (this->ReuseUnchangedOcclusion ? "On" : "Off")
      << "\n";
   os << indent << "Progressive: " << (this->Progressive ? "On" : "Off") << "\n";
+  os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
   os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
   os << indent << "NumberOfAccumulatedFrames: " << this->NumberOfAccumulatedFrames << "\n";
   os << indent << "NumberOfOcclusionComputations: " << this->NumberOfOcclusionComputations << "\n";
@@ -99,7 +104,8 @@ void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
 int vtkPostFXSSAOPass::GetNumberOfShaderBuilds() const
 {
   return this->OcclusionQuad->GetNumberOfBuilds() + this->BlurQuad->GetNumberOfBuilds() +
-    this->CompositeQuad->GetNumberOfBuilds() + this->AccumulateQuad->GetNumberOfBuilds();
+    this->CompositeQuad->GetNumberOfBuilds() + this->AccumulateQuad->GetNumberOfBuilds() +
+    this->DownsampleQuad->GetNumberOfBuilds() + this->UpsampleQuad->GetNumberOfBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -155,10 +161,10 @@ void vtkPostFXSSAOPass::RenderedWithoutCapture(const vtkRenderState* s)
 
 namespace
 {
-// A single-channel 32-bit float target for the progressive average: a half
-// float's 11 bits would round away a late frame's share (1/64 of a change
-// under 2^-6 is below half an ulp near 1).
-vtkTextureObject* NewAverageTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
+// A single-channel 32-bit float target, for the progressive average (a half
+// float's 11 bits would round away a late frame's share: 1/64 of a change
+// under 2^-6 is below half an ulp near 1) and the half-resolution depth.
+vtkTextureObject* NewFloat32Target(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
   vtkTextureObject* tex = vtkTextureObject::New();
   tex->SetContext(renWin);
@@ -206,8 +212,8 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   }
   if (this->Accumulates() && !this->AverageTexture)
   {
-    this->AverageTexture = NewAverageTarget(renWin, width, height);
-    this->PreviousAverageTexture = NewAverageTarget(renWin, width, height);
+    this->AverageTexture = NewFloat32Target(renWin, width, height);
+    this->PreviousAverageTexture = NewFloat32Target(renWin, width, height);
   }
   if (static_cast<int>(this->OcclusionTexture->GetWidth()) != width ||
     static_cast<int>(this->OcclusionTexture->GetHeight()) != height)
@@ -225,6 +231,47 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
     this->AverageTexture->Resize(width, height);
     this->PreviousAverageTexture->Resize(width, height);
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::AllocateHalfResolutionTargets(
+  vtkOpenGLRenderWindow* renWin, const int fullSize[2], const int halfSize[2])
+{
+  if (!this->HalfDepthTexture)
+  {
+    this->HalfDepthTexture = NewFloat32Target(renWin, halfSize[0], halfSize[1]);
+    this->UpsampledTexture = vtkPostFXQuad::NewScalarTarget(renWin, fullSize[0], fullSize[1]);
+  }
+  if (this->GetSceneGBuffer()->GetNormalTexture() && !this->HalfNormalTexture)
+  {
+    this->HalfNormalTexture = vtkPostFXQuad::NewTarget(renWin, halfSize[0], halfSize[1], 4);
+  }
+  this->HalfDepthTexture->Resize(halfSize[0], halfSize[1]);
+  this->UpsampledTexture->Resize(fullSize[0], fullSize[1]);
+  if (this->HalfNormalTexture)
+  {
+    this->HalfNormalTexture->Resize(halfSize[0], halfSize[1]);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXSSAOPass::OcclusionInputs vtkPostFXSSAOPass::GetOcclusionInputs()
+{
+  OcclusionInputs in;
+  this->GBuffer->GetSize(in.Size);
+  if (this->HalfResolution)
+  {
+    in.Size[0] = (in.Size[0] + 1) / 2;
+    in.Size[1] = (in.Size[1] + 1) / 2;
+    in.Depth = this->HalfDepthTexture;
+    in.Normals = this->GetSceneGBuffer()->GetNormalTexture() ? this->HalfNormalTexture : nullptr;
+  }
+  else
+  {
+    in.Depth = this->GBuffer->GetDepthTexture();
+    in.Normals = this->GetSceneGBuffer()->GetNormalTexture();
+  }
+  return in;
 }
 
 //------------------------------------------------------------------------------
@@ -252,10 +299,17 @@ vtkTextureObject* vtkPostFXSSAOPass::FrameOcclusion() const
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+vtkTextureObject* vtkPostFXSSAOPass::AveragedOcclusion() const
 {
   return this->Accumulates() && this->AverageTexture ? this->AverageTexture
                                                      : this->FrameOcclusion();
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+{
+  return this->HalfResolution && this->UpsampledTexture ? this->UpsampledTexture
+                                                        : this->AveragedOcclusion();
 }
 
 //------------------------------------------------------------------------------
@@ -268,7 +322,12 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   }
   int size[2];
   this->GBuffer->GetSize(size);
-  this->AllocateTargets(renWin, size[0], size[1]);
+  const OcclusionInputs in = this->GetOcclusionInputs();
+  this->AllocateTargets(renWin, in.Size[0], in.Size[1]);
+  if (this->HalfResolution)
+  {
+    this->AllocateHalfResolutionTargets(renWin, size, in.Size);
+  }
 
   Signature signature = this->CurrentSignature(s);
   const bool unchanged = this->OcclusionValid && signature == this->LastSignature;
@@ -291,6 +350,10 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
     {
       this->NumberOfAccumulatedFrames = 0; // a change (or no progressive mode): start again
     }
+    if (this->HalfResolution)
+    {
+      this->DownsampleGBuffer(renWin);
+    }
     this->ComputeOcclusion(renWin, s);
     if (this->Blur)
     {
@@ -299,6 +362,10 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
     if (this->Accumulates())
     {
       this->AccumulateOcclusion(renWin);
+    }
+    if (this->HalfResolution)
+    {
+      this->UpsampleOcclusion(renWin, s);
     }
     ++this->NumberOfOcclusionComputations;
   }
@@ -329,13 +396,13 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   {
     return;
   }
-  int size[2];
-  this->GBuffer->GetSize(size);
-  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  const OcclusionInputs in = this->GetOcclusionInputs();
+  const int* size = in.Size;
+  vtkTextureObject* depth = in.Depth;
   depth->Activate();
   this->RandomMap->Activate();
   vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
-  if (vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture())
+  if (vtkTextureObject* normals = in.Normals)
   {
     normals->Activate();
     program->SetUniformi("gbufferNormal", normals->GetTextureUnit());
@@ -361,7 +428,7 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 
-  if (vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture())
+  if (vtkTextureObject* normals = in.Normals)
   {
     normals->Deactivate();
   }
@@ -377,12 +444,11 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
   {
     return;
   }
-  int size[2];
-  this->GBuffer->GetSize(size);
-  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
-  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
+  const OcclusionInputs in = this->GetOcclusionInputs();
+  vtkTextureObject* depth = in.Depth;
+  vtkTextureObject* normals = in.Normals;
   depth->Activate();
-  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
+  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, in.Size);
   // Without normals the sampler still needs a valid unit: reuse the depth's.
   if (normals)
   {
@@ -433,6 +499,77 @@ void vtkPostFXSSAOPass::AccumulateOcclusion(vtkOpenGLRenderWindow* renWin)
   this->PreviousAverageTexture->Deactivate();
   frame->Deactivate();
   ++this->NumberOfAccumulatedFrames;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::DownsampleGBuffer(vtkOpenGLRenderWindow* renWin)
+{
+  vtkShaderProgram* program = this->DownsampleQuad->Use(renWin, vtkPostFXAODownsampleFS, this);
+  if (!program)
+  {
+    return;
+  }
+  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
+  depth->Activate();
+  program->SetUniformi("fullDepth", depth->GetTextureUnit());
+  // Without normals the sampler still needs a valid unit: reuse the depth's.
+  if (normals)
+  {
+    normals->Activate();
+  }
+  program->SetUniformi("fullNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
+  program->SetUniformi("writeNormal", 0);
+  this->DownsampleQuad->DrawInto(this->EffectFrameBuffer, this->HalfDepthTexture);
+  if (normals)
+  {
+    program->SetUniformi("writeNormal", 1);
+    this->DownsampleQuad->DrawInto(this->EffectFrameBuffer, this->HalfNormalTexture);
+    normals->Deactivate();
+  }
+  depth->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::UpsampleOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+{
+  vtkShaderProgram* program = this->UpsampleQuad->Use(renWin, vtkPostFXAOUpsampleFS, this);
+  if (!program)
+  {
+    return;
+  }
+  int size[2];
+  this->GBuffer->GetSize(size);
+  vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
+  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
+  vtkTextureObject* low = this->AveragedOcclusion();
+  depth->Activate();
+  this->HalfDepthTexture->Activate();
+  low->Activate();
+  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
+  program->SetUniformi("lowDepth", this->HalfDepthTexture->GetTextureUnit());
+  program->SetUniformi("lowOcclusion", low->GetTextureUnit());
+  // Without normals the samplers still need a valid unit: reuse the depth's.
+  if (normals)
+  {
+    normals->Activate();
+    this->HalfNormalTexture->Activate();
+  }
+  program->SetUniformi(
+    "gbufferNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
+  program->SetUniformi("lowNormal",
+    normals ? this->HalfNormalTexture->GetTextureUnit() : depth->GetTextureUnit());
+  program->SetUniformi("useNormals", normals ? 1 : 0);
+  program->SetUniformf("radius", static_cast<float>(this->Radius));
+  this->UpsampleQuad->DrawInto(this->EffectFrameBuffer, this->UpsampledTexture);
+  if (normals)
+  {
+    this->HalfNormalTexture->Deactivate();
+    normals->Deactivate();
+  }
+  low->Deactivate();
+  this->HalfDepthTexture->Deactivate();
+  depth->Deactivate();
 }
 
 //------------------------------------------------------------------------------
@@ -504,6 +641,8 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   this->BlurQuad->ReleaseGraphicsResources(w);
   this->CompositeQuad->ReleaseGraphicsResources(w);
   this->AccumulateQuad->ReleaseGraphicsResources(w);
+  this->DownsampleQuad->ReleaseGraphicsResources(w);
+  this->UpsampleQuad->ReleaseGraphicsResources(w);
   if (this->EffectFrameBuffer)
   {
     this->EffectFrameBuffer->ReleaseGraphicsResources(w);
@@ -512,7 +651,8 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   }
   for (vtkTextureObject** tex :
     { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture,
-      &this->AverageTexture, &this->PreviousAverageTexture })
+      &this->AverageTexture, &this->PreviousAverageTexture, &this->HalfDepthTexture,
+      &this->HalfNormalTexture, &this->UpsampledTexture })
   {
     if (*tex)
     {

@@ -27,7 +27,9 @@
  *
  * Progressive mode (SetProgressive) refines a still view: each frame in which
  * nothing changed computes the occlusion again with new noise and averages it
- * in, until MaximumAccumulatedFrames frames are averaged.
+ * in, until MaximumAccumulatedFrames frames are averaged. SetHalfResolution
+ * computes the occlusion on a quarter of the pixels and brings it back with a
+ * depth- and normal-aware upsample.
  *
  * @code
  * vtkNew<vtkRenderStepsPass> steps;
@@ -206,6 +208,21 @@ public:
 
   ///@{
   /**
+   * Compute the occlusion (and blur it, and average it in progressive mode)
+   * at half the resolution in each direction, on a half-resolution copy of
+   * the G-buffer that keeps one whole full-resolution texel per 2x2 block
+   * (nearest and farthest depth on alternate texels); a depth- and
+   * normal-aware upsample brings it back for the composite and
+   * ReadOcclusion(). About a quarter of the AO work; thin features and
+   * contact shadows narrower than two pixels soften. Default off.
+   */
+  vtkSetMacro(HalfResolution, bool);
+  vtkGetMacro(HalfResolution, bool);
+  vtkBooleanMacro(HalfResolution, bool);
+  ///@}
+
+  ///@{
+  /**
    * Frames averaged at most in progressive mode, after which a still view
    * costs what a reused frame costs. Default 64; clamped to [1, 65536].
    */
@@ -262,12 +279,27 @@ protected:
   void ReleaseEffectResources(vtkWindow* w) override;
 
   void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
+  void AllocateHalfResolutionTargets(
+    vtkOpenGLRenderWindow* renWin, const int fullSize[2], const int halfSize[2]);
   void ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void AccumulateOcclusion(vtkOpenGLRenderWindow* renWin);
+  void DownsampleGBuffer(vtkOpenGLRenderWindow* renWin);
+  void UpsampleOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   vtkTextureObject* FinalOcclusion() const;
+  vtkTextureObject* AveragedOcclusion() const;
   vtkTextureObject* FrameOcclusion() const;
+
+  // The G-buffer the occlusion and blur read: the captured one, or its
+  // half-resolution copy.
+  struct OcclusionInputs
+  {
+    vtkTextureObject* Depth = nullptr;
+    vtkTextureObject* Normals = nullptr; // null without normals (DepthOnly)
+    int Size[2] = { 0, 0 };
+  };
+  OcclusionInputs GetOcclusionInputs();
   bool Accumulates() const { return this->Progressive && this->ReuseUnchangedOcclusion; }
   void ClearOcclusion();
 
@@ -298,6 +330,7 @@ protected:
   bool WarnedZeroRadius = false;
   bool ReuseUnchangedOcclusion = true;
   bool Progressive = false;
+  bool HalfResolution = false;
   int MaximumAccumulatedFrames = 64;
   int NumberOfAccumulatedFrames = 0;
   int NumberOfOcclusionComputations = 0;
@@ -316,10 +349,16 @@ protected:
   // small contributions are not rounded away), and the previous one to read.
   vtkTextureObject* AverageTexture = nullptr;
   vtkTextureObject* PreviousAverageTexture = nullptr;
+  // Half resolution: the G-buffer's copy, and the upsampled result.
+  vtkTextureObject* HalfDepthTexture = nullptr;
+  vtkTextureObject* HalfNormalTexture = nullptr;
+  vtkTextureObject* UpsampledTexture = nullptr;
   std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
   std::unique_ptr<vtkPostFXQuad> BlurQuad;
   std::unique_ptr<vtkPostFXQuad> CompositeQuad;
   std::unique_ptr<vtkPostFXQuad> AccumulateQuad;
+  std::unique_ptr<vtkPostFXQuad> DownsampleQuad;
+  std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
 
 private:
   vtkPostFXSSAOPass(const vtkPostFXSSAOPass&) = delete;

@@ -9,12 +9,14 @@ set(image_tests
   TestDepthOnlyDefaultScene
   TestDepthOnlyOcclusionOnlyView
   TestHemisphereBunny
+  TestHemisphereHalfResolutionDefaultScene
   TestHemisphereLowDefaultScene
   TestHemisphereMediumDefaultScene
   TestHemisphereHighDefaultScene
   TestHemisphereUltraDefaultScene
   TestHorizonBunny
   TestHorizonDefaultScene
+  TestHorizonHalfResolutionDefaultScene
   TestHorizonLowDefaultScene
   TestHorizonMediumDefaultScene
   TestHorizonUltraDefaultScene
@@ -26,6 +28,7 @@ set(math_tests
   TestAOCreaseDarkerThanOpenFloor
   TestAOFacingPlaneUnoccluded
   TestAOGrazingPlaneUnoccluded
+  TestAOHalfResolution
   TestAONoHaloOnDistantWall
   TestAOProgressiveConverges
   TestBloomBandCoefficients

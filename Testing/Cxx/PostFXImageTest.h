@@ -39,13 +39,16 @@ inline int RunImageTest(int argc, char* argv[], vtkRenderer* renderer, vtkRender
 
 /**
  * The AO-only view (white = open) of the default scene for one AO method and
- * quality preset (the preset matters for Hemisphere and Horizon only).
+ * quality preset (the preset matters for Hemisphere and Horizon only), at
+ * full or half resolution.
  */
-inline int RunDefaultSceneAOImageTest(int argc, char* argv[], int method, int quality)
+inline int RunDefaultSceneAOImageTest(
+  int argc, char* argv[], int method, int quality, bool halfResolution = false)
 {
   DefaultSceneWithAO scene;
   scene.AO->SetMethod(method);
   scene.AO->SetQuality(quality);
+  scene.AO->SetHalfResolution(halfResolution);
   scene.AO->SetOutputModeToOcclusionOnly();
   return RunImageTest(argc, argv, scene.Renderer, scene.AO);
 }

@@ -30,6 +30,10 @@
 //     tangent plane is extrapolated): printed, not asserted here.
 //   Crytek: a halo at both gaps (band mean 0.019 / 0.0087, max 0.083 / 0.044):
 //     the seed algorithm has no range check, only the 1 / (1 + d) falloff.
+// Half resolution (Hemisphere and Horizon again, HalfResolution on):
+//   Hemisphere 0 everywhere; Horizon band mean 0.030 / 0.014, max 0.21 / 0.18:
+//   the same ring, one half-resolution texel (two pixels) wide, so its band
+//   mean is bounded by 0.05 instead of 0.03.
 // Checked to fail: with the range check (Hemisphere, DepthOnly) or the falloff
 // (Horizon) removed, band means were 0.087-0.105 (Hemisphere), 0.014-0.031
 // (DepthOnly) and 0.136-0.157 (Horizon), maxima 0.61-0.63, 0.047-0.086 and
@@ -155,16 +159,38 @@ Bound Measure(vtkImageData* occlusion, const std::vector<vtkIdType>& pixels)
   return b;
 }
 
-// The bounds stated at the top of the file, per method.
-bool CheckBounds(int method, const Bound& interior, const Bound& band, const Bound& border)
+// Every method at full resolution; the accurate ones at half resolution too.
+struct Configuration
 {
-  switch (method)
+  int Method;
+  bool HalfResolution;
+};
+
+std::vector<Configuration> Configurations()
+{
+  std::vector<Configuration> all;
+  for (int method : PostFXTest::AOMethods)
+  {
+    all.push_back({ method, false });
+  }
+  all.push_back({ vtkPostFXSSAOPass::Hemisphere, true });
+  all.push_back({ vtkPostFXSSAOPass::Horizon, true });
+  return all;
+}
+
+// The bounds stated at the top of the file, per method.
+bool CheckBounds(
+  const Configuration& c, const Bound& interior, const Bound& band, const Bound& border)
+{
+  switch (c.Method)
   {
     case vtkPostFXSSAOPass::Hemisphere:
       return interior.Max < 0.02 && border.Max < 0.02;
     case vtkPostFXSSAOPass::Horizon:
-      // The silhouette ring from filtered depth (see above) is what the max bounds.
-      return band.Mean < 0.03 && interior.Max < 0.4 && border.Max < 0.02;
+      // The silhouette ring from filtered depth (see above) is what the max bounds;
+      // at half resolution it is one half-resolution texel, twice as wide.
+      return band.Mean < (c.HalfResolution ? 0.05 : 0.03) && interior.Max < 0.4 &&
+        border.Max < 0.02;
     case vtkPostFXSSAOPass::DepthOnly:
       // The image-edge darkening is a separate defect (see above): printed only.
       return interior.Max < 0.02;
@@ -218,18 +244,21 @@ int TestAONoHaloOnDistantWall(int, char*[])
               << wall.Band.size() << " in the band), " << wall.Border.size() << " border\n";
     ok &= PostFXTest::Check(wall.Interior.size() > 15000 && wall.Band.size() > 1500,
       "the wall fills the view around the sphere");
-    for (int method : PostFXTest::AOMethods)
+    for (const Configuration& c : Configurations())
     {
+      const int method = c.Method;
       ao->SetMethod(method);
+      ao->SetHalfResolution(c.HalfResolution);
       window->Render();
       vtkNew<vtkImageData> occlusion;
       ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
       const Bound all = Measure(occlusion, wall.Interior);
       const Bound band = Measure(occlusion, wall.Band);
       const Bound border = Measure(occlusion, wall.Border);
-      std::cout << "gap " << gapInRadii << " R, " << PostFXTest::MethodName(method) << ": interior "
+      std::cout << "gap " << gapInRadii << " R, " << PostFXTest::MethodName(method)
+                << (c.HalfResolution ? " half resolution" : "") << ": interior "
                 << all << ", band " << band << ", border " << border << "\n";
-      ok &= PostFXTest::Check(CheckBounds(method, all, band, border), "halo bounds");
+      ok &= PostFXTest::Check(CheckBounds(c, all, band, border), "halo bounds");
     }
     ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
     renderer->SetPass(nullptr);

@@ -1,0 +1,301 @@
+// Half-resolution AO on the default scene (320x240): the occlusion computed
+// on a quarter of the pixels and upsampled (depth- and normal-aware) must stay
+// close to the full-resolution one against the ray-traced reference
+// (vtkPostFXReferenceAO, 256 rays, the same radius): RMSE at most 1.15x the
+// full-resolution RMSE for Hemisphere and Horizon, values finite and in
+// [0, 1], background 0, the output the viewport's size; and it must cost
+// less (frame times printed, not asserted: the machine is shared). The upsample
+// must not carry occlusion across a silhouette: a sphere floating in front of
+// a dark crease keeps max AO < 0.05 at half resolution (a plain bilinear
+// upsample gave 0.27 there). Progressive mode works at half resolution too.
+// Measured (RMSE full -> half): Crytek 0.1300 -> 0.1313, DepthOnly 0.1301 ->
+// 0.1298, Hemisphere 0.0520 -> 0.0534 (1.03x), Horizon 0.0645 -> 0.0689
+// (1.07x); floating sphere max AO 0 at both resolutions. A plain bilinear
+// upsample measured 0.99x and 1.02x here: whole-image RMSE does not see the
+// bleeding (silhouette pixels are 7% of the image, and the methods' own error
+// dominates there), the floating-sphere case does.
+#include "PostFXDemoScene.h"
+#include "PostFXTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPostFXImageError.h"
+#include "vtkPostFXReferenceAO.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+const int Width = 320, Height = 240;
+
+// Pixels within 2 of a depth jump larger than the AO radius (silhouettes),
+// from the window's depth buffer, as a mask over the covered pixels.
+vtkSmartPointer<vtkImageData> SilhouetteMask(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkDataArray* covered, double radius)
+{
+  vtkNew<vtkFloatArray> windowDepth;
+  window->GetZbufferData(0, 0, Width - 1, Height - 1, windowDepth);
+  double range[2];
+  renderer->GetActiveCamera()->GetClippingRange(range);
+  std::vector<double> depth(Width * Height);
+  for (vtkIdType i = 0; i < Width * Height; ++i)
+  {
+    const double d = windowDepth->GetValue(i);
+    depth[i] = range[0] * range[1] / (range[1] - d * (range[1] - range[0]));
+  }
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetNumberOfTuples(Width * Height);
+  mask->Fill(0);
+  for (int y = 2; y < Height - 2; ++y)
+  {
+    for (int x = 2; x < Width - 2; ++x)
+    {
+      const vtkIdType i = y * Width + x;
+      bool edge = false;
+      for (int dy = -2; dy <= 2; ++dy)
+      {
+        for (int dx = -2; dx <= 2; ++dx)
+        {
+          edge |= std::abs(depth[i + dy * Width + dx] - depth[i]) > radius;
+        }
+      }
+      mask->SetValue(i, edge && covered->GetComponent(i, 0) > 0 ? 1 : 0);
+    }
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(Width, Height, 1);
+  image->GetPointData()->SetScalars(mask);
+  return image;
+}
+
+double RMSE(vtkImageData* image, vtkImageData* reference, vtkImageData* mask)
+{
+  vtkNew<vtkPostFXImageError> error;
+  error->SetInputData(image);
+  error->SetReferenceData(reference);
+  error->SetMaskData(mask);
+  error->Update();
+  return error->GetRMSE();
+}
+
+struct Result
+{
+  double RMSE = 0.0;
+  double SilhouetteRMSE = 0.0;
+  double Milliseconds = 0.0; // median frame time
+  bool Valid = true;
+};
+
+Result Measure(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkImageData* reference,
+  vtkImageData* mask, vtkImageData* silhouettes)
+{
+  Result r;
+  std::vector<double> times;
+  for (int i = 0; i < 5; ++i)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    times.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  r.Milliseconds = times[times.size() / 2];
+  vtkNew<vtkImageData> occlusion;
+  r.Valid = ao->ReadOcclusion(occlusion);
+  int dims[3];
+  occlusion->GetDimensions(dims);
+  r.Valid &= PostFXTest::Check(dims[0] == Width && dims[1] == Height, "the viewport's size");
+  const PostFXTest::Statistics all = PostFXTest::Measure(occlusion, 0, 0, Width - 1, Height - 1);
+  r.Valid &= PostFXTest::Check(
+    all.NonFinite == 0 && all.Min >= 0.0 && all.Max <= 1.0, "finite occlusion in [0, 1]");
+  vtkDataArray* covered = mask->GetPointData()->GetScalars();
+  vtkDataArray* values = occlusion->GetPointData()->GetScalars();
+  double background = 0.0;
+  for (vtkIdType i = 0; i < Width * Height; ++i)
+  {
+    if (covered->GetComponent(i, 0) == 0)
+    {
+      background = std::max(background, values->GetComponent(i, 0));
+    }
+  }
+  r.Valid &= PostFXTest::Check(background == 0.0, "no occlusion on the background");
+  r.RMSE = RMSE(occlusion, reference, mask);
+  r.SilhouetteRMSE = RMSE(occlusion, reference, silhouettes);
+  return r;
+}
+}
+
+// A sphere floating in front of a floor-wall crease (radius 1, the sphere 1.5
+// above the floor, so its reference AO is 0) covers part of the dark crease on
+// screen: at half resolution, the sphere's pixels must not take the crease's
+// occlusion (upsampling across the silhouette). Returns the sphere's max AO.
+double BleedOntoFloatingSphere(int method, bool halfResolution)
+{
+  vtkNew<vtkRenderer> renderer;
+  const double floorOrigin[3] = { -5, 0, -5 }, floorP1[3] = { 5, 0, -5 }, floorP2[3] = { -5, 0, 5 };
+  const double wallOrigin[3] = { -5, 0, -2 }, wallP1[3] = { 5, 0, -2 }, wallP2[3] = { -5, 6, -2 };
+  renderer->AddActor(PostFXTest::MakePlane(floorOrigin, floorP1, floorP2));
+  renderer->AddActor(PostFXTest::MakePlane(wallOrigin, wallP1, wallP2));
+  const double center[3] = { 0.0, 2.0, 3.0 }, sphereRadius = 0.5;
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(center[0], center[1], center[2]);
+  sphere->SetRadius(sphereRadius);
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(48);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> ball;
+  ball->SetMapper(mapper);
+  renderer->AddActor(ball);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.3, 4, 8); // the sphere hides the crease's middle
+  camera->SetFocalPoint(0, 0, -2);
+  camera->SetViewUp(0, 1, 0);
+  renderer->ResetCameraClippingRange();
+
+  const int size = 200;
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, size, size);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetDelegatePass(steps);
+  ao->SetRadius(1.0);
+  ao->SetMethod(method);
+  ao->SetHalfResolution(halfResolution);
+  renderer->SetPass(ao);
+  window->Render();
+  vtkNew<vtkImageData> occlusion;
+  ao->ReadOcclusion(occlusion);
+  vtkDataArray* values = occlusion->GetPointData()->GetScalars();
+  double max = 0.0;
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      double o[3], d[3];
+      PostFXTest::PixelRay(renderer, size, size, i, j, o, d);
+      // Inside 0.98 of the radius: surely the (tessellated) sphere's pixel.
+      double toCenter[3], along = 0.0, distance2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        toCenter[k] = center[k] - o[k];
+        along += toCenter[k] * d[k];
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const double c = toCenter[k] - along * d[k];
+        distance2 += c * c;
+      }
+      if (distance2 < 0.98 * 0.98 * sphereRadius * sphereRadius)
+      {
+        max = std::max(max, values->GetComponent(j * size + i, 0));
+      }
+    }
+  }
+  renderer->SetPass(nullptr);
+  ao->ReleaseGraphicsResources(window);
+  return max;
+}
+
+int TestAOHalfResolution(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  const double radius = PostFXDemo::BuildDefaultScene(renderer);
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetDelegatePass(steps);
+  ao->SetRadius(radius);
+  ao->ReuseUnchangedOcclusionOff(); // every timed frame computes
+  renderer->SetPass(ao);
+  window->Render(); // the camera as rendered, for the reference
+
+  vtkNew<vtkPostFXReferenceAO> reference;
+  reference->SetRenderer(renderer);
+  reference->SetImageSize(Width, Height);
+  reference->SetRadius(radius);
+  reference->SetRaysPerPixel(256);
+  reference->Update();
+  vtkNew<vtkImageData> referenceOcclusion;
+  referenceOcclusion->SetDimensions(Width, Height, 1);
+  referenceOcclusion->GetPointData()->SetScalars(
+    reference->GetOutput()->GetPointData()->GetArray("Occlusion"));
+  vtkNew<vtkImageData> mask;
+  mask->SetDimensions(Width, Height, 1);
+  mask->GetPointData()->SetScalars(reference->GetOutput()->GetPointData()->GetArray("Covered"));
+
+  vtkSmartPointer<vtkImageData> silhouettes = SilhouetteMask(
+    window, renderer, reference->GetOutput()->GetPointData()->GetArray("Covered"), radius);
+  std::cout << "silhouette pixels: "
+            << PostFXTest::Measure(silhouettes, 0, 0, Width - 1, Height - 1).Mean * Width * Height
+            << "\n";
+
+  bool ok = true;
+  for (int method : PostFXTest::AOMethods)
+  {
+    ao->SetMethod(method);
+    ao->HalfResolutionOff();
+    const Result full = Measure(window, ao, referenceOcclusion, mask, silhouettes);
+    ao->HalfResolutionOn();
+    const Result half = Measure(window, ao, referenceOcclusion, mask, silhouettes);
+    std::cout << std::fixed << std::setprecision(4) << PostFXTest::MethodName(method)
+              << ": RMSE full " << full.RMSE << ", half " << half.RMSE << " ("
+              << std::setprecision(2) << half.RMSE / full.RMSE << "x); at silhouettes " << std::setprecision(4)
+              << full.SilhouetteRMSE << ", " << half.SilhouetteRMSE << " (" << std::setprecision(2)
+              << half.SilhouetteRMSE / full.SilhouetteRMSE << "x); frame " << std::setprecision(1)
+              << full.Milliseconds << " -> " << half.Milliseconds << " ms\n";
+    ok &= full.Valid && half.Valid;
+    if (method == vtkPostFXSSAOPass::Hemisphere || method == vtkPostFXSSAOPass::Horizon)
+    {
+      ok &= PostFXTest::Check(half.RMSE <= 1.15 * full.RMSE, "half resolution: RMSE <= 1.15x full");
+    }
+  }
+  // Progressive mode averages at half resolution and upsamples the average.
+  ao->SetMethodToHorizon();
+  ao->ReuseUnchangedOcclusionOn();
+  ao->ProgressiveOn();
+  std::vector<double> progressive;
+  for (int frame = 0; frame < 8; ++frame)
+  {
+    window->Render();
+    vtkNew<vtkImageData> occlusion;
+    ao->ReadOcclusion(occlusion);
+    progressive.push_back(RMSE(occlusion, referenceOcclusion, mask));
+  }
+  std::cout << "Horizon half resolution, progressive: RMSE " << std::setprecision(4)
+            << progressive.front() << " (1 frame) -> " << progressive.back() << " (8 frames)\n";
+  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 8, "half resolution accumulates");
+  ok &= PostFXTest::Check(
+    progressive.back() <= progressive.front() + 0.001, "and does not get worse with frames");
+  ao->ProgressiveOff();
+
+  for (int method : { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  {
+    const double full = BleedOntoFloatingSphere(method, false);
+    const double half = BleedOntoFloatingSphere(method, true);
+    std::cout << PostFXTest::MethodName(method) << ": floating sphere before the crease, max AO "
+              << std::setprecision(4) << full << " full, " << half << " half resolution\n";
+    ok &= PostFXTest::Check(half < 0.05, "half resolution: no occlusion across the silhouette");
+  }
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  renderer->SetPass(nullptr);
+  ao->ReleaseGraphicsResources(window);
+  return ok ? 0 : 1;
+}

@@ -1,8 +1,8 @@
 // postfx-bench: time against error for every AO method, against a ray-traced
 // reference, with VTK's own vtkSSAOPass as the yardstick, all in one process.
 //
-//   postfx-bench [--quick] [--images] [--effects-only | --progressive-only] --output DIR
-//                [--data DIR]
+//   postfx-bench [--quick] [--images] [--effects-only | --progressive-only |
+//                --methods 'Method Preset,...'] --output DIR [--data DIR]
 //
 // Writes DIR/results.csv and PNG charts: pareto-<scene>.png (AO time against
 // RMSE, Pareto front dashed), scaling-pixels.png and scaling-triangles.png;
@@ -94,6 +94,9 @@ struct Settings
   bool EffectsOnly = false; // only the effects and skipping measurements
   // Progressive mode: error against frames averaged (--progressive-only)
   bool ProgressiveOnly = false;
+  // --methods: only these configurations ("Method Preset", comma-separated),
+  // no triangle sweep and no effects: a quick look at a few methods.
+  std::vector<std::string> OnlyMethods;
   int ProgressiveFrames = 32;
   int ProgressiveReferenceRays = 1024; // its own noise floor must sit below the curves
 };
@@ -163,6 +166,23 @@ std::vector<Method> Methods()
       };
       methods.push_back(m);
     }
+  }
+  for (int method : { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  {
+    Method m;
+    m.Name = method == vtkPostFXSSAOPass::Horizon ? "Horizon" : "Hemisphere";
+    m.Preset = "High-half";
+    m.Params = "half resolution;blur=1";
+    m.Make = [method](vtkRenderPass* steps, double radius) {
+      vtkNew<vtkPostFXSSAOPass> ao;
+      ao->SetMethod(method);
+      ao->SetHalfResolution(true);
+      ao->SetRadius(radius);
+      ao->ReuseUnchangedOcclusionOff(); // as above: every timed frame computes
+      ao->SetDelegatePass(steps);
+      return vtkSmartPointer<vtkRenderPass>(ao.Get());
+    };
+    methods.push_back(m);
   }
   for (int kernel : { 32, 64, 128, 256 })
   {
@@ -1135,8 +1155,8 @@ void WriteEffectsCSV(const std::string& path, const std::vector<EffectRow>& rows
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-bench: " << problem << "\n"
-            << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only] "
-               "--output DIR [--data DIR]\n";
+            << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
+               "                    --methods 'Method Preset,...'] --output DIR [--data DIR]\n";
   return 2;
 }
 }
@@ -1162,6 +1182,14 @@ int main(int argc, char* argv[])
     else if (flag == "--progressive-only")
     {
       settings.ProgressiveOnly = true;
+    }
+    else if (flag == "--methods" && i + 1 < argc)
+    {
+      std::stringstream list(argv[++i]);
+      for (std::string name; std::getline(list, name, ',');)
+      {
+        settings.OnlyMethods.push_back(name);
+      }
     }
     else if ((flag == "--output" || flag == "--data") && i + 1 < argc)
     {
@@ -1215,7 +1243,18 @@ int main(int argc, char* argv[])
     std::cout << "wrote " << settings.Output << "/progressive.csv and charts\n";
     return 0;
   }
-  const std::vector<Method> methods = Methods();
+  std::vector<Method> methods = Methods();
+  if (!settings.OnlyMethods.empty())
+  {
+    const std::vector<std::string>& only = settings.OnlyMethods;
+    methods.erase(std::remove_if(methods.begin(), methods.end(),
+                    [&only](const Method& m) {
+                      return std::find(only.begin(), only.end(), m.Name + " " + m.Preset) ==
+                        only.end();
+                    }),
+      methods.end());
+    settings.TriangleCounts.clear();
+  }
   std::vector<Row> rows;
   std::vector<Scene> scenes = settings.EffectsOnly ? std::vector<Scene>() : Scenes(settings);
   for (Scene& scene : scenes)
@@ -1257,8 +1296,11 @@ int main(int argc, char* argv[])
   {
     WriteCSV(settings.Output + "/results.csv", rows);
   }
-  std::cout << "effects and skipping\n";
-  WriteEffectsCSV(settings.Output + "/effects.csv", MeasureEffects(window, settings));
+  if (settings.OnlyMethods.empty())
+  {
+    std::cout << "effects and skipping\n";
+    WriteEffectsCSV(settings.Output + "/effects.csv", MeasureEffects(window, settings));
+  }
   for (const Scene& scene : scenes)
   {
     ParetoChart(settings.Output, scene.Name, rows, settings);
@@ -1277,6 +1319,7 @@ int main(int argc, char* argv[])
       std::to_string(settings.ErrorHeight) + ")",
     "triangles", rows, [](const Row& r) { return r.Scene.rfind("sphere-", 0) == 0; },
     [](const Row& r) { return static_cast<double>(r.Triangles); }, true);
-  std::cout << "wrote " << settings.Output << "/results.csv, effects.csv and charts\n";
+  std::cout << "wrote " << settings.Output << "/results.csv"
+            << (settings.OnlyMethods.empty() ? ", effects.csv" : "") << " and charts\n";
   return 0;
 }

@@ -114,6 +114,8 @@ def main(directory):
                 cells.append("-" if r is None else f"{number(r['ao_ms_median']):.1f}")
             print(f"| {method} | {preset} | " + " | ".join(cells) + " |")
 
+    if not os.path.exists(f"{directory}/effects.csv"):
+        return
     effects = list(csv.DictReader(open(f"{directory}/effects.csv")))
     print("\n### Effects and skipping (fenced median, ms)\n")
     print("| measure | configuration | ms | baseline | baseline ms | ratio | extra |")

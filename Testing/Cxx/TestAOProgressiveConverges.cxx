@@ -14,7 +14,7 @@
 //   0.0005 per frame and end no higher than it started.
 // The quality issue asks for <= 0.5x the single-frame error *against the
 // reference* within 16 frames. That is printed, not asserted: it is not met
-// (measured here and in docs/benchmarks.md: 0.97-1.0x with Blur on), since
+// (measured here: 0.98-1.01x with Blur on; docs/benchmarks.md: 0.96-1.00x), since
 // the single-frame error is almost all bias (what a depth buffer cannot see,
 // the finite steps), which averaging frames does not remove.
 #include "PostFXDemoScene.h"

@@ -20,6 +20,7 @@ TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
   EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::High);
   EXPECT_TRUE(ao->GetReuseUnchangedOcclusion());
   EXPECT_FALSE(ao->GetProgressive());
+  EXPECT_FALSE(ao->GetHalfResolution());
   EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 64);
   EXPECT_EQ(ao->GetNumberOfAccumulatedFrames(), 0);
 }
@@ -132,7 +133,7 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   ao->Print(aoText);
   for (const char* name :
     { "Method", "Quality", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode",
-      "ReuseUnchangedOcclusion", "Progressive", "MaximumAccumulatedFrames",
+      "ReuseUnchangedOcclusion", "Progressive", "HalfResolution", "MaximumAccumulatedFrames",
       "NumberOfAccumulatedFrames", "GBuffer", "CaptureNormals" })
   {
     EXPECT_NE(aoText.str().find(name), std::string::npos) << name;

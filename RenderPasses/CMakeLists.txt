@@ -11,8 +11,11 @@ set(nowrap_classes
 
 # Each shader stays a plain .glsl file and is embedded as a C string.
 set(shaders
+  vtkPostFXAOAccumulateFS
   vtkPostFXAOBlurFS
   vtkPostFXAOCompositeFS
+  vtkPostFXAODownsampleFS
+  vtkPostFXAOUpsampleFS
   vtkPostFXBloomCompositeFS
   vtkPostFXBloomDownsampleFS
   vtkPostFXBloomPrefilterFS

@@ -21,8 +21,11 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkPostFXAOAccumulateFS.h"
 #include "vtkPostFXAOBlurFS.h"
 #include "vtkPostFXAOCompositeFS.h"
+#include "vtkPostFXAODownsampleFS.h"
+#include "vtkPostFXAOUpsampleFS.h"
 #include "vtkPostFXCrytekAOFS.h"
 #include "vtkPostFXDepthOnlyAOFS.h"
 #include "vtkPostFXHemisphereAOFS.h"
@@ -54,6 +57,9 @@ vtkPostFXSSAOPass::vtkPostFXSSAOPass()
   : OcclusionQuad(new vtkPostFXQuad)
   , BlurQuad(new vtkPostFXQuad)
   , CompositeQuad(new vtkPostFXQuad)
+  , AccumulateQuad(new vtkPostFXQuad)
+  , DownsampleQuad(new vtkPostFXQuad)
+  , UpsampleQuad(new vtkPostFXQuad)
 {
 }
 
@@ -84,6 +90,10 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ReuseUnchangedOcclusion: " << (this->ReuseUnchangedOcclusion ? "On" : "Off")
      << "\n";
+  os << indent << "Progressive: " << (this->Progressive ? "On" : "Off") << "\n";
+  os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
+  os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
+  os << indent << "NumberOfAccumulatedFrames: " << this->NumberOfAccumulatedFrames << "\n";
   os << indent << "NumberOfOcclusionComputations: " << this->NumberOfOcclusionComputations << "\n";
   os << indent << "NumberOfReusedOcclusions: " << this->NumberOfReusedOcclusions << "\n";
   os << indent << "NumberOfSkippedOcclusions: " << this->NumberOfSkippedOcclusions << "\n";
@@ -116,7 +126,8 @@ void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
 int vtkPostFXSSAOPass::GetNumberOfShaderBuilds() const
 {
   return this->OcclusionQuad->GetNumberOfBuilds() + this->BlurQuad->GetNumberOfBuilds() +
-    this->CompositeQuad->GetNumberOfBuilds();
+    this->CompositeQuad->GetNumberOfBuilds() + this->AccumulateQuad->GetNumberOfBuilds() +
+    this->DownsampleQuad->GetNumberOfBuilds() + this->UpsampleQuad->GetNumberOfBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -187,6 +198,27 @@ void vtkPostFXSSAOPass::RenderedWithoutCapture(const vtkRenderState* s)
   ++this->NumberOfSkippedOcclusions;
 }
 
+namespace
+{
+// A single-channel 32-bit float target, for the progressive average (a half
+// float's 11 bits would round away a late frame's share: 1/64 of a change
+// under 2^-6 is below half an ulp near 1) and the half-resolution depth.
+vtkTextureObject* NewFloat32Target(vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  vtkTextureObject* tex = vtkTextureObject::New();
+  tex->SetContext(renWin);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  tex->SetMinificationFilter(vtkTextureObject::Linear);
+  tex->SetMagnificationFilter(vtkTextureObject::Linear);
+  tex->SetInternalFormat(GL_R32F);
+  tex->SetFormat(GL_RED);
+  tex->SetDataType(GL_FLOAT);
+  tex->Allocate2D(width, height, 1, VTK_FLOAT);
+  return tex;
+}
+}
+
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
@@ -217,6 +249,11 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
     this->BlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
     this->HalfBlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
   }
+  if (this->Accumulates() && !this->AverageTexture)
+  {
+    this->AverageTexture = NewFloat32Target(renWin, width, height);
+    this->PreviousAverageTexture = NewFloat32Target(renWin, width, height);
+  }
   if (static_cast<int>(this->OcclusionTexture->GetWidth()) != width ||
     static_cast<int>(this->OcclusionTexture->GetHeight()) != height)
   {
@@ -228,6 +265,52 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
     this->BlurredTexture->Resize(width, height);
     this->HalfBlurredTexture->Resize(width, height);
   }
+  if (this->AverageTexture)
+  {
+    this->AverageTexture->Resize(width, height);
+    this->PreviousAverageTexture->Resize(width, height);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::AllocateHalfResolutionTargets(
+  vtkOpenGLRenderWindow* renWin, const int fullSize[2], const int halfSize[2])
+{
+  if (!this->HalfDepthTexture)
+  {
+    this->HalfDepthTexture = NewFloat32Target(renWin, halfSize[0], halfSize[1]);
+    this->UpsampledTexture = vtkPostFXQuad::NewScalarTarget(renWin, fullSize[0], fullSize[1]);
+  }
+  if (this->GetSceneGBuffer()->GetNormalTexture() && !this->HalfNormalTexture)
+  {
+    this->HalfNormalTexture = vtkPostFXQuad::NewTarget(renWin, halfSize[0], halfSize[1], 4);
+  }
+  this->HalfDepthTexture->Resize(halfSize[0], halfSize[1]);
+  this->UpsampledTexture->Resize(fullSize[0], fullSize[1]);
+  if (this->HalfNormalTexture)
+  {
+    this->HalfNormalTexture->Resize(halfSize[0], halfSize[1]);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXSSAOPass::OcclusionInputs vtkPostFXSSAOPass::GetOcclusionInputs()
+{
+  OcclusionInputs in;
+  this->GBuffer->GetSize(in.Size);
+  if (this->HalfResolution)
+  {
+    in.Size[0] = (in.Size[0] + 1) / 2;
+    in.Size[1] = (in.Size[1] + 1) / 2;
+    in.Depth = this->HalfDepthTexture;
+    in.Normals = this->GetSceneGBuffer()->GetNormalTexture() ? this->HalfNormalTexture : nullptr;
+  }
+  else
+  {
+    in.Depth = this->GetSceneGBuffer()->GetViewDepthTexture();
+    in.Normals = this->GetSceneGBuffer()->GetNormalTexture();
+  }
+  return in;
 }
 
 //------------------------------------------------------------------------------
@@ -249,9 +332,23 @@ void vtkPostFXSSAOPass::ClearOcclusion()
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+vtkTextureObject* vtkPostFXSSAOPass::FrameOcclusion() const
 {
   return this->Blur ? this->BlurredTexture : this->OcclusionTexture;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXSSAOPass::AveragedOcclusion() const
+{
+  return this->Accumulates() && this->AverageTexture ? this->AverageTexture
+                                                     : this->FrameOcclusion();
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+{
+  return this->HalfResolution && this->UpsampledTexture ? this->UpsampledTexture
+                                                        : this->AveragedOcclusion();
 }
 
 //------------------------------------------------------------------------------
@@ -264,25 +361,50 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   }
   int size[2];
   this->GBuffer->GetSize(size);
-  this->AllocateTargets(renWin, size[0], size[1]);
+  const OcclusionInputs in = this->GetOcclusionInputs();
+  this->AllocateTargets(renWin, in.Size[0], in.Size[1]);
+  if (this->HalfResolution)
+  {
+    this->AllocateHalfResolutionTargets(renWin, size, in.Size);
+  }
 
   Signature signature = this->CurrentSignature(s);
-  if (this->ReuseUnchangedOcclusion && this->OcclusionValid && signature == this->LastSignature)
+  const bool unchanged = this->OcclusionValid && signature == this->LastSignature;
+  const bool refine = unchanged && signature.AnyOpaque && this->Accumulates() &&
+    this->NumberOfAccumulatedFrames < this->MaximumAccumulatedFrames;
+  if (unchanged && this->ReuseUnchangedOcclusion && !refine)
   {
     ++this->NumberOfReusedOcclusions;
   }
   else if (!signature.AnyOpaque)
   {
     // Translucent geometry neither occludes nor is occluded: nothing to compute.
+    this->NumberOfAccumulatedFrames = 0;
     this->ClearOcclusion();
     ++this->NumberOfSkippedOcclusions;
   }
   else
   {
+    if (!refine)
+    {
+      this->NumberOfAccumulatedFrames = 0; // a change (or no progressive mode): start again
+    }
+    if (this->HalfResolution)
+    {
+      this->DownsampleGBuffer(renWin);
+    }
     this->ComputeOcclusion(renWin, s);
     if (this->Blur)
     {
       this->BlurOcclusion(renWin, s);
+    }
+    if (this->Accumulates())
+    {
+      this->AccumulateOcclusion(renWin);
+    }
+    if (this->HalfResolution)
+    {
+      this->UpsampleOcclusion(renWin, s);
     }
     ++this->NumberOfOcclusionComputations;
   }
@@ -313,13 +435,13 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   {
     return;
   }
-  int size[2];
-  this->GBuffer->GetSize(size);
-  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
+  const OcclusionInputs in = this->GetOcclusionInputs();
+  const int* size = in.Size;
+  vtkTextureObject* depth = in.Depth;
   depth->Activate();
   this->RandomMap->Activate();
   vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
-  if (vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture())
+  if (vtkTextureObject* normals = in.Normals)
   {
     normals->Activate();
     program->SetUniformi("gbufferNormal", normals->GetTextureUnit());
@@ -340,11 +462,12 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   float pixels[2] = { static_cast<float>(size[0]), static_cast<float>(size[1]) };
   program->SetUniform2f("viewportPixels", pixels);
   program->SetUniformf("falloff", 0.2f); // docs/algorithms.md: fade over the last 20% of the radius
-  program->SetUniformi("frameIndex", 0);
+  // Progressive mode: new noise for each frame averaged (0 otherwise).
+  program->SetUniformi("frameIndex", this->NumberOfAccumulatedFrames);
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 
-  if (vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture())
+  if (vtkTextureObject* normals = in.Normals)
   {
     normals->Deactivate();
   }
@@ -360,12 +483,11 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
   {
     return;
   }
-  int size[2];
-  this->GBuffer->GetSize(size);
-  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
-  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
+  const OcclusionInputs in = this->GetOcclusionInputs();
+  vtkTextureObject* depth = in.Depth;
+  vtkTextureObject* normals = in.Normals;
   depth->Activate();
-  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
+  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, in.Size);
   // Without normals the sampler still needs a valid unit: reuse the depth's.
   if (normals)
   {
@@ -393,6 +515,99 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
   {
     normals->Deactivate();
   }
+  depth->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::AccumulateOcclusion(vtkOpenGLRenderWindow* renWin)
+{
+  vtkShaderProgram* program = this->AccumulateQuad->Use(renWin, vtkPostFXAOAccumulateFS, this);
+  if (!program)
+  {
+    return;
+  }
+  // Ping-pong: the last average is read while the new one is written.
+  std::swap(this->AverageTexture, this->PreviousAverageTexture);
+  vtkTextureObject* frame = this->FrameOcclusion();
+  frame->Activate();
+  this->PreviousAverageTexture->Activate();
+  program->SetUniformi("frameOcclusion", frame->GetTextureUnit());
+  program->SetUniformi("previousAverage", this->PreviousAverageTexture->GetTextureUnit());
+  program->SetUniformf("frameWeight", 1.f / (this->NumberOfAccumulatedFrames + 1));
+  this->AccumulateQuad->DrawInto(this->EffectFrameBuffer, this->AverageTexture);
+  this->PreviousAverageTexture->Deactivate();
+  frame->Deactivate();
+  ++this->NumberOfAccumulatedFrames;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::DownsampleGBuffer(vtkOpenGLRenderWindow* renWin)
+{
+  vtkShaderProgram* program = this->DownsampleQuad->Use(renWin, vtkPostFXAODownsampleFS, this);
+  if (!program)
+  {
+    return;
+  }
+  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
+  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
+  depth->Activate();
+  program->SetUniformi("fullDepth", depth->GetTextureUnit());
+  // Without normals the sampler still needs a valid unit: reuse the depth's.
+  if (normals)
+  {
+    normals->Activate();
+  }
+  program->SetUniformi("fullNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
+  program->SetUniformi("writeNormal", 0);
+  this->DownsampleQuad->DrawInto(this->EffectFrameBuffer, this->HalfDepthTexture);
+  if (normals)
+  {
+    program->SetUniformi("writeNormal", 1);
+    this->DownsampleQuad->DrawInto(this->EffectFrameBuffer, this->HalfNormalTexture);
+    normals->Deactivate();
+  }
+  depth->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::UpsampleOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+{
+  vtkShaderProgram* program = this->UpsampleQuad->Use(renWin, vtkPostFXAOUpsampleFS, this);
+  if (!program)
+  {
+    return;
+  }
+  int size[2];
+  this->GBuffer->GetSize(size);
+  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
+  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
+  vtkTextureObject* low = this->AveragedOcclusion();
+  depth->Activate();
+  this->HalfDepthTexture->Activate();
+  low->Activate();
+  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
+  program->SetUniformi("lowDepth", this->HalfDepthTexture->GetTextureUnit());
+  program->SetUniformi("lowOcclusion", low->GetTextureUnit());
+  // Without normals the samplers still need a valid unit: reuse the depth's.
+  if (normals)
+  {
+    normals->Activate();
+    this->HalfNormalTexture->Activate();
+  }
+  program->SetUniformi(
+    "gbufferNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
+  program->SetUniformi("lowNormal",
+    normals ? this->HalfNormalTexture->GetTextureUnit() : depth->GetTextureUnit());
+  program->SetUniformi("useNormals", normals ? 1 : 0);
+  program->SetUniformf("radius", static_cast<float>(this->Radius));
+  this->UpsampleQuad->DrawInto(this->EffectFrameBuffer, this->UpsampledTexture);
+  if (normals)
+  {
+    this->HalfNormalTexture->Deactivate();
+    normals->Deactivate();
+  }
+  low->Deactivate();
+  this->HalfDepthTexture->Deactivate();
   depth->Deactivate();
 }
 
@@ -464,6 +679,9 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   this->OcclusionQuad->ReleaseGraphicsResources(w);
   this->BlurQuad->ReleaseGraphicsResources(w);
   this->CompositeQuad->ReleaseGraphicsResources(w);
+  this->AccumulateQuad->ReleaseGraphicsResources(w);
+  this->DownsampleQuad->ReleaseGraphicsResources(w);
+  this->UpsampleQuad->ReleaseGraphicsResources(w);
   if (this->EffectFrameBuffer)
   {
     this->EffectFrameBuffer->ReleaseGraphicsResources(w);
@@ -471,7 +689,9 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
     this->EffectFrameBuffer = nullptr;
   }
   for (vtkTextureObject** tex :
-    { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture })
+    { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture,
+      &this->AverageTexture, &this->PreviousAverageTexture, &this->HalfDepthTexture,
+      &this->HalfNormalTexture, &this->UpsampledTexture })
   {
     if (*tex)
     {

@@ -25,6 +25,12 @@
  *   samples, no halos (samples past the radius fade out).
  * Hemisphere and Horizon take their sample counts from SetQuality().
  *
+ * Progressive mode (SetProgressive) refines a still view: each frame in which
+ * nothing changed computes the occlusion again with new noise and averages it
+ * in, until MaximumAccumulatedFrames frames are averaged. SetHalfResolution
+ * computes the occlusion on a quarter of the pixels and brings it back with a
+ * depth- and normal-aware upsample.
+ *
  * @code
  * vtkNew<vtkRenderStepsPass> steps;
  * vtkNew<vtkPostFXSSAOPass> ao;
@@ -202,6 +208,54 @@ public:
 
   ///@{
   /**
+   * Progressive refinement of a still view. While nothing that the occlusion
+   * depends on changes (the same test as ReuseUnchangedOcclusion, which must
+   * be on), each new frame computes the occlusion again with the per-pixel
+   * noise moved along a low-discrepancy sequence (the shaders' frameIndex) and
+   * folds it into a running average, average = mix(average, new, 1/(n+1))
+   * for the n frames already averaged; the composite and ReadOcclusion() show
+   * the average. Any change starts again from n = 0, whose frame is exactly
+   * the non-progressive one. After MaximumAccumulatedFrames frames the
+   * average is reused as is. The average removes noise, not the method's
+   * bias; docs/algorithms.md has the measured convergence. Default off.
+   */
+  vtkSetMacro(Progressive, bool);
+  vtkGetMacro(Progressive, bool);
+  vtkBooleanMacro(Progressive, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Compute the occlusion (and blur it, and average it in progressive mode)
+   * at half the resolution in each direction, on a half-resolution copy of
+   * the G-buffer that keeps one whole full-resolution texel per 2x2 block
+   * (nearest and farthest depth on alternate texels); a depth- and
+   * normal-aware upsample brings it back for the composite and
+   * ReadOcclusion(). About a quarter of the AO work; thin features and
+   * contact shadows narrower than two pixels soften. Default off.
+   */
+  vtkSetMacro(HalfResolution, bool);
+  vtkGetMacro(HalfResolution, bool);
+  vtkBooleanMacro(HalfResolution, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Frames averaged at most in progressive mode, after which a still view
+   * costs what a reused frame costs. Default 64; clamped to [1, 65536].
+   */
+  vtkSetClampMacro(MaximumAccumulatedFrames, int, 1, 65536);
+  vtkGetMacro(MaximumAccumulatedFrames, int);
+  ///@}
+
+  /**
+   * Frames averaged into the occlusion of the last frame (1 right after a
+   * change); 0 when Progressive is off or the frame had no opaque geometry.
+   */
+  vtkGetMacro(NumberOfAccumulatedFrames, int);
+
+  ///@{
+  /**
    * Work done so far, observable for tests and benchmarks: frames whose
    * occlusion was computed, reused (nothing changed), or skipped because no
    * visible prop had opaque geometry (translucent-only scenes get no AO; the
@@ -217,8 +271,9 @@ public:
   ///@}
 
   /**
-   * Copy the last frame's occlusion (after the blur when Blur is on; 0 =
-   * unoccluded, 1 = fully occluded) into `image`: one float component, the size
+   * Copy the last frame's occlusion (after the blur when Blur is on, the
+   * running average in progressive mode; 0 = unoccluded, 1 = fully occluded)
+   * into `image`: one float component, the size
    * of the renderer's viewport, pixel (0, 0) at the bottom left. Background
    * pixels hold 0, and so does every pixel of a frame without opaque
    * geometry. Returns false (and leaves `image` empty) before the first frame.
@@ -244,10 +299,28 @@ protected:
   void ReleaseEffectResources(vtkWindow* w) override;
 
   void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
+  void AllocateHalfResolutionTargets(
+    vtkOpenGLRenderWindow* renWin, const int fullSize[2], const int halfSize[2]);
   void ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
+  void AccumulateOcclusion(vtkOpenGLRenderWindow* renWin);
+  void DownsampleGBuffer(vtkOpenGLRenderWindow* renWin);
+  void UpsampleOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   vtkTextureObject* FinalOcclusion() const;
+  vtkTextureObject* AveragedOcclusion() const;
+  vtkTextureObject* FrameOcclusion() const;
+
+  // The G-buffer the occlusion and blur read: the captured one, or its
+  // half-resolution copy.
+  struct OcclusionInputs
+  {
+    vtkTextureObject* Depth = nullptr;
+    vtkTextureObject* Normals = nullptr; // null without normals (DepthOnly)
+    int Size[2] = { 0, 0 };
+  };
+  OcclusionInputs GetOcclusionInputs();
+  bool Accumulates() const { return this->Progressive && this->ReuseUnchangedOcclusion; }
   void ClearOcclusion();
 
   // What the occlusion of a frame depends on (see ReuseUnchangedOcclusion).
@@ -278,6 +351,10 @@ protected:
   bool WarnedZeroRadius = false;
   bool WarnedVolumeBlendMode = false;
   bool ReuseUnchangedOcclusion = true;
+  bool Progressive = false;
+  bool HalfResolution = false;
+  int MaximumAccumulatedFrames = 64;
+  int NumberOfAccumulatedFrames = 0;
   int NumberOfOcclusionComputations = 0;
   int NumberOfReusedOcclusions = 0;
   int NumberOfSkippedOcclusions = 0;
@@ -290,9 +367,20 @@ protected:
   vtkTextureObject* OcclusionTexture = nullptr;
   vtkTextureObject* BlurredTexture = nullptr;
   vtkTextureObject* HalfBlurredTexture = nullptr; // after the x pass of the blur
+  // Progressive mode: the running average (32-bit float, so that late frames'
+  // small contributions are not rounded away), and the previous one to read.
+  vtkTextureObject* AverageTexture = nullptr;
+  vtkTextureObject* PreviousAverageTexture = nullptr;
+  // Half resolution: the G-buffer's copy, and the upsampled result.
+  vtkTextureObject* HalfDepthTexture = nullptr;
+  vtkTextureObject* HalfNormalTexture = nullptr;
+  vtkTextureObject* UpsampledTexture = nullptr;
   std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
   std::unique_ptr<vtkPostFXQuad> BlurQuad;
   std::unique_ptr<vtkPostFXQuad> CompositeQuad;
+  std::unique_ptr<vtkPostFXQuad> AccumulateQuad;
+  std::unique_ptr<vtkPostFXQuad> DownsampleQuad;
+  std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
 
 private:
   vtkPostFXSSAOPass(const vtkPostFXSSAOPass&) = delete;

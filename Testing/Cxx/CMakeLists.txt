@@ -5,9 +5,21 @@ set(image_tests
   TestBloomOverSSAOWithFXAA
   TestCrytekBunny
   TestCrytekDefaultScene
+  TestDepthOnlyBunny
   TestDepthOnlyDefaultScene
+  TestDepthOnlyOcclusionOnlyView
   TestHemisphereBunny
+  TestHemisphereHalfResolutionDefaultScene
+  TestHemisphereLowDefaultScene
+  TestHemisphereMediumDefaultScene
+  TestHemisphereHighDefaultScene
+  TestHemisphereUltraDefaultScene
+  TestHorizonBunny
   TestHorizonDefaultScene
+  TestHorizonHalfResolutionDefaultScene
+  TestHorizonLowDefaultScene
+  TestHorizonMediumDefaultScene
+  TestHorizonUltraDefaultScene
   TestMipChainBloomDefaultScene
   TestMipChainBloomToneMapped
   TestOcclusionOnlyView
@@ -15,6 +27,10 @@ set(image_tests
 set(math_tests
   TestAOCreaseDarkerThanOpenFloor
   TestAOFacingPlaneUnoccluded
+  TestAOGrazingPlaneUnoccluded
+  TestAOHalfResolution
+  TestAONoHaloOnDistantWall
+  TestAOProgressiveConverges
   TestBloomBandCoefficients
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint

@@ -17,13 +17,13 @@ void main()
 {
   ivec2 size = textureSize(occlusionMap, 0);
   ivec2 center = ivec2(texCoord * vec2(size));
-  float centerWindowDepth = texelFetch(gbufferDepth, center, 0).r;
-  if (isBackground(centerWindowDepth))
+  float centerDepthCode = texelFetch(gbufferDepth, center, 0).r;
+  if (isBackground(centerDepthCode))
   {
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  float centerDepth = linearDepth(centerWindowDepth);
+  float centerDepth = linearDepth(centerDepthCode);
   vec3 centerNormal = texelFetch(gbufferNormal, center, 0).xyz;
   float tolerance = 0.5 * radius;
 
@@ -32,12 +32,12 @@ void main()
   for (int i = -2; i < 2; ++i)
   {
     ivec2 texel = clamp(center + i * blurAxis, ivec2(0), size - 1);
-    float windowDepth = texelFetch(gbufferDepth, texel, 0).r;
-    if (isBackground(windowDepth))
+    float depthCode = texelFetch(gbufferDepth, texel, 0).r;
+    if (isBackground(depthCode))
     {
       continue;
     }
-    float weight = clamp(1.0 - abs(linearDepth(windowDepth) - centerDepth) / tolerance, 0.0, 1.0);
+    float weight = clamp(1.0 - abs(linearDepth(depthCode) - centerDepth) / tolerance, 0.0, 1.0);
     if (useNormals == 1)
     {
       // max(0, n.nc)^8 by squaring: surfaces turned away stop contributing.

@@ -19,13 +19,13 @@ void main()
 {
   ivec2 fullSize = textureSize(gbufferDepth, 0);
   ivec2 pixel = ivec2(texCoord * vec2(fullSize));
-  float windowDepth = texelFetch(gbufferDepth, pixel, 0).r;
-  if (isBackground(windowDepth))
+  float depthCode = texelFetch(gbufferDepth, pixel, 0).r;
+  if (isBackground(depthCode))
   {
     gl_FragData[0] = vec4(0.0);
     return;
   }
-  float depth = linearDepth(windowDepth);
+  float depth = linearDepth(depthCode);
   vec3 normal = texelFetch(gbufferNormal, pixel, 0).xyz;
   float tolerance = 0.5 * radius;
 
@@ -41,12 +41,12 @@ void main()
   {
     ivec2 corner = ivec2(i % 2, i / 2);
     ivec2 texel = clamp(base + corner, ivec2(0), lowSize - 1);
-    float sampleWindowDepth = texelFetch(lowDepth, texel, 0).r;
-    if (isBackground(sampleWindowDepth))
+    float sampleDepthCode = texelFetch(lowDepth, texel, 0).r;
+    if (isBackground(sampleDepthCode))
     {
       continue;
     }
-    float difference = abs(linearDepth(sampleWindowDepth) - depth);
+    float difference = abs(linearDepth(sampleDepthCode) - depth);
     float occlusion = texelFetch(lowOcclusion, texel, 0).r;
     if (difference < closest)
     {

@@ -20,12 +20,12 @@ const float PI = 3.14159265;
 float occlusionBy(vec2 uv, vec3 position, vec3 normal)
 {
   uv = snapToTexel(uv);
-  float windowDepth = texture(gbufferDepth, uv).r;
-  if (isBackground(windowDepth))
+  float depthCode = texture(gbufferDepth, uv).r;
+  if (isBackground(depthCode))
   {
     return 0.0;
   }
-  vec3 toSample = viewPosition(uv, windowDepth) - position;
+  vec3 toSample = viewPosition(uv, depthCode) - position;
   float distance = length(toSample);
   if (!(distance > 0.0))
   {

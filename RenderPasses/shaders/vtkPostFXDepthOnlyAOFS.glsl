@@ -26,9 +26,9 @@ float planeDepth(float depth)
 
 float depthAt(vec2 uv, out bool background)
 {
-  float windowDepth = texture(gbufferDepth, uv).r;
-  background = isBackground(windowDepth);
-  return linearDepth(windowDepth);
+  float depthCode = texture(gbufferDepth, uv).r;
+  background = isBackground(depthCode);
+  return linearDepth(depthCode);
 }
 
 // Screen-space gradient of planeDepth, from the smaller one-sided difference

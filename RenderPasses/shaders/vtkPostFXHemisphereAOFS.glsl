@@ -61,12 +61,12 @@ void main()
       {
         break;
       }
-      float surfaceWindowDepth = texture(gbufferDepth, uv).r;
-      if (isBackground(surfaceWindowDepth))
+      float surfaceDepthCode = texture(gbufferDepth, uv).r;
+      if (isBackground(surfaceDepthCode))
       {
         continue;
       }
-      float behind = -point.z - linearDepth(surfaceWindowDepth); // > 0: the point is hidden
+      float behind = -point.z - linearDepth(surfaceDepthCode); // > 0: the point is hidden
       if (behind > 0.0 && behind < radius)
       {
         blocked += 1.0;

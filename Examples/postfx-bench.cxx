@@ -167,15 +167,20 @@ std::vector<Method> Methods()
       methods.push_back(m);
     }
   }
-  for (int method : { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  // Half resolution: High for both, and Horizon Low (the fastest candidate).
+  for (const auto& half : { std::make_pair(vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::High),
+         std::make_pair(vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::High),
+         std::make_pair(vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low) })
   {
+    const int method = half.first, quality = half.second;
     Method m;
     m.Name = method == vtkPostFXSSAOPass::Horizon ? "Horizon" : "Hemisphere";
-    m.Preset = "High-half";
+    m.Preset = quality == vtkPostFXSSAOPass::Low ? "Low-half" : "High-half";
     m.Params = "half resolution;blur=1";
-    m.Make = [method](vtkRenderPass* steps, double radius) {
+    m.Make = [method, quality](vtkRenderPass* steps, double radius) {
       vtkNew<vtkPostFXSSAOPass> ao;
       ao->SetMethod(method);
+      ao->SetQuality(quality);
       ao->SetHalfResolution(true);
       ao->SetRadius(radius);
       ao->ReuseUnchangedOcclusionOff(); // as above: every timed frame computes

@@ -61,19 +61,26 @@ void AddFloor(vtkRenderer* renderer, const double center[3], double halfSize, do
   AddActor(renderer, floor->GetOutputPort(), 0.82, 0.80, 0.76);
 }
 
-void AddLights(vtkRenderer* renderer)
+void AddDefaultLights(vtkRenderer* renderer)
+{
+  const double key[3] = { 6, 12, 8 }, focus[3] = { 0, 0, 0 };
+  PostFXDemo::AddLights(renderer, key, focus);
+}
+}
+
+//------------------------------------------------------------------------------
+void PostFXDemo::AddLights(vtkRenderer* renderer, const double keyPosition[3], const double focalPoint[3])
 {
   vtkNew<vtkLight> key;
   key->SetLightTypeToSceneLight();
-  key->SetPosition(6, 12, 8);
-  key->SetFocalPoint(0, 0, 0);
+  key->SetPosition(keyPosition[0], keyPosition[1], keyPosition[2]);
+  key->SetFocalPoint(focalPoint[0], focalPoint[1], focalPoint[2]);
   key->SetIntensity(0.9);
   renderer->AddLight(key);
   vtkNew<vtkLight> fill;
   fill->SetLightTypeToHeadlight();
   fill->SetIntensity(0.35);
   renderer->AddLight(fill);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -158,7 +165,7 @@ double PostFXDemo::BuildDefaultScene(vtkRenderer* renderer)
   vtkActor* lampActor = AddActor(renderer, lamp->GetOutputPort(), 4.0, 2.6, 1.0);
   lampActor->GetProperty()->LightingOff();
 
-  AddLights(renderer);
+  AddDefaultLights(renderer);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(0.0, 0.9, 0.3);
   camera->SetPosition(1.5, 6.0, 10.5);
@@ -186,7 +193,7 @@ double PostFXDemo::BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh, int 
   normals->SplittingOff();
   AddActor(renderer, normals->GetOutputPort(), 0.85, 0.82, 0.78);
   AddFloor(renderer, center, 1.5 * size, bounds[2 * up], up);
-  AddLights(renderer);
+  AddDefaultLights(renderer);
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(center);

@@ -24,6 +24,9 @@ double BuildDefaultScene(vtkRenderer* renderer);
  * percent of the mesh's size).
  */
 double BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh, int up = 1);
+
+/** The examples' light rig: a key scene light, and a dim headlight as fill. */
+void AddLights(vtkRenderer* renderer, const double keyPosition[3], const double focalPoint[3]);
 }
 
 #endif

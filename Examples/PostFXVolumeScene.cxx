@@ -1,11 +1,12 @@
 #include "PostFXVolumeScene.h"
 
+#include "PostFXDemoScene.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkImageReader.h"
-#include "vtkLight.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
@@ -88,20 +89,6 @@ bool IsLegacyStructuredPoints(const std::string& path)
   return false;
 }
 
-void AddLights(vtkRenderer* renderer, const double center[3], const double toCamera[3], double size)
-{
-  vtkNew<vtkLight> key;
-  key->SetLightTypeToSceneLight();
-  key->SetPosition(center[0] + size * (toCamera[0] + 0.6), center[1] + size * toCamera[1],
-    center[2] + size * (toCamera[2] + 1.2));
-  key->SetFocalPoint(center[0], center[1], center[2]);
-  key->SetIntensity(0.9);
-  renderer->AddLight(key);
-  vtkNew<vtkLight> fill;
-  fill->SetLightTypeToHeadlight();
-  fill->SetIntensity(0.35);
-  renderer->AddLight(fill);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -354,7 +341,9 @@ double PostFXDemo::BuildVolumeScene(
   viewUp[up] = upSign;
   camera->SetViewUp(viewUp);
   camera->SetViewAngle(35);
-  AddLights(renderer, center, toCamera, size);
+  const double key[3] = { center[0] + size * (toCamera[0] + 0.6), center[1] + size * toCamera[1],
+    center[2] + size * (toCamera[2] + 1.2) };
+  PostFXDemo::AddLights(renderer, key, center);
   renderer->ResetCameraClippingRange();
   return 0.08 * size;
 }

@@ -23,6 +23,7 @@
 #include "vtkPostFXImageError.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
+#include "vtkPostFXReferenceAO.h"
 #include "vtkTesting.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkPlaneSource.h"
@@ -355,6 +356,40 @@ const char* MethodName(int method)
 {
   static const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
   return method >= 0 && method < 4 ? names[method] : "unknown";
+}
+
+std::vector<AOConfiguration> AOConfigurations()
+{
+  std::vector<AOConfiguration> all;
+  for (int method : AOMethods)
+  {
+    all.push_back({ method, false });
+  }
+  all.push_back({ vtkPostFXSSAOPass::Hemisphere, true });
+  all.push_back({ vtkPostFXSSAOPass::Horizon, true });
+  return all;
+}
+
+ReferenceImages ComputeReferenceAO(
+  vtkRenderer* renderer, int width, int height, double radius, int raysPerPixel)
+{
+  vtkNew<vtkPostFXReferenceAO> reference;
+  reference->SetRenderer(renderer);
+  reference->SetImageSize(width, height);
+  reference->SetRadius(radius);
+  reference->SetRaysPerPixel(raysPerPixel);
+  reference->Update();
+  ReferenceImages images;
+  for (auto* image : { &images.Occlusion, &images.Covered })
+  {
+    *image = vtkSmartPointer<vtkImageData>::New();
+    (*image)->SetDimensions(width, height, 1);
+  }
+  images.Occlusion->GetPointData()->SetScalars(
+    reference->GetOutput()->GetPointData()->GetArray("Occlusion"));
+  images.Covered->GetPointData()->SetScalars(
+    reference->GetOutput()->GetPointData()->GetArray("Covered"));
+  return images;
 }
 
 void PixelRay(vtkRenderer* renderer, int width, int height, int i, int j, double origin[3],

@@ -10,6 +10,7 @@
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <vector>
 
 class vtkActor;
 class vtkImageData;
@@ -142,6 +143,26 @@ private:
 constexpr int AOMethods[] = { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
   vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon };
 const char* MethodName(int method);
+
+/** What the AO tests sweep: every method, and Hemisphere and Horizon at half resolution. */
+struct AOConfiguration
+{
+  int Method;
+  bool HalfResolution;
+};
+std::vector<AOConfiguration> AOConfigurations();
+
+/**
+ * The ray-traced reference AO (vtkPostFXReferenceAO) of the renderer's scene,
+ * as two one-component images: the occlusion and the pixels it covers.
+ */
+struct ReferenceImages
+{
+  vtkSmartPointer<vtkImageData> Occlusion;
+  vtkSmartPointer<vtkImageData> Covered;
+};
+ReferenceImages ComputeReferenceAO(
+  vtkRenderer* renderer, int width, int height, double radius, int raysPerPixel);
 
 /**
  * The world-space ray through the centre of pixel (i, j) (row 0 at the bottom)

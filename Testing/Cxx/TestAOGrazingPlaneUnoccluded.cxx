@@ -43,24 +43,6 @@ const int Width = 200, Height = 150;
 const double HalfSize = 50.0; // the plane is [-50, 50]^2 at y = 0
 const double AORadius = 0.5;
 
-// Every method at full resolution; the accurate ones at half resolution too.
-struct Configuration
-{
-  int Method;
-  bool HalfResolution;
-};
-
-std::vector<Configuration> Configurations()
-{
-  std::vector<Configuration> all;
-  for (int method : PostFXTest::AOMethods)
-  {
-    all.push_back({ method, false });
-  }
-  all.push_back({ vtkPostFXSSAOPass::Hemisphere, true });
-  all.push_back({ vtkPostFXSSAOPass::Horizon, true });
-  return all;
-}
 
 std::vector<vtkIdType> PlanePixels(vtkRenderer* renderer)
 {
@@ -111,7 +93,7 @@ int TestAOGrazingPlaneUnoccluded(int, char*[])
     window->Render(); // the clipping range and aspect as rendered
     const std::vector<vtkIdType> plane = PlanePixels(renderer);
     ok &= PostFXTest::Check(plane.size() > Width * Height / 3, "the plane fills the lower half");
-    for (const Configuration& c : Configurations())
+    for (const PostFXTest::AOConfiguration& c : PostFXTest::AOConfigurations())
     {
       const int method = c.Method;
       ao->SetMethod(method);

@@ -227,22 +227,13 @@ int TestAOHalfResolution(int, char*[])
   renderer->SetPass(ao);
   window->Render(); // the camera as rendered, for the reference
 
-  vtkNew<vtkPostFXReferenceAO> reference;
-  reference->SetRenderer(renderer);
-  reference->SetImageSize(Width, Height);
-  reference->SetRadius(radius);
-  reference->SetRaysPerPixel(256);
-  reference->Update();
-  vtkNew<vtkImageData> referenceOcclusion;
-  referenceOcclusion->SetDimensions(Width, Height, 1);
-  referenceOcclusion->GetPointData()->SetScalars(
-    reference->GetOutput()->GetPointData()->GetArray("Occlusion"));
-  vtkNew<vtkImageData> mask;
-  mask->SetDimensions(Width, Height, 1);
-  mask->GetPointData()->SetScalars(reference->GetOutput()->GetPointData()->GetArray("Covered"));
+  const PostFXTest::ReferenceImages reference =
+    PostFXTest::ComputeReferenceAO(renderer, Width, Height, radius, 256);
+  vtkImageData* referenceOcclusion = reference.Occlusion;
+  vtkImageData* mask = reference.Covered;
 
   vtkSmartPointer<vtkImageData> silhouettes = SilhouetteMask(
-    window, renderer, reference->GetOutput()->GetPointData()->GetArray("Covered"), radius);
+    window, renderer, reference.Covered->GetPointData()->GetScalars(), radius);
   std::cout << "silhouette pixels: "
             << PostFXTest::Measure(silhouettes, 0, 0, Width - 1, Height - 1).Mean * Width * Height
             << "\n";

@@ -159,28 +159,10 @@ Bound Measure(vtkImageData* occlusion, const std::vector<vtkIdType>& pixels)
   return b;
 }
 
-// Every method at full resolution; the accurate ones at half resolution too.
-struct Configuration
-{
-  int Method;
-  bool HalfResolution;
-};
-
-std::vector<Configuration> Configurations()
-{
-  std::vector<Configuration> all;
-  for (int method : PostFXTest::AOMethods)
-  {
-    all.push_back({ method, false });
-  }
-  all.push_back({ vtkPostFXSSAOPass::Hemisphere, true });
-  all.push_back({ vtkPostFXSSAOPass::Horizon, true });
-  return all;
-}
 
 // The bounds stated at the top of the file, per method.
 bool CheckBounds(
-  const Configuration& c, const Bound& interior, const Bound& band, const Bound& border)
+  const PostFXTest::AOConfiguration& c, const Bound& interior, const Bound& band, const Bound& border)
 {
   switch (c.Method)
   {
@@ -244,7 +226,7 @@ int TestAONoHaloOnDistantWall(int, char*[])
               << wall.Band.size() << " in the band), " << wall.Border.size() << " border\n";
     ok &= PostFXTest::Check(wall.Interior.size() > 15000 && wall.Band.size() > 1500,
       "the wall fills the view around the sphere");
-    for (const Configuration& c : Configurations())
+    for (const PostFXTest::AOConfiguration& c : PostFXTest::AOConfigurations())
     {
       const int method = c.Method;
       ao->SetMethod(method);

@@ -177,19 +177,10 @@ int TestAOProgressiveConverges(int, char*[])
   renderer->SetPass(ao);
   window->Render(); // the camera as rendered, for the reference
 
-  vtkNew<vtkPostFXReferenceAO> reference;
-  reference->SetRenderer(renderer);
-  reference->SetImageSize(Width, Height);
-  reference->SetRadius(radius);
-  reference->SetRaysPerPixel(1024);
-  reference->Update();
-  vtkNew<vtkImageData> referenceOcclusion;
-  referenceOcclusion->SetDimensions(Width, Height, 1);
-  referenceOcclusion->GetPointData()->SetScalars(
-    reference->GetOutput()->GetPointData()->GetArray("Occlusion"));
-  vtkNew<vtkImageData> mask;
-  mask->SetDimensions(Width, Height, 1);
-  mask->GetPointData()->SetScalars(reference->GetOutput()->GetPointData()->GetArray("Covered"));
+  const PostFXTest::ReferenceImages reference =
+    PostFXTest::ComputeReferenceAO(renderer, Width, Height, radius, 1024);
+  vtkImageData* referenceOcclusion = reference.Occlusion;
+  vtkImageData* mask = reference.Covered;
 
   bool ok = true;
   for (int method : PostFXTest::AOMethods)

@@ -22,6 +22,7 @@ vtkPostFXEffectPass::~vtkPostFXEffectPass()
 void vtkPostFXEffectPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "CaptureUnsupported: " << (this->CaptureUnsupported ? "yes" : "no") << "\n";
   os << indent << "GBuffer:\n";
   this->GBuffer->PrintSelf(os, indent.GetNextIndent());
 }

@@ -92,6 +92,7 @@ struct Settings
   std::vector<long> TriangleCounts = { 10000, 100000, 1000000, 10000000 };
   bool Images = false;      // also write the AO images compared (PNG, white = open)
   bool EffectsOnly = false; // only the effects and skipping measurements
+  bool PresetSearch = false; // a grid of Horizon/Hemisphere sample counts at the error size
   // Progressive mode: error against frames averaged (--progressive-only)
   bool ProgressiveOnly = false;
   // --methods: only these configurations ("Method Preset", comma-separated),
@@ -111,6 +112,52 @@ struct Method
   std::function<vtkSmartPointer<vtkRenderPass>(vtkRenderPass* steps, double radius)> Make;
   bool HasOcclusion = true; // false for the floor pass
 };
+
+std::vector<Method> Methods();
+
+// The preset search's grid: Horizon slices x steps and Hemisphere directions x
+// steps (custom sample counts), with vtkSSAOPass k32 and the floor as yardsticks.
+std::vector<Method> SearchMethods()
+{
+  std::vector<Method> methods;
+  for (int method : { vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Hemisphere })
+  {
+    const bool horizon = method == vtkPostFXSSAOPass::Horizon;
+    const std::vector<int> directions = horizon ? std::vector<int>{ 1, 2, 3, 4, 6 }
+                                                : std::vector<int>{ 4, 8, 12, 16, 24, 32 };
+    const std::vector<int> steps = horizon ? std::vector<int>{ 2, 4, 6, 8, 12, 16 }
+                                           : std::vector<int>{ 2, 3, 4, 6, 8 };
+    for (int d : directions)
+    {
+      for (int st : steps)
+      {
+        Method m;
+        m.Name = horizon ? "Horizon" : "Hemisphere";
+        m.Preset = std::to_string(d) + "x" + std::to_string(st);
+        m.Params = std::string(horizon ? "slices=" : "directions=") + std::to_string(d) +
+          ";steps=" + std::to_string(st) + ";blur=1";
+        m.Make = [method, d, st](vtkRenderPass* scene, double radius) {
+          vtkNew<vtkPostFXSSAOPass> ao;
+          ao->SetMethod(method);
+          ao->SetCustomSampleCounts(d, st);
+          ao->SetRadius(radius);
+          ao->ReuseUnchangedOcclusionOff(); // every timed frame computes
+          ao->SetDelegatePass(scene);
+          return vtkSmartPointer<vtkRenderPass>(ao.Get());
+        };
+        methods.push_back(m);
+      }
+    }
+  }
+  for (const Method& m : Methods())
+  {
+    if (m.Preset == "k32" || m.Name == "GBufferReadFloor")
+    {
+      methods.push_back(m);
+    }
+  }
+  return methods;
+}
 
 std::vector<Method> Methods()
 {
@@ -1161,7 +1208,7 @@ int Usage(const std::string& problem)
 {
   std::cerr << "postfx-bench: " << problem << "\n"
             << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
-               "                    --methods 'Method Preset,...'] --output DIR [--data DIR]\n";
+               "                    --preset-search | --methods 'Method Preset,...'] --output DIR [--data DIR]\n";
   return 2;
 }
 }
@@ -1187,6 +1234,10 @@ int main(int argc, char* argv[])
     else if (flag == "--progressive-only")
     {
       settings.ProgressiveOnly = true;
+    }
+    else if (flag == "--preset-search")
+    {
+      settings.PresetSearch = true;
     }
     else if (flag == "--methods" && i + 1 < argc)
     {
@@ -1248,7 +1299,12 @@ int main(int argc, char* argv[])
     std::cout << "wrote " << settings.Output << "/progressive.csv and charts\n";
     return 0;
   }
-  std::vector<Method> methods = Methods();
+  std::vector<Method> methods = settings.PresetSearch ? SearchMethods() : Methods();
+  if (settings.PresetSearch)
+  {
+    settings.TriangleCounts.clear();
+    settings.Resolutions = { settings.ErrorWidth };
+  }
   if (!settings.OnlyMethods.empty())
   {
     const std::vector<std::string>& only = settings.OnlyMethods;
@@ -1301,7 +1357,7 @@ int main(int argc, char* argv[])
   {
     WriteCSV(settings.Output + "/results.csv", rows);
   }
-  if (settings.OnlyMethods.empty())
+  if (settings.OnlyMethods.empty() && !settings.PresetSearch)
   {
     std::cout << "effects and skipping\n";
     WriteEffectsCSV(settings.Output + "/effects.csv", MeasureEffects(window, settings));

@@ -21,6 +21,8 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
+
 #include "vtkPostFXAOAccumulateFS.h"
 #include "vtkPostFXAOBlurFS.h"
 #include "vtkPostFXAOCompositeFS.h"
@@ -85,6 +87,8 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "Intensity: " << this->Intensity << "\n";
   os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
+  os << indent << "CustomSampleCounts: " << this->CustomSampleCounts[0] << ", "
+     << this->CustomSampleCounts[1] << (this->CustomSampleCounts[0] ? "" : " (the preset)") << "\n";
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
   os << indent << "OutputMode: " << (this->OutputMode == Composite ? "Composite" : "OcclusionOnly")
      << "\n";
@@ -100,12 +104,32 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::SetCustomSampleCounts(int directions, int steps)
+{
+  const bool preset = directions <= 0 && steps <= 0;
+  const int counts[2] = { preset ? 0 : std::min(std::max(directions, 1), 64),
+    preset ? 0 : std::min(std::max(steps, 1), 64) };
+  if (counts[0] != this->CustomSampleCounts[0] || counts[1] != this->CustomSampleCounts[1])
+  {
+    this->CustomSampleCounts[0] = counts[0];
+    this->CustomSampleCounts[1] = counts[1];
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
 {
   // (directions or slices, steps per direction or side) per quality; see
   // docs/algorithms.md for how they were chosen against the reference.
   static const int horizon[4][2] = { { 1, 4 }, { 2, 6 }, { 3, 8 }, { 4, 16 } };
   static const int hemisphere[4][2] = { { 8, 3 }, { 12, 4 }, { 16, 6 }, { 32, 8 } };
+  if (this->CustomSampleCounts[0] > 0 && (this->Method == Horizon || this->Method == Hemisphere))
+  {
+    directions = this->CustomSampleCounts[0];
+    steps = this->CustomSampleCounts[1];
+    return;
+  }
   switch (this->Method)
   {
     case Horizon:

@@ -118,7 +118,15 @@ public:
   ///@}
 
   /**
-   * The (directions or slices, steps) that Method and Quality use.
+   * Sample counts of Hemisphere and Horizon that replace the Quality preset:
+   * (directions or slices, steps), each clamped to [1, 64]; (0, 0), the
+   * default, uses the preset. For tuning (postfx-bench --preset-search).
+   */
+  void SetCustomSampleCounts(int directions, int steps);
+
+  /**
+   * The (directions or slices, steps) that Method and Quality (or the custom
+   * counts) use.
    */
   void GetSampleCounts(int& directions, int& steps) const;
 
@@ -346,6 +354,7 @@ protected:
   double Scale = 1.0;
   double Intensity = 1.0;
   double VolumeOpacityThreshold = 0.5;
+  int CustomSampleCounts[2] = { 0, 0 };
   bool Blur = true;
   int OutputMode = Composite;
   bool WarnedZeroRadius = false;

@@ -59,6 +59,31 @@ TEST(PostFXParameters, QualityPresetsGrowWithQuality)
   EXPECT_EQ(directions * steps, 16); // the seed's 16 samples whatever the quality
 }
 
+TEST(PostFXParameters, CustomSampleCountsReplaceThePresetAndClamp)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetMethodToHorizon();
+  int presetDirections = 0, presetSteps = 0;
+  ao->GetSampleCounts(presetDirections, presetSteps);
+  ao->SetCustomSampleCounts(5, 7);
+  int directions = 0, steps = 0;
+  ao->GetSampleCounts(directions, steps);
+  EXPECT_EQ(directions, 5);
+  EXPECT_EQ(steps, 7);
+  ao->SetCustomSampleCounts(-3, 1000); // one side set: both clamped to [1, 64]
+  ao->GetSampleCounts(directions, steps);
+  EXPECT_EQ(directions, 1);
+  EXPECT_EQ(steps, 64);
+  ao->SetMethodToCrytek(); // the seed methods ignore them
+  ao->GetSampleCounts(directions, steps);
+  EXPECT_EQ(directions * steps, 16);
+  ao->SetMethodToHorizon();
+  ao->SetCustomSampleCounts(0, 0); // back to the preset
+  ao->GetSampleCounts(directions, steps);
+  EXPECT_EQ(directions, presetDirections);
+  EXPECT_EQ(steps, presetSteps);
+}
+
 TEST(PostFXParameters, SSAOSettersClamp)
 {
   vtkNew<vtkPostFXSSAOPass> ao;

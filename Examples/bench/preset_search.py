@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""Pick Hemisphere/Horizon presets from a `postfx-bench --preset-search` run.
+
+For each method, every (directions, steps) pair of the grid is scored by its mean
+RMSE against the ray-traced reference over the training scenes (default, bunny,
+horse) and its mean AO time relative to vtkSSAOPass k32 in the same scenes. Each
+preset gets a time budget (Low 1x, Medium 1.5x, High 2x, Ultra 4x k32); the pair
+with the lowest training RMSE within the budget wins, and its RMSE on the held-out
+scene (human) is reported. Usage: preset_search.py RUN_DIR  (prints markdown)
+"""
+import csv
+import sys
+from collections import defaultdict
+
+TRAINING = ["default", "bunny", "horse"]
+HELD_OUT = "human"
+BUDGETS = [("Low", 1.0), ("Medium", 1.5), ("High", 2.0), ("Ultra", 4.0)]
+CURRENT = {"Horizon": ["1x4", "2x6", "3x8", "4x16"], "Hemisphere": ["8x3", "12x4", "16x6", "32x8"]}
+
+
+def main(run_dir):
+    rows = list(csv.DictReader(open(f"{run_dir}/results.csv")))
+    k32 = {r["scene"]: float(r["ao_ms_median"]) for r in rows if r["preset"] == "k32"}
+    k32_rmse = {r["scene"]: float(r["rmse"]) for r in rows if r["preset"] == "k32"}
+    score = defaultdict(dict)  # (method, pair) -> scene -> (rmse, time ratio)
+    for r in rows:
+        if r["method"] in CURRENT:
+            score[(r["method"], r["preset"])][r["scene"]] = (
+                float(r["rmse"]), float(r["ao_ms_median"]) / k32[r["scene"]])
+
+    def mean(pair_scores, scenes, index):
+        return sum(pair_scores[s][index] for s in scenes) / len(scenes)
+
+    print("| method | preset | budget (x k32 time) | chosen | train RMSE vs k32 | time vs k32 | held-out RMSE vs k32 | current preset: train RMSE / time |")
+    print("|---|---|---|---|---|---|---|---|")
+    k32_train = sum(k32_rmse[s] for s in TRAINING) / len(TRAINING)
+    for method, current in CURRENT.items():
+        pairs = {p: s for (m, p), s in score.items() if m == method and all(x in s for x in TRAINING + [HELD_OUT])}
+        for (preset, budget), now in zip(BUDGETS, current):
+            within = [p for p in pairs if mean(pairs[p], TRAINING, 1) <= budget]
+            if not within:
+                print(f"| {method} | {preset} | {budget} | none within budget | | | | |")
+                continue
+            best = min(within, key=lambda p: mean(pairs[p], TRAINING, 0))
+            train = mean(pairs[best], TRAINING, 0) / k32_train
+            held = pairs[best][HELD_OUT][0] / k32_rmse[HELD_OUT]
+            cur = pairs.get(now)
+            cur_text = (f"{now}: {mean(cur, TRAINING, 0) / k32_train:.2f}x / {mean(cur, TRAINING, 1):.2f}x"
+                        if cur else f"{now}: not in the grid")
+            print(f"| {method} | {preset} | {budget} | {best} | {train:.2f}x | "
+                  f"{mean(pairs[best], TRAINING, 1):.2f}x | {held:.2f}x | {cur_text} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

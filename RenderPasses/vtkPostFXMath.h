@@ -23,7 +23,7 @@ public:
    * The entries of an OpenGL projection matrix needed to turn a window-space
    * depth back into view space. Storing four numbers instead of a view-space
    * position keeps the G-buffer small and avoids losing precision far from the
-   * origin (positions are never stored, only the 32-bit depth).
+   * origin (positions are never stored, only the 32-bit view depth).
    */
   struct Projection
   {

@@ -3,7 +3,7 @@
  * @brief   Screen-space ambient occlusion over a delegate pass.
  *
  * Pass 1 captures the delegate once into the PostFX G-buffer (HDR color,
- * view-space normals, 32-bit depth). Pass 2 computes an occlusion buffer from
+ * view-space normals, 32-bit view depth). Pass 2 computes an occlusion buffer from
  * it, optionally blurs it without crossing depth discontinuities, and draws the
  * scene color times (1 - occlusion) into the caller's framebuffer together with
  * the scene depth, so later passes depth-test correctly.

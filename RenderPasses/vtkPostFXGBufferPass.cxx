@@ -29,6 +29,7 @@
 #include "vtkPostFXGBufferVolumeExitFS.h"
 #include "vtkPostFXGBufferVolumeRayFS.h"
 #include "vtkPostFXMath.h"
+#include "vtkPostFXQuad.h"
 #include "vtkVolumeMapper.h"
 
 #include <functional>
@@ -177,14 +178,9 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   }
   if (this->CaptureGeometry && !this->ViewDepthTexture)
   {
-    this->ViewDepthTexture = NewTarget(renWin);
-    // Linear: the stored code is affine in screen space on a plane (see header).
-    this->ViewDepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    this->ViewDepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->ViewDepthTexture->SetInternalFormat(GL_R32F);
-    this->ViewDepthTexture->SetFormat(GL_RED);
-    this->ViewDepthTexture->SetDataType(GL_FLOAT);
-    this->ViewDepthTexture->Allocate2D(width, height, 1, VTK_FLOAT);
+    // Linearly filtered: the stored code is affine in screen space on a plane
+    // (see header). 32-bit: the whole point is its precision.
+    this->ViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
     ++this->NumberOfTargetCreations;
   }
   if (!this->DepthTexture)

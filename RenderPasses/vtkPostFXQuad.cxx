@@ -156,15 +156,30 @@ vtkTextureObject* vtkPostFXQuad::NewTarget(
   vtkOpenGLRenderWindow* renWin, int width, int height, int components)
 {
   const bool color = components == 4;
+  return NewFilteredTarget(renWin, width, height, color ? GL_RGBA16F : GL_R16F,
+    color ? GL_RGBA : GL_RED, GL_HALF_FLOAT, color ? 4 : 1);
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXQuad::NewFloat32ScalarTarget(
+  vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  return NewFilteredTarget(renWin, width, height, GL_R32F, GL_RED, GL_FLOAT, 1);
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXQuad::NewFilteredTarget(vtkOpenGLRenderWindow* renWin, int width,
+  int height, unsigned int internalFormat, unsigned int format, unsigned int type, int components)
+{
   vtkTextureObject* tex = vtkTextureObject::New();
   tex->SetContext(renWin);
   tex->SetWrapS(vtkTextureObject::ClampToEdge);
   tex->SetWrapT(vtkTextureObject::ClampToEdge);
   tex->SetMinificationFilter(vtkTextureObject::Linear);
   tex->SetMagnificationFilter(vtkTextureObject::Linear);
-  tex->SetInternalFormat(color ? GL_RGBA16F : GL_R16F);
-  tex->SetFormat(color ? GL_RGBA : GL_RED);
-  tex->SetDataType(GL_HALF_FLOAT);
-  tex->Allocate2D(width, height, color ? 4 : 1, VTK_FLOAT);
+  tex->SetInternalFormat(internalFormat);
+  tex->SetFormat(format);
+  tex->SetDataType(type);
+  tex->Allocate2D(width, height, components, VTK_FLOAT);
   return tex;
 }

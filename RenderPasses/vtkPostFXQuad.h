@@ -81,7 +81,18 @@ public:
     return NewTarget(renWin, width, height, 1);
   }
 
+  /**
+   * The same with 32-bit float (R32F): for values a half float's 11 bits
+   * cannot hold (view depth, a running average of many frames).
+   */
+  static vtkTextureObject* NewFloat32ScalarTarget(
+    vtkOpenGLRenderWindow* renWin, int width, int height);
+
 private:
+  static vtkTextureObject* NewFilteredTarget(vtkOpenGLRenderWindow* renWin, int width,
+    int height, unsigned int internalFormat, unsigned int format, unsigned int type,
+    int components);
+
   std::unique_ptr<vtkOpenGLQuadHelper> Helper;
   std::string Source;
   vtkOpenGLRenderWindow* Context = nullptr;

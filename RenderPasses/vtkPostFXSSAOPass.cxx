@@ -222,27 +222,6 @@ void vtkPostFXSSAOPass::RenderedWithoutCapture(const vtkRenderState* s)
   ++this->NumberOfSkippedOcclusions;
 }
 
-namespace
-{
-// A single-channel 32-bit float target, for the progressive average (a half
-// float's 11 bits would round away a late frame's share: 1/64 of a change
-// under 2^-6 is below half an ulp near 1) and the half-resolution depth.
-vtkTextureObject* NewFloat32Target(vtkOpenGLRenderWindow* renWin, int width, int height)
-{
-  vtkTextureObject* tex = vtkTextureObject::New();
-  tex->SetContext(renWin);
-  tex->SetWrapS(vtkTextureObject::ClampToEdge);
-  tex->SetWrapT(vtkTextureObject::ClampToEdge);
-  tex->SetMinificationFilter(vtkTextureObject::Linear);
-  tex->SetMagnificationFilter(vtkTextureObject::Linear);
-  tex->SetInternalFormat(GL_R32F);
-  tex->SetFormat(GL_RED);
-  tex->SetDataType(GL_FLOAT);
-  tex->Allocate2D(width, height, 1, VTK_FLOAT);
-  return tex;
-}
-}
-
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
@@ -275,8 +254,8 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   }
   if (this->Accumulates() && !this->AverageTexture)
   {
-    this->AverageTexture = NewFloat32Target(renWin, width, height);
-    this->PreviousAverageTexture = NewFloat32Target(renWin, width, height);
+    this->AverageTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
+    this->PreviousAverageTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
   }
   if (static_cast<int>(this->OcclusionTexture->GetWidth()) != width ||
     static_cast<int>(this->OcclusionTexture->GetHeight()) != height)
@@ -302,7 +281,7 @@ void vtkPostFXSSAOPass::AllocateHalfResolutionTargets(
 {
   if (!this->HalfDepthTexture)
   {
-    this->HalfDepthTexture = NewFloat32Target(renWin, halfSize[0], halfSize[1]);
+    this->HalfDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, halfSize[0], halfSize[1]);
     this->UpsampledTexture = vtkPostFXQuad::NewScalarTarget(renWin, fullSize[0], fullSize[1]);
   }
   if (this->GetSceneGBuffer()->GetNormalTexture() && !this->HalfNormalTexture)

@@ -76,49 +76,61 @@ void main()
     float cosN = clamp(dot(projectedNormal, toEye) / projectedLength, -1.0, 1.0);
     float n = sign(dot(projectedNormal, ortho)) * acos(cosN);
 
-    // Highest horizon on each side (as a cosine to the view vector).
+    // Highest horizon on each side, as the angle e from the tangent plane
+    // toward the normal, read in the slice's frame: "along" the tangent on
+    // that side, "up" the normal (over the slice's share of it). For samples
+    // in the slice this is exactly GTAO's horizon (e in [0, pi], so it may
+    // pass the normal); measuring "up" against the surface plane instead of
+    // the view vector lets the samples sit on texel centres: a snapped sample
+    // is off the slice by up to half a texel, and on an open plane it still
+    // has e = 0 (against the view vector it would read as a raised horizon).
+    // Texel centres hold real depths, where filtered lookups blend foreground
+    // and background into phantom surfaces just outside silhouettes (a ring of
+    // false occlusion). cos(e) is tracked: it falls as the horizon rises.
+    float sinN = sin(n);
+    vec3 tangentPlus = cosN * ortho - sinN * toEye;
     float horizonCos[2];
     for (int side = 0; side < 2; ++side)
     {
       float sideSign = side == 0 ? 1.0 : -1.0;
-      float lowest = cos(n + sideSign * 0.5 * PI); // the tangent plane's own horizon
-      float best = lowest;
+      float best = 1.0; // the tangent plane's own horizon
       for (int i = 0; i < stepCount; ++i)
       {
         // Quadratic spacing: denser near the centre where occluders matter most.
         float t = (float(i) + stepNoise) / float(stepCount);
         t = t * t;
-        vec2 offset = sideSign * direction * max(t * radiusPixels, 1.0) / viewportPixels;
-        // Not snapped: the depth is filtered (exact on planes), so the sample
-        // stays on the slice. Snapping would move it sideways by up to half a
-        // texel, which on a grazing plane reads as a raised horizon.
-        vec2 uv = texCoord + offset;
-        if (uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0)
+        vec2 samplePixel = floor(pixel + sideSign * direction * max(t * radiusPixels, 1.0));
+        if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= viewportPixels.x ||
+          samplePixel.y >= viewportPixels.y)
         {
           break;
         }
-        float sampleDepth = texture(gbufferDepth, uv).r;
+        float sampleDepth = texelFetch(gbufferDepth, ivec2(samplePixel), 0).r;
         if (isBackground(sampleDepth))
         {
           continue;
         }
-        vec3 toSample = viewPosition(uv, sampleDepth) - position;
+        vec3 toSample = viewPosition((samplePixel + 0.5) / viewportPixels, sampleDepth) - position;
         float distance = length(toSample);
-        if (!(distance > 0.0))
+        float up = dot(toSample, normal) / projectedLength;
+        // Below, on, or (by rounding) just above the tangent plane: no horizon.
+        // The margin, an elevation of 1e-3, is far above the rounding of
+        // positions rebuilt on a plane and far below a visible occlusion.
+        if (!(up > 1e-3 * distance))
         {
           continue;
         }
-        float sampleCos = dot(toSample / distance, toEye);
-        // Fade samples around the radius toward the lowest horizon.
+        float along = sideSign * dot(toSample, tangentPlus);
+        float sampleCos = along * inversesqrt(along * along + up * up);
+        // Fade samples around the radius toward the tangent plane.
         float weight = clamp((radius - distance) / falloffRange + 0.5, 0.0, 1.0);
-        best = max(best, mix(lowest, sampleCos, weight));
+        best = min(best, mix(1.0, sampleCos, weight));
       }
       horizonCos[side] = best;
     }
-    // Horizon angles measured from the view vector, clamped to the hemisphere.
-    float h0 = n + clamp(-acos(horizonCos[1]) - n, -0.5 * PI, 0.5 * PI);
-    float h1 = n + clamp(acos(horizonCos[0]) - n, -0.5 * PI, 0.5 * PI);
-    float sinN = sin(n);
+    // Horizon angles measured from the view vector, within the hemisphere.
+    float h0 = n - 0.5 * PI + acos(horizonCos[1]);
+    float h1 = n + 0.5 * PI - acos(horizonCos[0]);
     float arc0 = -cos(2.0 * h0 - n) + cosN + 2.0 * h0 * sinN;
     float arc1 = -cos(2.0 * h1 - n) + cosN + 2.0 * h1 * sinN;
     visibility += projectedLength * 0.25 * (arc0 + arc1);

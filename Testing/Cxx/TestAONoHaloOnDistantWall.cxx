@@ -15,13 +15,11 @@
 //
 // Measured (200x160, default settings, Blur on), gap 1.5 R / 6 R:
 //   Hemisphere: 0 everywhere (mean and max), both gaps.
-//   Horizon: band mean 0.019 / 0.0085, interior max 0.26 / 0.16, border max
-//     0.002. The residue is a 1-2 pixel ring at the silhouette: samples read
-//     bilinearly filtered depth (on purpose, for grazing planes), and across
-//     the depth jump the filter returns depths between sphere and wall, within
-//     R of the wall. With samples snapped to texel centres it goes (max 0.010,
-//     measured); a fix belongs with the depth-buffer work (filtered depth only
-//     where the footprint does not straddle a jump).
+//   Horizon: at most 5e-6 anywhere (rounding), both gaps. Its samples read
+//     depth at texel centres: bilinearly filtered depth, as it read before,
+//     returns depths between sphere and wall across the silhouette, within R
+//     of the wall, and left a 1-2 pixel ring (band mean 0.019 / 0.0085,
+//     interior max 0.26 / 0.16).
 //   DepthOnly: 0 in the interior at both gaps (its range check ends at 3 radii
 //     in front of the tangent plane, and the silhouette is 1 + gap = 3.5 R
 //     and more in front of the wall). Separately, it darkens the left and
@@ -30,15 +28,13 @@
 //     tangent plane is extrapolated): printed, not asserted here.
 //   Crytek: a halo at both gaps (band mean 0.019 / 0.0087, max 0.083 / 0.044):
 //     the seed algorithm has no range check, only the 1 / (1 + d) falloff.
-// Half resolution (Hemisphere and Horizon again, HalfResolution on):
-//   Hemisphere 0 everywhere; Horizon band mean 0.030 / 0.014, max 0.21 / 0.18:
-//   the same ring, one half-resolution texel (two pixels) wide, so its band
-//   mean is bounded by 0.05 instead of 0.03.
+// Half resolution (Hemisphere and Horizon again, HalfResolution on): 0 (to
+//   rounding) everywhere for both (the ring was twice as wide there).
 // Checked to fail: with the range check (Hemisphere, DepthOnly) or the falloff
 // (Horizon) removed, band means were 0.087-0.105 (Hemisphere), 0.014-0.031
 // (DepthOnly) and 0.136-0.157 (Horizon), maxima 0.61-0.63, 0.047-0.086 and
-// 0.65, against the bounds below (Hemisphere and DepthOnly interior max < 0.02;
-// Horizon band mean < 0.03 and max < 0.4). Crytek's halo is asserted present
+// 0.65, against the bounds below (Hemisphere, Horizon and DepthOnly interior
+// max < 0.02). Crytek's halo is asserted present
 // and bounded, so a change either way is noticed.
 #include "PostFXTestUtilities.h"
 
@@ -167,12 +163,8 @@ bool CheckBounds(
   switch (c.Method)
   {
     case vtkPostFXSSAOPass::Hemisphere:
-      return interior.Max < 0.02 && border.Max < 0.02;
     case vtkPostFXSSAOPass::Horizon:
-      // The silhouette ring from filtered depth (see above) is what the max bounds;
-      // at half resolution it is one half-resolution texel, twice as wide.
-      return band.Mean < (c.HalfResolution ? 0.05 : 0.03) && interior.Max < 0.4 &&
-        border.Max < 0.02;
+      return interior.Max < 0.02 && border.Max < 0.02;
     case vtkPostFXSSAOPass::DepthOnly:
       // The image-edge darkening is a separate defect (see above): printed only.
       return interior.Max < 0.02;

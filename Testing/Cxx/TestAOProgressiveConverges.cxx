@@ -110,12 +110,28 @@ Curves Converge(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkImageData* re
 bool CheckCurves(const Curves& c)
 {
   bool ok = true;
+  // The error against the reference, frame by frame; the noise (distance to
+  // the converged average) at each doubling of the frame count, by at least
+  // 10%. A low-discrepancy sequence is not monotone frame by frame: a new
+  // point can land near an old one (Horizon High, no blur: 0.0129 at 4
+  // frames, 0.0139 at 5, 0.0094 at 8).
   for (int n = 1; n < Frames; ++n)
   {
     ok &= c.Reference[n] <= c.Reference[n - 1] + 0.0005;
-    ok &= c.Noise[n] <= c.Noise[n - 1] + 0.02 * c.Noise[0];
+  }
+  for (int n = 1; 2 * n <= Frames; n *= 2)
+  {
+    ok &= c.Noise[2 * n - 1] <= 0.9 * c.Noise[n - 1];
   }
   ok = PostFXTest::Check(ok, "error and noise fall with the frame count (within tolerance)");
+  if (!ok)
+  {
+    for (int n = 0; n < Frames; ++n)
+    {
+      std::cout << std::setprecision(5) << "  frame " << n + 1 << ": vs reference " << c.Reference[n] << ", noise "
+                << c.Noise[n] << "\n";
+    }
+  }
   ok &= PostFXTest::Check(
     c.Reference[Frames - 1] <= c.Reference[0] + 0.001, "no worse after 16 frames (within 0.001)");
   ok &= PostFXTest::Check(c.Noise[0] > 1e-4, "each frame samples with new noise");

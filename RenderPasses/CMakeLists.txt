@@ -14,7 +14,7 @@ set(shaders
   vtkPostFXAOAccumulateFS
   vtkPostFXAOBlurFS
   vtkPostFXAOCompositeFS
-  vtkPostFXAODownsampleFS
+  vtkPostFXAOHalfResolutionReadFS
   vtkPostFXAOUpsampleFS
   vtkPostFXBloomCompositeFS
   vtkPostFXBloomDownsampleFS

@@ -390,8 +390,9 @@ void vtkPostFXGBufferPass::ActivateTargets(bool geometry)
   // cache compares only the first n entries, so shrinking from three buffers
   // to one is skipped and shaders that do not write the geometry targets
   // would leave garbage in them (seen with MIP volumes).
-  unsigned int buffers[3] = { GL_COLOR_ATTACHMENT0, geometry ? GL_COLOR_ATTACHMENT1 : GL_NONE,
-    geometry ? GL_COLOR_ATTACHMENT2 : GL_NONE };
+  const unsigned int closed = GL_NONE;
+  unsigned int buffers[3] = { GL_COLOR_ATTACHMENT0, geometry ? GL_COLOR_ATTACHMENT1 : closed,
+    geometry ? GL_COLOR_ATTACHMENT2 : closed };
   this->FrameBuffer->GetContext()->GetState()->vtkDrawBuffers(3, buffers, this->FrameBuffer);
 }
 

@@ -14,6 +14,7 @@
 #include "vtkRenderer.h"
 #include "vtk_glew.h"
 
+#include "vtkPostFXAOHalfResolutionReadFS.h"
 #include "vtkPostFXGBufferReadFS.h"
 
 //------------------------------------------------------------------------------
@@ -26,6 +27,8 @@ vtkShaderProgram* vtkPostFXQuad::Use(
 {
   std::string source = fragmentSource;
   vtkShaderProgram::Substitute(source, "//PostFX::GBufferRead::Dec", vtkPostFXGBufferReadFS);
+  vtkShaderProgram::Substitute(
+    source, "//PostFX::AOHalfResolutionRead::Dec", vtkPostFXAOHalfResolutionReadFS);
 
   if (this->Helper && (this->Source != source || this->Context != renWin))
   {
@@ -161,10 +164,12 @@ vtkTextureObject* vtkPostFXQuad::NewTarget(
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkPostFXQuad::NewFloat32ScalarTarget(
-  vtkOpenGLRenderWindow* renWin, int width, int height)
+vtkTextureObject* vtkPostFXQuad::NewFloat32Target(
+  vtkOpenGLRenderWindow* renWin, int width, int height, int components)
 {
-  return NewFilteredTarget(renWin, width, height, GL_R32F, GL_RED, GL_FLOAT, 1);
+  const bool pair = components == 2;
+  return NewFilteredTarget(
+    renWin, width, height, pair ? GL_RG32F : GL_R32F, pair ? GL_RG : GL_RED, GL_FLOAT, pair ? 2 : 1);
 }
 
 //------------------------------------------------------------------------------

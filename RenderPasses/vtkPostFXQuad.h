@@ -36,7 +36,8 @@ public:
    * Make the program for `fragmentSource` current (building it if needed) and
    * return it, or nullptr after reporting a compile error through `owner`.
    * `//PostFX::GBufferRead::Dec` in the source is replaced by the shared
-   * G-buffer reading functions.
+   * G-buffer reading functions, `//PostFX::AOHalfResolutionRead::Dec` by the
+   * half-resolution AO upsample.
    */
   vtkShaderProgram* Use(vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner);
 
@@ -82,11 +83,19 @@ public:
   }
 
   /**
-   * The same with 32-bit float (R32F): for values a half float's 11 bits
-   * cannot hold (view depth, a running average of many frames).
+   * A 32-bit float render target, linearly filtered, clamped at the edges:
+   * R32F for 1 component, RG32F for 2. For values a half float's 11 bits
+   * cannot hold (view depth, a running average of many frames, occlusion
+   * with the depth code beside it).
    */
-  static vtkTextureObject* NewFloat32ScalarTarget(
-    vtkOpenGLRenderWindow* renWin, int width, int height);
+  static vtkTextureObject* NewFloat32Target(
+    vtkOpenGLRenderWindow* renWin, int width, int height, int components);
+
+  /** A single-channel 32-bit float render target (NewFloat32Target with 1 component). */
+  static vtkTextureObject* NewFloat32ScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
+  {
+    return NewFloat32Target(renWin, width, height, 1);
+  }
 
 private:
   static vtkTextureObject* NewFilteredTarget(vtkOpenGLRenderWindow* renWin, int width,

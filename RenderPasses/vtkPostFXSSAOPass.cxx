@@ -26,7 +26,6 @@
 #include "vtkPostFXAOAccumulateFS.h"
 #include "vtkPostFXAOBlurFS.h"
 #include "vtkPostFXAOCompositeFS.h"
-#include "vtkPostFXAODownsampleFS.h"
 #include "vtkPostFXAOUpsampleFS.h"
 #include "vtkPostFXCrytekAOFS.h"
 #include "vtkPostFXDepthOnlyAOFS.h"
@@ -60,7 +59,6 @@ vtkPostFXSSAOPass::vtkPostFXSSAOPass()
   , BlurQuad(new vtkPostFXQuad)
   , CompositeQuad(new vtkPostFXQuad)
   , AccumulateQuad(new vtkPostFXQuad)
-  , DownsampleQuad(new vtkPostFXQuad)
   , UpsampleQuad(new vtkPostFXQuad)
 {
 }
@@ -151,7 +149,7 @@ int vtkPostFXSSAOPass::GetNumberOfShaderBuilds() const
 {
   return this->OcclusionQuad->GetNumberOfBuilds() + this->BlurQuad->GetNumberOfBuilds() +
     this->CompositeQuad->GetNumberOfBuilds() + this->AccumulateQuad->GetNumberOfBuilds() +
-    this->DownsampleQuad->GetNumberOfBuilds() + this->UpsampleQuad->GetNumberOfBuilds();
+    this->UpsampleQuad->GetNumberOfBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -243,19 +241,21 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
     this->RandomMap->Create2DFromRaw(RandomMapSize, RandomMapSize, 2, VTK_FLOAT,
       const_cast<float*>(vectors.data()));
   }
+  // Occlusion with the depth code of its pixel beside it (occlusionOutput in
+  // vtkPostFXGBufferReadFS.glsl): the blur, average and upsample read both at once.
   if (!this->OcclusionTexture)
   {
-    this->OcclusionTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
+    this->OcclusionTexture = vtkPostFXQuad::NewFloat32Target(renWin, width, height, 2);
   }
   if (this->Blur && !this->BlurredTexture)
   {
-    this->BlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
-    this->HalfBlurredTexture = vtkPostFXQuad::NewScalarTarget(renWin, width, height);
+    this->BlurredTexture = vtkPostFXQuad::NewFloat32Target(renWin, width, height, 2);
+    this->HalfBlurredTexture = vtkPostFXQuad::NewFloat32Target(renWin, width, height, 2);
   }
   if (this->Accumulates() && !this->AverageTexture)
   {
-    this->AverageTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
-    this->PreviousAverageTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
+    this->AverageTexture = vtkPostFXQuad::NewFloat32Target(renWin, width, height, 2);
+    this->PreviousAverageTexture = vtkPostFXQuad::NewFloat32Target(renWin, width, height, 2);
   }
   if (static_cast<int>(this->OcclusionTexture->GetWidth()) != width ||
     static_cast<int>(this->OcclusionTexture->GetHeight()) != height)
@@ -275,51 +275,30 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   }
 }
 
+
 //------------------------------------------------------------------------------
-void vtkPostFXSSAOPass::AllocateHalfResolutionTargets(
-  vtkOpenGLRenderWindow* renWin, const int fullSize[2], const int halfSize[2])
+void vtkPostFXSSAOPass::GetOcclusionSize(int size[2]) const
 {
-  if (!this->HalfDepthTexture)
-  {
-    this->HalfDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, halfSize[0], halfSize[1]);
-    this->UpsampledTexture = vtkPostFXQuad::NewScalarTarget(renWin, fullSize[0], fullSize[1]);
-  }
-  if (this->GetSceneGBuffer()->GetNormalTexture() && !this->HalfNormalTexture)
-  {
-    this->HalfNormalTexture = vtkPostFXQuad::NewTarget(renWin, halfSize[0], halfSize[1], 4);
-  }
-  this->HalfDepthTexture->Resize(halfSize[0], halfSize[1]);
-  this->UpsampledTexture->Resize(fullSize[0], fullSize[1]);
-  if (this->HalfNormalTexture)
-  {
-    this->HalfNormalTexture->Resize(halfSize[0], halfSize[1]);
-  }
+  this->GBuffer->GetSize(size);
+  const int stride = this->OcclusionStride();
+  size[0] = (size[0] + stride - 1) / stride;
+  size[1] = (size[1] + stride - 1) / stride;
 }
 
 //------------------------------------------------------------------------------
-vtkPostFXSSAOPass::OcclusionInputs vtkPostFXSSAOPass::GetOcclusionInputs()
+void vtkPostFXSSAOPass::SetGBufferReadUniforms(vtkShaderProgram* program, vtkTextureObject* depth)
 {
-  OcclusionInputs in;
-  this->GBuffer->GetSize(in.Size);
-  if (this->HalfResolution)
-  {
-    in.Size[0] = (in.Size[0] + 1) / 2;
-    in.Size[1] = (in.Size[1] + 1) / 2;
-    in.Depth = this->HalfDepthTexture;
-    in.Normals = this->GetSceneGBuffer()->GetNormalTexture() ? this->HalfNormalTexture : nullptr;
-  }
-  else
-  {
-    in.Depth = this->GetSceneGBuffer()->GetViewDepthTexture();
-    in.Normals = this->GetSceneGBuffer()->GetNormalTexture();
-  }
-  return in;
+  int size[2];
+  this->GBuffer->GetSize(size);
+  vtkPostFXQuad::SetGBufferUniforms(program, this->Projection, depth, size);
+  program->SetUniformi("occlusionStride", this->OcclusionStride());
 }
+
 
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ClearOcclusion()
 {
-  vtkTextureObject* target = this->FinalOcclusion();
+  vtkTextureObject* target = this->AveragedOcclusion();
   vtkOpenGLState* ostate = target->GetContext()->GetState();
   vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
   vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
@@ -347,11 +326,16 @@ vtkTextureObject* vtkPostFXSSAOPass::AveragedOcclusion() const
                                                      : this->FrameOcclusion();
 }
 
-//------------------------------------------------------------------------------
-vtkTextureObject* vtkPostFXSSAOPass::FinalOcclusion() const
+
+namespace
 {
-  return this->HalfResolution && this->UpsampledTexture ? this->UpsampledTexture
-                                                        : this->AveragedOcclusion();
+vtkPostFXMath::Projection CurrentProjection(const vtkRenderState* s)
+{
+  vtkRenderer* ren = s->GetRenderer();
+  vtkMatrix4x4* viewToClip =
+    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  return vtkPostFXMath::ProjectionFromMatrix(viewToClip);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -363,13 +347,9 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
     this->WarnedZeroRadius = true;
   }
   int size[2];
-  this->GBuffer->GetSize(size);
-  const OcclusionInputs in = this->GetOcclusionInputs();
-  this->AllocateTargets(renWin, in.Size[0], in.Size[1]);
-  if (this->HalfResolution)
-  {
-    this->AllocateHalfResolutionTargets(renWin, size, in.Size);
-  }
+  this->GetOcclusionSize(size);
+  this->AllocateTargets(renWin, size[0], size[1]);
+  this->Projection = CurrentProjection(s);
 
   Signature signature = this->CurrentSignature(s);
   const bool unchanged = this->OcclusionValid && signature == this->LastSignature;
@@ -392,22 +372,14 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
     {
       this->NumberOfAccumulatedFrames = 0; // a change (or no progressive mode): start again
     }
-    if (this->HalfResolution)
-    {
-      this->DownsampleGBuffer(renWin);
-    }
-    this->ComputeOcclusion(renWin, s);
+    this->ComputeOcclusion(renWin);
     if (this->Blur)
     {
-      this->BlurOcclusion(renWin, s);
+      this->BlurOcclusion(renWin);
     }
     if (this->Accumulates())
     {
       this->AccumulateOcclusion(renWin);
-    }
-    if (this->HalfResolution)
-    {
-      this->UpsampleOcclusion(renWin, s);
     }
     ++this->NumberOfOcclusionComputations;
   }
@@ -416,19 +388,8 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   this->CompositeOutput(renWin, s);
 }
 
-namespace
-{
-vtkPostFXMath::Projection CurrentProjection(const vtkRenderState* s)
-{
-  vtkRenderer* ren = s->GetRenderer();
-  vtkMatrix4x4* viewToClip =
-    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
-  return vtkPostFXMath::ProjectionFromMatrix(viewToClip);
-}
-}
-
 //------------------------------------------------------------------------------
-void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
 {
   static const char* const sources[] = { vtkPostFXCrytekAOFS, vtkPostFXDepthOnlyAOFS,
     vtkPostFXHemisphereAOFS, vtkPostFXHorizonAOFS };
@@ -438,13 +399,15 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   {
     return;
   }
-  const OcclusionInputs in = this->GetOcclusionInputs();
-  const int* size = in.Size;
-  vtkTextureObject* depth = in.Depth;
+  // The full-resolution G-buffer, also at half resolution (occlusionCenterUV).
+  int size[2];
+  this->GetOcclusionSize(size);
+  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
+  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
   depth->Activate();
   this->RandomMap->Activate();
-  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
-  if (vtkTextureObject* normals = in.Normals)
+  this->SetGBufferReadUniforms(program, depth);
+  if (normals)
   {
     normals->Activate();
     program->SetUniformi("gbufferNormal", normals->GetTextureUnit());
@@ -470,7 +433,7 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 
-  if (vtkTextureObject* normals = in.Normals)
+  if (normals)
   {
     normals->Deactivate();
   }
@@ -478,27 +441,19 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vt
   depth->Deactivate();
 }
 
+
 //------------------------------------------------------------------------------
-void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin)
 {
   vtkShaderProgram* program = this->BlurQuad->Use(renWin, vtkPostFXAOBlurFS, this);
   if (!program)
   {
     return;
   }
-  const OcclusionInputs in = this->GetOcclusionInputs();
-  vtkTextureObject* depth = in.Depth;
-  vtkTextureObject* normals = in.Normals;
+  // The depths come with the occlusion; the G-buffer uniforms give their meaning.
+  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
   depth->Activate();
-  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, in.Size);
-  // Without normals the sampler still needs a valid unit: reuse the depth's.
-  if (normals)
-  {
-    normals->Activate();
-  }
-  program->SetUniformi(
-    "gbufferNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
-  program->SetUniformi("useNormals", normals ? 1 : 0);
+  this->SetGBufferReadUniforms(program, depth);
   program->SetUniformf("radius", static_cast<float>(this->Radius));
 
   // Along x into the half-blurred target, then along y into the final one.
@@ -512,11 +467,6 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRe
     program->SetUniform2i("blurAxis", axes[pass]);
     this->BlurQuad->DrawInto(this->EffectFrameBuffer, targets[pass]);
     sources[pass]->Deactivate();
-  }
-
-  if (normals)
-  {
-    normals->Deactivate();
   }
   depth->Deactivate();
 }
@@ -543,76 +493,44 @@ void vtkPostFXSSAOPass::AccumulateOcclusion(vtkOpenGLRenderWindow* renWin)
   ++this->NumberOfAccumulatedFrames;
 }
 
+
 //------------------------------------------------------------------------------
-void vtkPostFXSSAOPass::DownsampleGBuffer(vtkOpenGLRenderWindow* renWin)
+void vtkPostFXSSAOPass::SetHalfResolutionReadUniforms(vtkShaderProgram* program)
 {
-  vtkShaderProgram* program = this->DownsampleQuad->Use(renWin, vtkPostFXAODownsampleFS, this);
-  if (!program)
-  {
-    return;
-  }
-  vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
-  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
-  depth->Activate();
-  program->SetUniformi("fullDepth", depth->GetTextureUnit());
-  // Without normals the sampler still needs a valid unit: reuse the depth's.
-  if (normals)
-  {
-    normals->Activate();
-  }
-  program->SetUniformi("fullNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
-  program->SetUniformi("writeNormal", 0);
-  this->DownsampleQuad->DrawInto(this->EffectFrameBuffer, this->HalfDepthTexture);
-  if (normals)
-  {
-    program->SetUniformi("writeNormal", 1);
-    this->DownsampleQuad->DrawInto(this->EffectFrameBuffer, this->HalfNormalTexture);
-    normals->Deactivate();
-  }
-  depth->Deactivate();
+  vtkTextureObject* low = this->AveragedOcclusion();
+  program->SetUniformi("lowOcclusion", low->GetTextureUnit());
+  program->SetUniformf("upsampleRadius", static_cast<float>(this->Radius));
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXSSAOPass::UpsampleOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+vtkTextureObject* vtkPostFXSSAOPass::UpsampleOcclusion()
 {
+  vtkOpenGLRenderWindow* renWin =
+    static_cast<vtkOpenGLRenderWindow*>(this->OcclusionTexture->GetContext());
   vtkShaderProgram* program = this->UpsampleQuad->Use(renWin, vtkPostFXAOUpsampleFS, this);
   if (!program)
   {
-    return;
+    return nullptr;
   }
   int size[2];
   this->GBuffer->GetSize(size);
+  if (!this->UpsampledTexture)
+  {
+    this->UpsampledTexture = vtkPostFXQuad::NewScalarTarget(renWin, size[0], size[1]);
+  }
+  this->UpsampledTexture->Resize(size[0], size[1]);
   vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
-  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
   vtkTextureObject* low = this->AveragedOcclusion();
   depth->Activate();
-  this->HalfDepthTexture->Activate();
   low->Activate();
-  vtkPostFXQuad::SetGBufferUniforms(program, CurrentProjection(s), depth, size);
-  program->SetUniformi("lowDepth", this->HalfDepthTexture->GetTextureUnit());
-  program->SetUniformi("lowOcclusion", low->GetTextureUnit());
-  // Without normals the samplers still need a valid unit: reuse the depth's.
-  if (normals)
-  {
-    normals->Activate();
-    this->HalfNormalTexture->Activate();
-  }
-  program->SetUniformi(
-    "gbufferNormal", normals ? normals->GetTextureUnit() : depth->GetTextureUnit());
-  program->SetUniformi("lowNormal",
-    normals ? this->HalfNormalTexture->GetTextureUnit() : depth->GetTextureUnit());
-  program->SetUniformi("useNormals", normals ? 1 : 0);
-  program->SetUniformf("radius", static_cast<float>(this->Radius));
+  this->SetGBufferReadUniforms(program, depth);
+  this->SetHalfResolutionReadUniforms(program);
   this->UpsampleQuad->DrawInto(this->EffectFrameBuffer, this->UpsampledTexture);
-  if (normals)
-  {
-    this->HalfNormalTexture->Deactivate();
-    normals->Deactivate();
-  }
   low->Deactivate();
-  this->HalfDepthTexture->Deactivate();
   depth->Deactivate();
+  return this->UpsampledTexture;
 }
+
 
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
@@ -624,21 +542,27 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
   }
   vtkTextureObject* color = this->GBuffer->GetColorTexture();
   vtkTextureObject* depth = this->GBuffer->GetDepthTexture();
-  vtkTextureObject* occlusion = this->FinalOcclusion();
+  vtkTextureObject* viewDepth = this->GetSceneGBuffer()->GetViewDepthTexture();
+  vtkTextureObject* occlusion = this->AveragedOcclusion(); // half resolution: upsampled here
   color->Activate();
   depth->Activate();
+  viewDepth->Activate();
   occlusion->Activate();
   program->SetUniformi("sceneColor", color->GetTextureUnit());
   program->SetUniformi("sceneDepth", depth->GetTextureUnit());
   program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
   program->SetUniformi("occlusionOnly", this->OutputMode == OcclusionOnly ? 1 : 0);
+  this->SetGBufferReadUniforms(program, viewDepth);
+  this->SetHalfResolutionReadUniforms(program);
 
   this->CompositeQuad->DrawOutput(s);
 
   occlusion->Deactivate();
+  viewDepth->Deactivate();
   depth->Deactivate();
   color->Deactivate();
 }
+
 
 //------------------------------------------------------------------------------
 bool vtkPostFXSSAOPass::ReadOcclusion(vtkImageData* image)
@@ -653,12 +577,16 @@ bool vtkPostFXSSAOPass::ReadOcclusion(vtkImageData* image)
     image->GetPointData()->SetScalars(none);
     return true;
   }
-  vtkTextureObject* occlusion = this->FinalOcclusion();
+  vtkTextureObject* occlusion = this->AveragedOcclusion();
   if (!image || !occlusion || !occlusion->GetContext() || !this->GBuffer->IsValid())
   {
     return false;
   }
   occlusion->GetContext()->MakeCurrent();
+  if (this->HalfResolution && !(occlusion = this->UpsampleOcclusion()))
+  {
+    return false;
+  }
   const int width = static_cast<int>(occlusion->GetWidth());
   const int height = static_cast<int>(occlusion->GetHeight());
   image->SetDimensions(width, height, 1);
@@ -683,7 +611,6 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   this->BlurQuad->ReleaseGraphicsResources(w);
   this->CompositeQuad->ReleaseGraphicsResources(w);
   this->AccumulateQuad->ReleaseGraphicsResources(w);
-  this->DownsampleQuad->ReleaseGraphicsResources(w);
   this->UpsampleQuad->ReleaseGraphicsResources(w);
   if (this->EffectFrameBuffer)
   {
@@ -693,8 +620,7 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   }
   for (vtkTextureObject** tex :
     { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture,
-      &this->AverageTexture, &this->PreviousAverageTexture, &this->HalfDepthTexture,
-      &this->HalfNormalTexture, &this->UpsampledTexture })
+      &this->AverageTexture, &this->PreviousAverageTexture, &this->UpsampledTexture })
   {
     if (*tex)
     {

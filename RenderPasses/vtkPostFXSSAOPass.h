@@ -29,7 +29,7 @@
  * nothing changed computes the occlusion again with new noise and averages it
  * in, until MaximumAccumulatedFrames frames are averaged. SetHalfResolution
  * computes the occlusion on a quarter of the pixels and brings it back with a
- * depth- and normal-aware upsample.
+ * depth-aware upsample.
  *
  * @code
  * vtkNew<vtkRenderStepsPass> steps;
@@ -56,6 +56,7 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkPostFXEffectPass.h"
+#include "vtkPostFXMath.h" // For vtkPostFXMath::Projection
 
 #include <memory>  // For std::unique_ptr
 #include <utility> // For std::pair
@@ -64,6 +65,7 @@
 class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkPostFXQuad;
+class vtkShaderProgram;
 class vtkTextureObject;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXSSAOPass : public vtkPostFXEffectPass
@@ -235,12 +237,11 @@ public:
   ///@{
   /**
    * Compute the occlusion (and blur it, and average it in progressive mode)
-   * at half the resolution in each direction, on a half-resolution copy of
-   * the G-buffer that keeps one whole full-resolution texel per 2x2 block
-   * (nearest and farthest depth on alternate texels); a depth- and
-   * normal-aware upsample brings it back for the composite and
-   * ReadOcclusion(). About a quarter of the AO work; thin features and
-   * contact shadows narrower than two pixels soften. Default off.
+   * at half the resolution in each direction: for the lower-left pixel of
+   * each 2x2 block, read from the full-resolution G-buffer; a depth-aware
+   * upsample in the composite (and for ReadOcclusion()) brings it back.
+   * About a quarter of the AO work; thin features and contact shadows
+   * narrower than two pixels soften. Default off.
    */
   vtkSetMacro(HalfResolution, bool);
   vtkGetMacro(HalfResolution, bool);
@@ -307,27 +308,22 @@ protected:
   void ReleaseEffectResources(vtkWindow* w) override;
 
   void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
-  void AllocateHalfResolutionTargets(
-    vtkOpenGLRenderWindow* renWin, const int fullSize[2], const int halfSize[2]);
-  void ComputeOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
-  void BlurOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
+  void ComputeOcclusion(vtkOpenGLRenderWindow* renWin);
+  void BlurOcclusion(vtkOpenGLRenderWindow* renWin);
   void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
   void AccumulateOcclusion(vtkOpenGLRenderWindow* renWin);
-  void DownsampleGBuffer(vtkOpenGLRenderWindow* renWin);
-  void UpsampleOcclusion(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
-  vtkTextureObject* FinalOcclusion() const;
+  // Half resolution: the occlusion at full resolution, for ReadOcclusion (the
+  // composite upsamples as it reads).
+  vtkTextureObject* UpsampleOcclusion();
   vtkTextureObject* AveragedOcclusion() const;
   vtkTextureObject* FrameOcclusion() const;
 
-  // The G-buffer the occlusion and blur read: the captured one, or its
-  // half-resolution copy.
-  struct OcclusionInputs
-  {
-    vtkTextureObject* Depth = nullptr;
-    vtkTextureObject* Normals = nullptr; // null without normals (DepthOnly)
-    int Size[2] = { 0, 0 };
-  };
-  OcclusionInputs GetOcclusionInputs();
+  // The AO steps read the full-resolution G-buffer; at half resolution they
+  // compute every other pixel each way (occlusionCenterUV in the shaders).
+  int OcclusionStride() const { return this->HalfResolution ? 2 : 1; }
+  void GetOcclusionSize(int size[2]) const;
+  void SetGBufferReadUniforms(vtkShaderProgram* program, vtkTextureObject* depth);
+  void SetHalfResolutionReadUniforms(vtkShaderProgram* program);
   bool Accumulates() const { return this->Progressive && this->ReuseUnchangedOcclusion; }
   void ClearOcclusion();
 
@@ -380,15 +376,13 @@ protected:
   // small contributions are not rounded away), and the previous one to read.
   vtkTextureObject* AverageTexture = nullptr;
   vtkTextureObject* PreviousAverageTexture = nullptr;
-  // Half resolution: the G-buffer's copy, and the upsampled result.
-  vtkTextureObject* HalfDepthTexture = nullptr;
-  vtkTextureObject* HalfNormalTexture = nullptr;
+  // Half resolution: the occlusion brought back to full size, for ReadOcclusion.
   vtkTextureObject* UpsampledTexture = nullptr;
+  vtkPostFXMath::Projection Projection; // of the frame the occlusion is for
   std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
   std::unique_ptr<vtkPostFXQuad> BlurQuad;
   std::unique_ptr<vtkPostFXQuad> CompositeQuad;
   std::unique_ptr<vtkPostFXQuad> AccumulateQuad;
-  std::unique_ptr<vtkPostFXQuad> DownsampleQuad;
   std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
 
 private:

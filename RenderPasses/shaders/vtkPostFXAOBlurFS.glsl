@@ -1,15 +1,14 @@
 //VTK::System::Dec
 // Edge-aware blur of the occlusion buffer over the random map's 4x4 tile, run
 // as two 4-tap passes (along x, then along y), so the tile's pattern averages
-// out exactly at half the fetches of a 4x4 kernel. A neighbour counts only if
-// its depth is within half a radius of the centre's (and, when normals exist,
-// faces the same way): occlusion never bleeds across silhouettes.
+// out exactly at half the fetches of a 4x4 kernel. A neighbour counts only as
+// far as its depth is within half a radius of the centre's: occlusion never
+// bleeds across silhouettes. The occlusion targets carry each pixel's depth
+// code beside its occlusion (occlusionOutput), so a tap is one fetch.
 in vec2 texCoord;
 //VTK::Output::Dec
 //PostFX::GBufferRead::Dec
-uniform sampler2D occlusionMap;
-uniform sampler2D gbufferNormal;
-uniform int useNormals;
+uniform sampler2D occlusionMap; // (occlusion, depth code)
 uniform float radius;
 uniform ivec2 blurAxis; // (1, 0) or (0, 1)
 
@@ -17,37 +16,27 @@ void main()
 {
   ivec2 size = textureSize(occlusionMap, 0);
   ivec2 center = ivec2(texCoord * vec2(size));
-  float centerDepthCode = texelFetch(gbufferDepth, center, 0).r;
-  if (isBackground(centerDepthCode))
+  vec2 centerValue = texelFetch(occlusionMap, center, 0).rg;
+  if (isBackground(centerValue.y))
   {
-    gl_FragData[0] = vec4(0.0);
+    gl_FragData[0] = vec4(0.0, centerValue.y, 0.0, 0.0);
     return;
   }
-  float centerDepth = linearDepth(centerDepthCode);
-  vec3 centerNormal = texelFetch(gbufferNormal, center, 0).xyz;
-  float tolerance = 0.5 * radius;
+  float centerDepth = linearDepth(centerValue.y);
+  float inverseTolerance = 2.0 / radius;
 
   float sum = 0.0;
   float weightSum = 0.0;
   for (int i = -2; i < 2; ++i)
   {
-    ivec2 texel = clamp(center + i * blurAxis, ivec2(0), size - 1);
-    float depthCode = texelFetch(gbufferDepth, texel, 0).r;
-    if (isBackground(depthCode))
-    {
-      continue;
-    }
-    float weight = clamp(1.0 - abs(linearDepth(depthCode) - centerDepth) / tolerance, 0.0, 1.0);
-    if (useNormals == 1)
-    {
-      // max(0, n.nc)^8 by squaring: surfaces turned away stop contributing.
-      float facing = max(dot(centerNormal, texelFetch(gbufferNormal, texel, 0).xyz), 0.0);
-      facing *= facing;
-      facing *= facing;
-      weight *= facing * facing;
-    }
-    sum += weight * texelFetch(occlusionMap, texel, 0).r;
+    vec2 tap = texelFetch(occlusionMap, clamp(center + i * blurAxis, ivec2(0), size - 1), 0).rg;
+    // A background tap is 0 (perspective) or 1e30 away (parallel): weight 0
+    // either way, as its depth difference exceeds the tolerance.
+    float weight = isBackground(tap.y)
+      ? 0.0
+      : clamp(1.0 - abs(linearDepth(tap.y) - centerDepth) * inverseTolerance, 0.0, 1.0);
+    sum += weight * tap.x;
     weightSum += weight;
   }
-  gl_FragData[0] = vec4(weightSum > 0.0 ? sum / weightSum : texelFetch(occlusionMap, center, 0).r);
+  gl_FragData[0] = vec4(weightSum > 0.0 ? sum / weightSum : centerValue.x, centerValue.y, 0.0, 0.0);
 }

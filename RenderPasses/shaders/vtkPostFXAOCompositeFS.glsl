@@ -1,18 +1,23 @@
 //VTK::System::Dec
 // Final SSAO output: the scene color darkened by the occlusion (or the
 // occlusion alone as gray, white = unoccluded), with the G-buffer depth written
-// so later passes (translucency, overlays) depth-test against the scene.
+// so later passes (translucency, overlays) depth-test against the scene. Half-
+// resolution occlusion is upsampled here, in the same pass.
 in vec2 texCoord;
 //VTK::Output::Dec
+//PostFX::GBufferRead::Dec
+//PostFX::AOHalfResolutionRead::Dec
 uniform sampler2D sceneColor;
-uniform sampler2D occlusionMap;
-uniform sampler2D sceneDepth; // window depth
+uniform sampler2D occlusionMap; // full resolution (when occlusionStride is 1)
+uniform sampler2D sceneDepth;   // window depth
 uniform int occlusionOnly;
 
 void main()
 {
   vec4 color = texture(sceneColor, texCoord);
-  float accessibility = 1.0 - texture(occlusionMap, texCoord).r;
+  float occlusion =
+    occlusionStride == 1 ? texture(occlusionMap, texCoord).r : upsampledOcclusion(texCoord);
+  float accessibility = 1.0 - occlusion;
   gl_FragData[0] = occlusionOnly == 1 ? vec4(vec3(accessibility), 1.0)
                                       : vec4(color.rgb * accessibility, color.a);
   gl_FragDepth = texture(sceneDepth, texCoord).r;

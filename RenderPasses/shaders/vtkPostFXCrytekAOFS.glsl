@@ -38,10 +38,11 @@ float occlusionBy(vec2 uv, vec3 position, vec3 normal)
 
 void main()
 {
+  vec2 centerUV = occlusionCenterUV(texCoord);
   vec3 position, normal;
-  if (!surfaceAt(texCoord, gbufferNormal, position, normal) || !(radius > 0.0))
+  if (!surfaceAt(centerUV, gbufferNormal, position, normal) || !(radius > 0.0))
   {
-    gl_FragData[0] = vec4(0.0);
+    gl_FragData[0] = occlusionOutput(0.0, centerUV);
     return;
   }
   // From frame to frame (progressive mode) the random vector turns by the
@@ -59,11 +60,11 @@ void main()
   {
     vec2 ring = reflect(baseOffsets[i], randomVector);
     vec2 rotated = vec2(ring.x * c45 - ring.y * c45, ring.x * c45 + ring.y * c45);
-    occlusion += occlusionBy(texCoord + ring * sampleRadius * 0.25, position, normal);
-    occlusion += occlusionBy(texCoord + rotated * sampleRadius * 0.5, position, normal);
-    occlusion += occlusionBy(texCoord + ring * sampleRadius * 0.75, position, normal);
-    occlusion += occlusionBy(texCoord + rotated * sampleRadius, position, normal);
+    occlusion += occlusionBy(centerUV + ring * sampleRadius * 0.25, position, normal);
+    occlusion += occlusionBy(centerUV + rotated * sampleRadius * 0.5, position, normal);
+    occlusion += occlusionBy(centerUV + ring * sampleRadius * 0.75, position, normal);
+    occlusion += occlusionBy(centerUV + rotated * sampleRadius, position, normal);
   }
   occlusion = intensity * occlusion / 16.0;
-  gl_FragData[0] = vec4(isnan(occlusion) ? 0.0 : clamp(occlusion, 0.0, 1.0));
+  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
 }

@@ -33,18 +33,18 @@ float depthAt(vec2 uv, out bool background)
 
 // Screen-space gradient of planeDepth, from the smaller one-sided difference
 // per axis so that the estimate does not straddle a silhouette.
-vec2 planeDepthGradient(float center)
+vec2 planeDepthGradient(vec2 centerUV, float center)
 {
   bool bg;
   vec2 dx = vec2(gbufferTexelSize.x, 0.0);
   vec2 dy = vec2(0.0, gbufferTexelSize.y);
-  float right = planeDepth(depthAt(texCoord + dx, bg)) - center;
+  float right = planeDepth(depthAt(centerUV + dx, bg)) - center;
   if (bg) right = 1e30;
-  float left = center - planeDepth(depthAt(texCoord - dx, bg));
+  float left = center - planeDepth(depthAt(centerUV - dx, bg));
   if (bg) left = 1e30;
-  float up = planeDepth(depthAt(texCoord + dy, bg)) - center;
+  float up = planeDepth(depthAt(centerUV + dy, bg)) - center;
   if (bg) up = 1e30;
-  float down = center - planeDepth(depthAt(texCoord - dy, bg));
+  float down = center - planeDepth(depthAt(centerUV - dy, bg));
   if (bg) down = 1e30;
   vec2 gradient = vec2(abs(right) < abs(left) ? right : left, abs(up) < abs(down) ? up : down);
   // Both neighbours missing: treat as facing the camera.
@@ -54,15 +54,16 @@ vec2 planeDepthGradient(float center)
 
 void main()
 {
+  vec2 centerUV = occlusionCenterUV(texCoord);
   bool background;
-  float depth = depthAt(texCoord, background);
+  float depth = depthAt(centerUV, background);
   if (background || !(radius > 0.0))
   {
-    gl_FragData[0] = vec4(0.0);
+    gl_FragData[0] = occlusionOutput(0.0, centerUV);
     return;
   }
   float center = planeDepth(depth);
-  vec2 gradient = planeDepthGradient(center);
+  vec2 gradient = planeDepthGradient(centerUV, center);
   // From frame to frame (progressive mode) the random vector turns by the
   // golden angle sequence (R1), so an average of frames is the seed estimator
   // averaged over rotations, its own randomisation; frame 0 is the seed's.
@@ -78,10 +79,10 @@ void main()
   {
     for (int i = 0; i < 8; ++i)
     {
-      vec2 offset = snapToTexel(texCoord + reflect(square[i], randomVector) * sampleRadius *
-                      (0.5 * float(ring))) - texCoord;
+      vec2 offset = snapToTexel(centerUV + reflect(square[i], randomVector) * sampleRadius *
+                      (0.5 * float(ring))) - centerUV;
       bool sampleBackground;
-      float sampleDepth = depthAt(texCoord + offset, sampleBackground);
+      float sampleDepth = depthAt(centerUV + offset, sampleBackground);
       if (sampleBackground)
       {
         continue;
@@ -96,5 +97,5 @@ void main()
     }
   }
   occlusion = intensity * occlusion / 16.0;
-  gl_FragData[0] = vec4(isnan(occlusion) ? 0.0 : clamp(occlusion, 0.0, 1.0));
+  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
 }

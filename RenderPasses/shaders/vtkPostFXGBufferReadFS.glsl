@@ -11,6 +11,7 @@ uniform vec4 projectionScaleDepth; // P00, P11, P22, P23
 uniform vec2 projectionCenter;     // P02, P12 (perspective) or -P03, -P13 (parallel)
 uniform int projectionParallel;    // 1 for a parallel camera
 uniform vec2 gbufferTexelSize;     // 1 / G-buffer size in pixels
+uniform int occlusionStride;       // AO steps: 1 at every G-buffer pixel, 2 at half resolution
 
 // Distance in front of the camera, in view (= world) units.
 float linearDepth(float depthCode)
@@ -73,4 +74,25 @@ bool surfaceAt(vec2 uv, sampler2D normals, out vec3 position, out vec3 normal)
 float gradientNoise(vec2 pixel)
 {
   return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}
+
+// The G-buffer texel centre whose AO the fragment at outputUV computes: its own
+// pixel, or at half resolution the lower left of the 2x2 pixels it covers, read
+// from the full-resolution G-buffer (no downsampled copy to make). The same
+// texel of every 2x2 keeps depth affine on planes, which the methods rely on.
+vec2 occlusionCenterUV(vec2 outputUV)
+{
+  ivec2 size = textureSize(gbufferDepth, 0);
+  ivec2 outputSize = (size + occlusionStride - 1) / occlusionStride;
+  ivec2 texel = min(ivec2(outputUV * vec2(outputSize)) * occlusionStride, size - 1);
+  return (vec2(texel) + 0.5) / vec2(size);
+}
+
+// What an AO step writes: the occlusion (clamped, NaN as 0) and the depth code
+// of the pixel it belongs to, so the denoise, average and upsample steps after
+// it weigh neighbours by depth with the one fetch that gives their occlusion.
+vec4 occlusionOutput(float occlusion, vec2 uv)
+{
+  float depthCode = texelFetch(gbufferDepth, ivec2(uv * vec2(textureSize(gbufferDepth, 0))), 0).r;
+  return vec4(isnan(occlusion) ? 0.0 : clamp(occlusion, 0.0, 1.0), depthCode, 0.0, 0.0);
 }

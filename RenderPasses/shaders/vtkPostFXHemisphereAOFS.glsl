@@ -15,17 +15,18 @@ uniform float bias;          // start offset along the normal, in radii
 uniform float intensity;
 uniform int directionCount;
 uniform int stepCount;
-uniform vec2 viewportPixels;
+uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
 uniform int frameIndex;      // progressive mode: frames averaged so far (0 otherwise)
 
 const float PI = 3.14159265;
 
 void main()
 {
+  vec2 centerUV = occlusionCenterUV(texCoord);
   vec3 position, normal;
-  if (!surfaceAt(texCoord, gbufferNormal, position, normal) || !(radius > 0.0))
+  if (!surfaceAt(centerUV, gbufferNormal, position, normal) || !(radius > 0.0))
   {
-    gl_FragData[0] = vec4(0.0);
+    gl_FragData[0] = occlusionOutput(0.0, centerUV);
     return;
   }
   // A tangent frame about the normal.
@@ -75,5 +76,5 @@ void main()
     }
   }
   float occlusion = intensity * blocked / float(directionCount);
-  gl_FragData[0] = vec4(isnan(occlusion) ? 0.0 : clamp(occlusion, 0.0, 1.0));
+  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
 }

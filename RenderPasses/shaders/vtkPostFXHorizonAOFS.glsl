@@ -17,27 +17,30 @@ uniform float falloff;       // fraction of the radius over which samples fade o
 uniform float intensity;
 uniform int sliceCount;
 uniform int stepCount;
-uniform vec2 viewportPixels; // G-buffer size
+uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
 uniform int frameIndex;      // progressive mode: frames averaged so far (0 otherwise)
 
 const float PI = 3.14159265;
 
 void main()
 {
+  vec2 centerUV = occlusionCenterUV(texCoord);
   vec3 position, normal;
-  if (!surfaceAt(texCoord, gbufferNormal, position, normal) || !(radius > 0.0))
+  if (!surfaceAt(centerUV, gbufferNormal, position, normal) || !(radius > 0.0))
   {
-    gl_FragData[0] = vec4(0.0);
+    gl_FragData[0] = occlusionOutput(0.0, centerUV);
     return;
   }
   vec3 toEye = projectionParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-position);
 
   // The radius in pixels at this depth (both axes: the projection is not square).
+  // Samples are marched on the G-buffer's own pixels (also at half resolution).
+  vec2 gbufferPixels = vec2(textureSize(gbufferDepth, 0));
   vec2 radiusUV = projectedLengthUV(radius, -position.z);
-  float radiusPixels = max(radiusUV.x * viewportPixels.x, radiusUV.y * viewportPixels.y);
+  float radiusPixels = max(radiusUV.x * gbufferPixels.x, radiusUV.y * gbufferPixels.y);
   if (radiusPixels < 1.0)
   {
-    gl_FragData[0] = vec4(0.0); // the radius is under a pixel: nothing to resolve
+    gl_FragData[0] = occlusionOutput(0.0, centerUV); // the radius is under a pixel: nothing to resolve
     return;
   }
 
@@ -46,6 +49,7 @@ void main()
   // and the first frames of a progressive average cover (rotation, offset)
   // evenly instead of at random.
   vec2 pixel = texCoord * viewportPixels;
+  vec2 centerPixel = centerUV * gbufferPixels;
   vec2 noise = fract(vec2(gradientNoise(pixel), gradientNoise(pixel.yx + vec2(11.0, 5.0))) +
     float(frameIndex) * vec2(0.7548776662, 0.5698402910));
   float sliceNoise = noise.x;
@@ -99,9 +103,9 @@ void main()
         // Quadratic spacing: denser near the centre where occluders matter most.
         float t = (float(i) + stepNoise) / float(stepCount);
         t = t * t;
-        vec2 samplePixel = floor(pixel + sideSign * direction * max(t * radiusPixels, 1.0));
-        if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= viewportPixels.x ||
-          samplePixel.y >= viewportPixels.y)
+        vec2 samplePixel = floor(centerPixel + sideSign * direction * max(t * radiusPixels, 1.0));
+        if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= gbufferPixels.x ||
+          samplePixel.y >= gbufferPixels.y)
         {
           break;
         }
@@ -110,7 +114,7 @@ void main()
         {
           continue;
         }
-        vec3 toSample = viewPosition((samplePixel + 0.5) / viewportPixels, sampleDepth) - position;
+        vec3 toSample = viewPosition((samplePixel + 0.5) / gbufferPixels, sampleDepth) - position;
         float distance = length(toSample);
         float up = dot(toSample, normal) / projectedLength;
         // Below, on, or (by rounding) just above the tangent plane: no horizon.
@@ -138,5 +142,5 @@ void main()
   }
   visibility = openVisibility > 0.0 ? visibility / openVisibility : 1.0;
   float occlusion = intensity * (1.0 - visibility);
-  gl_FragData[0] = vec4(isnan(occlusion) ? 0.0 : clamp(occlusion, 0.0, 1.0));
+  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
 }

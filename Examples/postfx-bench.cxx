@@ -13,8 +13,9 @@
 // the reference, and its noise, against the number of frames averaged.
 //
 // AO time is the glFinish-fenced time of a frame with the AO pass minus that of
-// the same frame without it, medians and minima over repetitions interleaved
-// with the plain frames. The GL_TIME_ELAPSED times are written too (gpu_ms_*),
+// the same frame without it: the median of the paired differences (each AO
+// frame against the plain frame just before it) and the difference of the
+// minima, over repetitions interleaved with the plain frames. The GL_TIME_ELAPSED times are written too (gpu_ms_*),
 // but on Mesa's llvmpipe they miss rendering that is still binned when the
 // query ends (a plain frame reads 0.01 ms there), so the fenced time leads. Errors are measured on occlusion (not composited color) over pixels the
 // reference covers and the plain render lights.
@@ -416,10 +417,20 @@ Timing Time(vtkRenderWindow* window, PostFXTimedPass* timed, vtkRenderPass* plai
       cpuAO.push_back(timed->GetLastCPUMilliseconds());
     }
   }
+  // The median of the paired differences: each AO frame against the plain
+  // frame just before it, so that the machine's drift between pairs cancels.
+  auto pairedMedian = [](const std::vector<double>& withAO, const std::vector<double>& without) {
+    std::vector<double> differences(withAO.size());
+    for (size_t i = 0; i < withAO.size(); ++i)
+    {
+      differences[i] = withAO[i] - without[i];
+    }
+    return Median(differences);
+  };
   Timing t;
-  t.GPUMedian = Median(gpuAO) - Median(gpuPlain);
+  t.GPUMedian = pairedMedian(gpuAO, gpuPlain);
   t.GPUMin = Min(gpuAO) - Min(gpuPlain);
-  t.CPUMedian = Median(cpuAO) - Median(cpuPlain);
+  t.CPUMedian = pairedMedian(cpuAO, cpuPlain);
   t.CPUMin = Min(cpuAO) - Min(cpuPlain);
   t.FrameMedian = Median(cpuAO);
   return t;
@@ -648,6 +659,14 @@ void MeasureTimes(vtkRenderWindow* window, Scene& scene, const std::vector<Metho
     const int w = resolution;
     const int h = resolution * settings.ErrorHeight / settings.ErrorWidth;
     window->SetSize(w, h);
+    // Settle first: right after the error measurement (and a resize) the
+    // first dozen plain frames ran up to 2x slower (measured: 19 ms against
+    // 9.5 ms on the default scene), which skewed the first configuration.
+    timed->SetDelegatePass(steps);
+    for (int i = 0; i < 4 * settings.WarmUp; ++i)
+    {
+      window->Render();
+    }
     for (const Method& method : methods)
     {
       vtkSmartPointer<vtkRenderPass> chain = method.Make(steps, scene.Radius);

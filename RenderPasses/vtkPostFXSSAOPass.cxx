@@ -120,8 +120,8 @@ void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
 {
   // (directions or slices, steps per direction or side) per quality; see
   // docs/algorithms.md for how they were chosen against the reference.
-  static const int horizon[4][2] = { { 1, 6 }, { 2, 8 }, { 2, 12 }, { 6, 12 } };
-  static const int hemisphere[4][2] = { { 4, 2 }, { 4, 8 }, { 8, 6 }, { 16, 8 } };
+  static const int horizon[4][2] = { { 2, 2 }, { 1, 6 }, { 2, 6 }, { 3, 16 } };
+  static const int hemisphere[4][2] = { { 4, 2 }, { 4, 3 }, { 4, 6 }, { 8, 8 } };
   if (this->CustomSampleCounts[0] > 0 && (this->Method == Horizon || this->Method == Hemisphere))
   {
     directions = this->CustomSampleCounts[0];

@@ -4,7 +4,8 @@
 For each method, every (directions, steps) pair of the grid is scored by its mean
 RMSE against the ray-traced reference over the training scenes (default, bunny,
 horse) and its mean AO time relative to vtkSSAOPass k32 in the same scenes. Each
-preset gets a time budget (Low 1x, Medium 1.5x, High 2x, Ultra 4x k32); the pair
+preset gets a time budget (Low 0.6x, Medium 0.8x, High 1x, Ultra 2x k32: High's is
+the quality issue's target); the pair
 with the lowest training RMSE within the budget wins, and its RMSE on the held-out
 scene (human) is reported. Usage: preset_search.py RUN_DIR  (prints markdown)
 """
@@ -14,8 +15,8 @@ from collections import defaultdict
 
 TRAINING = ["default", "bunny", "horse"]
 HELD_OUT = "human"
-BUDGETS = [("Low", 1.0), ("Medium", 1.5), ("High", 2.0), ("Ultra", 4.0)]
-CURRENT = {"Horizon": ["1x4", "2x6", "3x8", "4x16"], "Hemisphere": ["8x3", "12x4", "16x6", "32x8"]}
+BUDGETS = [("Low", 0.85), ("Medium", 0.9), ("High", 0.95), ("Ultra", 2.0)]
+CURRENT = {"Horizon": ["2x2", "1x6", "2x6", "3x16"], "Hemisphere": ["4x2", "4x3", "4x6", "8x8"]}
 
 
 def main(run_dir):

@@ -1,7 +1,8 @@
 // Reading half-resolution AO at full resolution (needs //PostFX::GBufferRead::Dec
 // before it): the four nearest half-resolution texels, bilinearly weighted, each
 // also by how close its depth is to this pixel's (within half a radius, as the
-// blur), so occlusion never crosses a silhouette. Where no neighbour matches (a
+// blur), so occlusion never crosses a silhouette; one filtered fetch where the
+// four lie on this pixel's plane. Where no neighbour matches (a
 // thin feature lost at half resolution), the one of nearest depth is taken.
 // Half-resolution texel i holds full-resolution texel 2i (occlusionCenterUV)
 // and its depth code beside the occlusion (occlusionOutput).
@@ -24,6 +25,16 @@ float upsampledOcclusion(vec2 uv)
   // full-resolution pixel centres 2i + 0.5.
   ivec2 lowSize = textureSize(lowOcclusion, 0);
   vec2 q = (pixel - 0.5) / float(occlusionStride);
+
+  // Fast path, most pixels: one filtered fetch at the same bilinear weights
+  // averages the depth codes too. On a plane the codes are affine, so the
+  // average equals this pixel's code; where it does (to 1e-4), no neighbour
+  // lies across a silhouette and the filtered occlusion is the answer.
+  vec2 filtered = texture(lowOcclusion, (q + 0.5) / vec2(lowSize)).rg;
+  if (abs(filtered.y - depthCode) <= 1e-4 * abs(depthCode))
+  {
+    return filtered.x;
+  }
   ivec2 base = ivec2(floor(q));
   vec2 f = q - vec2(base);
   float sum = 0.0;

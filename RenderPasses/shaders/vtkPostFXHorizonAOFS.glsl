@@ -54,7 +54,9 @@ void main()
     float(frameIndex) * vec2(0.7548776662, 0.5698402910));
   float sliceNoise = noise.x;
   float stepNoise = noise.y;
-  float falloffRange = max(falloff * radius, 1e-30);
+  float radius2 = radius * radius;
+  float inverseFalloff2 = 1.0 / max(2.0 * falloff * radius2, 1e-30);
+  float inverseStepCount = 1.0 / float(stepCount);
 
   // Ratio of sums: each slice's visibility over its unoccluded value. The
   // paper's plain mean of slices is unbiased only over all slice angles; with
@@ -63,10 +65,13 @@ void main()
   // an open plane would show AO. Normalizing makes open surfaces exactly 0.
   float visibility = 0.0;
   float openVisibility = 0.0;
-  for (int slice = 0; slice < sliceCount; ++slice)
+  // Slice k's screen direction is at angle (k + sliceNoise) pi / sliceCount:
+  // the first one turned by pi / sliceCount per slice (no trigonometry per slice).
+  float sliceAngle = PI / float(sliceCount);
+  vec2 direction = vec2(cos(sliceNoise * sliceAngle), sin(sliceNoise * sliceAngle));
+  mat2 nextSlice = mat2(cos(sliceAngle), sin(sliceAngle), -sin(sliceAngle), cos(sliceAngle));
+  for (int slice = 0; slice < sliceCount; ++slice, direction = nextSlice * direction)
   {
-    float phi = (float(slice) + sliceNoise) * PI / float(sliceCount);
-    vec2 direction = vec2(cos(phi), sin(phi));
     // The slice plane holds the view vector and the screen direction.
     vec3 direction3 = vec3(direction, 0.0);
     vec3 ortho = normalize(direction3 - dot(direction3, toEye) * toEye);
@@ -78,7 +83,9 @@ void main()
       continue;
     }
     float cosN = clamp(dot(projectedNormal, toEye) / projectedLength, -1.0, 1.0);
-    float n = sign(dot(projectedNormal, ortho)) * acos(cosN);
+    float normalSide = dot(projectedNormal, ortho) < 0.0 ? -1.0 : 1.0;
+    float n = normalSide * acos(cosN);
+    float sinN = normalSide * sqrt(max(1.0 - cosN * cosN, 0.0));
 
     // Highest horizon on each side, as the angle e from the tangent plane
     // toward the normal, read in the slice's frame: "along" the tangent on
@@ -91,8 +98,8 @@ void main()
     // Texel centres hold real depths, where filtered lookups blend foreground
     // and background into phantom surfaces just outside silhouettes (a ring of
     // false occlusion). cos(e) is tracked: it falls as the horizon rises.
-    float sinN = sin(n);
     vec3 tangentPlus = cosN * ortho - sinN * toEye;
+    float inverseProjectedLength = 1.0 / projectedLength;
     float horizonCos[2];
     for (int side = 0; side < 2; ++side)
     {
@@ -101,9 +108,8 @@ void main()
       for (int i = 0; i < stepCount; ++i)
       {
         // Quadratic spacing: denser near the centre where occluders matter most.
-        float t = (float(i) + stepNoise) / float(stepCount);
-        t = t * t;
-        vec2 samplePixel = floor(centerPixel + sideSign * direction * max(t * radiusPixels, 1.0));
+        float t = (float(i) + stepNoise) * inverseStepCount;
+        vec2 samplePixel = floor(centerPixel + sideSign * direction * max(t * t * radiusPixels, 1.0));
         if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= gbufferPixels.x ||
           samplePixel.y >= gbufferPixels.y)
         {
@@ -115,28 +121,35 @@ void main()
           continue;
         }
         vec3 toSample = viewPosition((samplePixel + 0.5) / gbufferPixels, sampleDepth) - position;
-        float distance = length(toSample);
-        float up = dot(toSample, normal) / projectedLength;
+        float distance2 = dot(toSample, toSample);
+        float up = dot(toSample, normal) * inverseProjectedLength;
         // Below, on, or (by rounding) just above the tangent plane: no horizon.
         // The margin, an elevation of 1e-3, is far above the rounding of
         // positions rebuilt on a plane and far below a visible occlusion.
-        if (!(up > 1e-3 * distance))
+        if (!(up > 0.0 && up * up > 1e-6 * distance2))
         {
           continue;
         }
         float along = sideSign * dot(toSample, tangentPlus);
         float sampleCos = along * inversesqrt(along * along + up * up);
-        // Fade samples around the radius toward the tangent plane.
-        float weight = clamp((radius - distance) / falloffRange + 0.5, 0.0, 1.0);
+        // Fade samples around the radius toward the tangent plane, linear in
+        // the squared distance (no square root): from 1 at 0.89 R to 0 at 1.1 R.
+        float weight = clamp((radius2 - distance2) * inverseFalloff2 + 0.5, 0.0, 1.0);
         best = min(best, mix(1.0, sampleCos, weight));
       }
       horizonCos[side] = best;
     }
-    // Horizon angles measured from the view vector, within the hemisphere.
-    float h0 = n - 0.5 * PI + acos(horizonCos[1]);
-    float h1 = n + 0.5 * PI - acos(horizonCos[0]);
-    float arc0 = -cos(2.0 * h0 - n) + cosN + 2.0 * h0 * sinN;
-    float arc1 = -cos(2.0 * h1 - n) + cosN + 2.0 * h1 * sinN;
+    // Horizon angles measured from the view vector, within the hemisphere:
+    // h1 = n + pi/2 - e0, h0 = n - pi/2 + e1. The paper's -cos(2h - n) terms
+    // follow from cos(e) and sin(e) >= 0 without more trigonometry:
+    // -cos(2 h1 - n) = cos(n - 2 e0), -cos(2 h0 - n) = cos(n + 2 e1).
+    vec2 c = vec2(horizonCos[0], horizonCos[1]);
+    vec2 cos2e = 2.0 * c * c - 1.0;
+    vec2 sin2e = 2.0 * c * sqrt(max(1.0 - c * c, 0.0));
+    float h0 = n - 0.5 * PI + acos(c.y);
+    float h1 = n + 0.5 * PI - acos(c.x);
+    float arc0 = cosN * cos2e.y - sinN * sin2e.y + cosN + 2.0 * h0 * sinN;
+    float arc1 = cosN * cos2e.x + sinN * sin2e.x + cosN + 2.0 * h1 * sinN;
     visibility += projectedLength * 0.25 * (arc0 + arc1);
     openVisibility += projectedLength * (cosN + n * sinN); // the same with both horizons open
   }

@@ -1,5 +1,5 @@
 // Half-resolution AO on the default scene (320x240): the occlusion computed
-// on a quarter of the pixels and upsampled (depth- and normal-aware) must stay
+// on a quarter of the pixels and upsampled (depth-aware) must stay
 // close to the full-resolution one against the ray-traced reference
 // (vtkPostFXReferenceAO, 256 rays, the same radius): RMSE at most 1.15x the
 // full-resolution RMSE for Hemisphere and Horizon, values finite and in
@@ -8,9 +8,10 @@
 // must not carry occlusion across a silhouette: a sphere floating in front of
 // a dark crease keeps max AO < 0.05 at half resolution (a plain bilinear
 // upsample gave 0.27 there). Progressive mode works at half resolution too.
-// Measured (RMSE full -> half): Crytek 0.1300 -> 0.1313, DepthOnly 0.1301 ->
-// 0.1298, Hemisphere 0.0520 -> 0.0534 (1.03x), Horizon 0.0645 -> 0.0689
-// (1.07x); floating sphere max AO 0 at both resolutions. A plain bilinear
+// Measured (RMSE full -> half): Crytek 0.1299 -> 0.1307, DepthOnly 0.1301 ->
+// 0.1300, Hemisphere 0.0512 -> 0.0511 (1.00x), Horizon 0.0637 -> 0.0647
+// (1.02x); floating sphere max AO 0 (Hemisphere) and 0.010 / 0.009 (Horizon,
+// full / half: the sphere's own contact with the floor behind it). A plain bilinear
 // upsample measured 0.99x and 1.02x here: whole-image RMSE does not see the
 // bleeding (silhouette pixels are 7% of the image, and the methods' own error
 // dominates there), the floating-sphere case does.

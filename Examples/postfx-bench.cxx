@@ -660,12 +660,17 @@ void MeasureTimes(vtkRenderWindow* window, Scene& scene, const std::vector<Metho
     const int h = resolution * settings.ErrorHeight / settings.ErrorWidth;
     window->SetSize(w, h);
     // Settle first: right after the error measurement (and a resize) the
-    // first dozen plain frames ran up to 2x slower (measured: 19 ms against
-    // 9.5 ms on the default scene), which skewed the first configuration.
-    timed->SetDelegatePass(steps);
-    for (int i = 0; i < 4 * settings.WarmUp; ++i)
+    // plain frames of the first configuration timed ran up to 2x slower
+    // (19 ms against 9.5 ms on the default scene), even after a dozen plain
+    // frames alone, which made its AO time read low (Horizon Low 9.3 ms
+    // where it is 22-24). So the first configuration is timed once more
+    // beforehand and that timing discarded.
+    if (!methods.empty())
     {
-      window->Render();
+      vtkSmartPointer<vtkRenderPass> chain = methods.front().Make(steps, scene.Radius);
+      Time(window, timed, steps, chain, settings);
+      timed->SetDelegatePass(nullptr);
+      chain->ReleaseGraphicsResources(window);
     }
     for (const Method& method : methods)
     {

@@ -58,8 +58,11 @@ bool isBackground(float depthCode)
 // no normal is known (normals: the G-buffer's normal target).
 bool surfaceAt(vec2 uv, sampler2D normals, out vec3 position, out vec3 normal)
 {
-  float depthCode = texture(gbufferDepth, uv).r;
-  vec3 storedNormal = texture(normals, uv).xyz;
+  // The texel at uv, unfiltered: uv is a texel centre (occlusionCenterUV), where
+  // a filtered lookup would return the same value at a higher price.
+  ivec2 texel = ivec2(uv * vec2(textureSize(gbufferDepth, 0)));
+  float depthCode = texelFetch(gbufferDepth, texel, 0).r;
+  vec3 storedNormal = texelFetch(normals, texel, 0).xyz;
   if (isBackground(depthCode) || dot(storedNormal, storedNormal) < 0.25)
   {
     return false;

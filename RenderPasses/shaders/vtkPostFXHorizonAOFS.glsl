@@ -7,7 +7,7 @@
 // into the slice. The mean over slices estimates the same quantity as the
 // ray-traced reference (vtkPostFXReferenceAO): the cosine-weighted fraction of
 // the hemisphere seen within the radius. Samples beyond the radius fade toward
-// the lowest horizon instead of occluding, so distant geometry leaves no halo.
+// the tangent plane instead of occluding, so distant geometry leaves no halo.
 in vec2 texCoord;
 //VTK::Output::Dec
 //PostFX::GBufferRead::Dec

@@ -8,6 +8,8 @@
 // must not carry occlusion across a silhouette: a sphere floating in front of
 // a dark crease keeps max AO < 0.05 at half resolution (a plain bilinear
 // upsample gave 0.27 there). Progressive mode works at half resolution too.
+// The composite, which upsamples as it draws, shows exactly what ReadOcclusion
+// returns (OcclusionOnly view against ReadOcclusion, within one 8-bit step).
 // Measured (RMSE full -> half): Crytek 0.1299 -> 0.1307, DepthOnly 0.1301 ->
 // 0.1300, Hemisphere 0.0512 -> 0.0511 (1.00x), Horizon 0.0637 -> 0.0647
 // (1.02x); floating sphere max AO 0 (Hemisphere) and 0.010 / 0.009 (Horizon,
@@ -259,6 +261,32 @@ int TestAOHalfResolution(int, char*[])
       ok &= PostFXTest::Check(half.RMSE <= 1.15 * full.RMSE, "half resolution: RMSE <= 1.15x full");
     }
   }
+  // What is shown is what is read: the composite upsamples half-resolution AO
+  // as it draws, ReadOcclusion through a separate full-size pass with the same
+  // shader code. The OcclusionOnly view (1 - occlusion as gray, 8 bits) must
+  // match ReadOcclusion at every pixel, for every method.
+  ao->SetOutputModeToOcclusionOnly();
+  for (int method : PostFXTest::AOMethods)
+  {
+    ao->SetMethod(method);
+    window->Render();
+    vtkNew<vtkImageData> occlusion;
+    ao->ReadOcclusion(occlusion);
+    vtkNew<vtkFloatArray> shown;
+    window->GetRGBAPixelData(0, 0, Width - 1, Height - 1, 0, shown);
+    vtkDataArray* read = occlusion->GetPointData()->GetScalars();
+    double largest = 0.0;
+    for (vtkIdType i = 0; i < Width * Height; ++i)
+    {
+      largest = std::max(largest, std::abs(1.0 - read->GetComponent(i, 0) - shown->GetComponent(i, 0)));
+    }
+    std::cout << PostFXTest::MethodName(method)
+              << " half resolution: shown vs read, largest difference " << std::setprecision(4)
+              << largest << "\n";
+    ok &= PostFXTest::Check(largest <= 1.0 / 255.0, "the composite shows the occlusion ReadOcclusion returns");
+  }
+  ao->SetOutputModeToComposite();
+
   // Progressive mode averages at half resolution and upsamples the average.
   ao->SetMethodToHorizon();
   ao->ReuseUnchangedOcclusionOn();

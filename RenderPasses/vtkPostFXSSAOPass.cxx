@@ -275,7 +275,6 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
   }
 }
 
-
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::GetOcclusionSize(int size[2]) const
 {
@@ -293,7 +292,6 @@ void vtkPostFXSSAOPass::SetGBufferReadUniforms(vtkShaderProgram* program, vtkTex
   vtkPostFXQuad::SetGBufferUniforms(program, this->Projection, depth, size);
   program->SetUniformi("occlusionStride", this->OcclusionStride());
 }
-
 
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ClearOcclusion()
@@ -325,7 +323,6 @@ vtkTextureObject* vtkPostFXSSAOPass::AveragedOcclusion() const
   return this->Accumulates() && this->AverageTexture ? this->AverageTexture
                                                      : this->FrameOcclusion();
 }
-
 
 namespace
 {
@@ -441,7 +438,6 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
   depth->Deactivate();
 }
 
-
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin)
 {
@@ -493,7 +489,6 @@ void vtkPostFXSSAOPass::AccumulateOcclusion(vtkOpenGLRenderWindow* renWin)
   ++this->NumberOfAccumulatedFrames;
 }
 
-
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::SetHalfResolutionReadUniforms(vtkShaderProgram* program)
 {
@@ -531,7 +526,6 @@ vtkTextureObject* vtkPostFXSSAOPass::UpsampleOcclusion()
   return this->UpsampledTexture;
 }
 
-
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
 {
@@ -562,7 +556,6 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
   depth->Deactivate();
   color->Deactivate();
 }
-
 
 //------------------------------------------------------------------------------
 bool vtkPostFXSSAOPass::ReadOcclusion(vtkImageData* image)

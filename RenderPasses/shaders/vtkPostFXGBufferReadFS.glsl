@@ -48,6 +48,12 @@ vec2 snapToTexel(vec2 uv)
   return (floor(uv / gbufferTexelSize) + 0.5) * gbufferTexelSize;
 }
 
+// The G-buffer texel that holds uv.
+ivec2 gbufferTexel(vec2 uv)
+{
+  return ivec2(uv * vec2(textureSize(gbufferDepth, 0)));
+}
+
 // The cleared value: no surface was drawn there (NaN counts as background).
 bool isBackground(float depthCode)
 {
@@ -60,7 +66,7 @@ bool surfaceAt(vec2 uv, sampler2D normals, out vec3 position, out vec3 normal)
 {
   // The texel at uv, unfiltered: uv is a texel centre (occlusionCenterUV), where
   // a filtered lookup would return the same value at a higher price.
-  ivec2 texel = ivec2(uv * vec2(textureSize(gbufferDepth, 0)));
+  ivec2 texel = gbufferTexel(uv);
   float depthCode = texelFetch(gbufferDepth, texel, 0).r;
   vec3 storedNormal = texelFetch(normals, texel, 0).xyz;
   if (isBackground(depthCode) || dot(storedNormal, storedNormal) < 0.25)
@@ -96,6 +102,6 @@ vec2 occlusionCenterUV(vec2 outputUV)
 // it weigh neighbours by depth with the one fetch that gives their occlusion.
 vec4 occlusionOutput(float occlusion, vec2 uv)
 {
-  float depthCode = texelFetch(gbufferDepth, ivec2(uv * vec2(textureSize(gbufferDepth, 0))), 0).r;
+  float depthCode = texelFetch(gbufferDepth, gbufferTexel(uv), 0).r;
   return vec4(isnan(occlusion) ? 0.0 : clamp(occlusion, 0.0, 1.0), depthCode, 0.0, 0.0);
 }

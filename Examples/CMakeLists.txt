@@ -1,6 +1,18 @@
 # The default procedural scene and image output, shared by the examples and tests.
-add_library(PostFXDemoScene STATIC PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXVolumeScene.cxx)
+add_library(PostFXDemoScene STATIC
+  PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXVolumeScene.cxx)
 target_include_directories(PostFXDemoScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# The sample data: Testing/Data in the source tree, share/PostFX/data when
+# installed (found from the executable's own folder, see PostFXDataRoot.h).
+set(postfx_data_install_dir "${CMAKE_INSTALL_DATADIR}/PostFX/data")
+file(RELATIVE_PATH postfx_data_from_bin
+  "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}" "${CMAKE_INSTALL_PREFIX}/${postfx_data_install_dir}")
+target_compile_definitions(PostFXDemoScene PRIVATE
+  "POSTFX_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data\""
+  "POSTFX_INSTALLED_DATA_FROM_BIN=\"${postfx_data_from_bin}\"")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/Testing/Data/"
+  DESTINATION "${postfx_data_install_dir}"
+  PATTERN "Baseline" EXCLUDE)
 target_link_libraries(PostFXDemoScene
   PUBLIC  VTK::RenderingCore VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
   PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::CommonDataModel VTK::IOImage VTK::IOXML
@@ -29,8 +41,6 @@ add_executable(postfx-bench
   bench/PostFXTimedPass.cxx
   "${bench_floor_source}")
 target_include_directories(postfx-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
-target_compile_definitions(postfx-bench PRIVATE
-  "POSTFX_DATA_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data\"")
 target_link_libraries(postfx-bench PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters
   VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
@@ -48,8 +58,6 @@ add_executable(postfx-volume-bench
   bench/PostFXTimedPass.cxx
   "${bench_floor_source}")
 target_include_directories(postfx-volume-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
-target_compile_definitions(postfx-volume-bench PRIVATE
-  "POSTFX_DATA_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data\"")
 target_link_libraries(postfx-volume-bench PRIVATE
   PostFXDemoScene PostFX::RenderPasses
   VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

@@ -19,6 +19,7 @@
 // but on Mesa's llvmpipe they miss rendering that is still binned when the
 // query ends (a plain frame reads 0.01 ms there), so the fenced time leads. Errors are measured on occlusion (not composited color) over pixels the
 // reference covers and the plain render lights.
+#include "PostFXDataRoot.h"
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
 #include "bench/PostFXCharts.h"
@@ -69,10 +70,6 @@
 #include <string>
 #include <vector>
 
-#ifndef POSTFX_DATA_DIR
-#define POSTFX_DATA_DIR "../shared/data"
-#endif
-
 namespace
 {
 const double NaN = std::numeric_limits<double>::quiet_NaN();
@@ -81,7 +78,7 @@ struct Settings
 {
   bool Quick = false;
   std::string Output;
-  std::string Data = POSTFX_DATA_DIR;
+  std::string Data = PostFXDemo::DefaultDataRoot();
   // Timing
   std::vector<int> Resolutions = { 512, 1024, 2048 };
   int WarmUp = 3;

@@ -14,7 +14,7 @@ xvfb="xvfb-run -a -s '-screen 0 1920x1080x24'"
 failed=0
 for test in $("$build/bin/PostFXCxxTests" 2>&1 | grep -oE 'Test[A-Za-z]+'); do
   log=$(ASAN_OPTIONS=detect_leaks=1 eval "$xvfb" "$build/bin/PostFXCxxTests" "$test" \
-    -D ../shared/data -T "$build" -V "Testing/Data/Baseline/$test.png" 2>&1 || true)
+    -D Testing/Data -T "$build" -V "Testing/Data/Baseline/$test.png" 2>&1 || true)
   if grep -qE '^\s+#[0-9]+ .*(vtk|PostFX)' <<<"$(grep -A30 'leak of' <<<"$log")"; then
     echo "LEAK in $test:"; grep -A30 'leak of' <<<"$log" | head -40
     failed=1

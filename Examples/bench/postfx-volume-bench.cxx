@@ -10,6 +10,7 @@
 // each time (nothing may be reused), each timed between glFinish() calls
 // around the renderer's pass. Writes volume.csv (one row per configuration and
 // run: median and min frame ms, ratio to (a)) and volume.png (a chart).
+#include "PostFXDataRoot.h"
 #include "PostFXCharts.h"
 #include "PostFXFloorPass.h"
 #include "PostFXTimedPass.h"
@@ -42,7 +43,7 @@ const int WarmUpFrames = 2;
 struct Settings
 {
   std::string Output;
-  std::string Data = POSTFX_DATA_DIR;
+  std::string Data = PostFXDemo::DefaultDataRoot();
   int Width = 1024, Height = 768;
   int Frames = 8; // timed frames per configuration and run (after 2 warm-up frames)
   int Runs = 3;

@@ -81,7 +81,7 @@ vtk_module_autoinit(TARGETS PostFXCxxTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
 set(baseline_dir "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
-set(data_dir "${PROJECT_SOURCE_DIR}/../shared/data")
+set(data_dir "${PROJECT_SOURCE_DIR}/Testing/Data")
 set(temp_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${temp_dir}")
 foreach (test IN LISTS image_tests)

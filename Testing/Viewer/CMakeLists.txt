@@ -1,7 +1,7 @@
 # postfx-view behaves as documented: it renders the default scene and shared
 # meshes to PNG and EXR, and rejects bad flags and unreadable files clearly.
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
-set(data "${PROJECT_SOURCE_DIR}/../shared/data")
+set(data "${PROJECT_SOURCE_DIR}/Testing/Data")
 function (postfx_viewer_test name rc)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "OUTPUT;FILE" "ARGS")
   add_test(NAME PostFX.Viewer.${name}

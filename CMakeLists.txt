@@ -52,6 +52,17 @@ target_link_libraries(PostFX_OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OIIO_UTI
 # Shaders live in .glsl files and are embedded as C strings at build time.
 include("${VTK_DIR}/vtkEncodeString.cmake")
 
+# Installed executables and modules find PostFX's libraries relative to
+# themselves (no LD_LIBRARY_PATH): bin/ -> lib/, lib/ -> lib/, and the Python
+# package's folder -> lib/. VTK's own libraries are in the system's paths.
+set(POSTFX_PYTHON_DESTINATION
+  "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING "Where the postfx package installs")
+file(RELATIVE_PATH postfx_lib_from_bin
+  "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}" "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+file(RELATIVE_PATH postfx_lib_from_python
+  "${CMAKE_INSTALL_PREFIX}/${POSTFX_PYTHON_DESTINATION}/postfx" "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${postfx_lib_from_bin}" "$ORIGIN" "$ORIGIN/${postfx_lib_from_python}")
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
@@ -76,8 +87,6 @@ vtk_module_build(
 
 if (POSTFX_WRAP_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-  set(POSTFX_PYTHON_DESTINATION
-    "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING "Where the postfx package installs")
   vtk_module_wrap_python(
     MODULES             ${postfx_modules}
     TARGET              PostFX::Python

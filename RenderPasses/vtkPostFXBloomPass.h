@@ -22,7 +22,7 @@
  *   tested on the inner effect's scene color for the next frame (so light that
  *   turns bright blooms one frame later).
  * - Seed: the report's kernel, exactly as restated in
- *   shared/docs/seed-algorithms.md: sum = 0.25 * the 8 x 6 taps at
+ *   docs/algorithms.md (the seed algorithms): sum = 0.25 * the 8 x 6 taps at
  *   texcoord + (j, i) * SeedTapSpacing (rows i = -4..3, columns j = -3..2);
  *   output = color + Strength * k * sum * sum with k = 0.012 when the pixel's
  *   red is below 0.3, 0.009 below 0.5, else 0.0075. Its spread is given in

@@ -9,7 +9,7 @@
  * the scene depth, so later passes depth-test correctly.
  *
  * Methods:
- * - Crytek (default): the seed algorithm (shared/docs/seed-algorithms.md):
+ * - Crytek (default): the seed algorithm (docs/algorithms.md):
  *   4 offsets reflected by a tiled 4x4 random-vector map at 4 rings, two of
  *   them rotated 45 degrees (16 samples); each sample S occludes the point P
  *   with normal N by max(0, N.V - Bias) / (1 + Scale d), with V = (S-P)/|S-P|

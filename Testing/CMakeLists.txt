@@ -10,6 +10,9 @@ add_test(NAME PostFX.DownstreamFindPackage
     -DBUILD_DIR=${CMAKE_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Downstream
     -DWORK_DIR=${CMAKE_BINARY_DIR}/downstream-test
+    "-DPYTHON=$<$<BOOL:${POSTFX_WRAP_PYTHON}>:${Python3_EXECUTABLE}>"
+    "-DPYTHON_DESTINATION=${POSTFX_PYTHON_DESTINATION}"
+    "-DEXAMPLES=${POSTFX_BUILD_EXAMPLES}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/Downstream/RunDownstream.cmake)
 set_tests_properties(PostFX.DownstreamFindPackage PROPERTIES LABELS "install" TIMEOUT 600)
 

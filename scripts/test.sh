@@ -5,9 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cd build
-# --repeat until-pass:3: under Xvfb, VTK 9.1 aborts when XOpenDisplay fails, and
-# on this machine that happens at random to about one window in a few hundred
-# (measured: 1 test in a 72-test run, any test). A test that fails for a real
-# reason fails all three times and fails the run.
-xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure --timeout 600 \
-  --repeat until-pass:3 "$@"
+# -noreset: by default Xvfb resets itself when its last client disconnects, and
+# a client that connects during that reset is dropped: XOpenDisplay returns
+# NULL and VTK 9.1 aborts the test. Tests run one after another, each opening
+# the display right after the previous one closed it, so without -noreset about
+# one test in a few hundred failed at random (docs/stability.md).
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --output-on-failure --timeout 600 "$@"

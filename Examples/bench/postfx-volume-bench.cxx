@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -92,7 +93,20 @@ int main(int argc, char* argv[])
   {
     return Usage("--output DIR is required");
   }
+  std::error_code error;
+  std::filesystem::create_directories(settings.Output, error);
+  if (error)
+  {
+    std::cerr << "postfx-volume-bench: cannot create '" << settings.Output << "': " << error.message()
+              << "\n";
+    return 1;
+  }
 
+  if (settings.Data.empty())
+  {
+    return Usage("no sample data found beside the executable or in the source tree: give --data DIR");
+  }
+  std::cout << "postfx-volume-bench: data from " << settings.Data << "\n";
   std::string problem;
   vtkSmartPointer<vtkImageData> image =
     PostFXDemo::ReadVolume(settings.Data + "/volumes/headsq/quarter.1", problem);

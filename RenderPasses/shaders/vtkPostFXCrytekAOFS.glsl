@@ -1,5 +1,5 @@
 //VTK::System::Dec
-// Crytek-style SSAO as restated in shared/docs/seed-algorithms.md and the
+// Crytek-style SSAO as restated in docs/algorithms.md (the seed algorithms) and the
 // "simple and practical approach to SSAO" article: 4 base offsets reflected by
 // a tiled random vector, at 4 rings (two of them rotated 45 degrees), each
 // sample occluding by max(0, N.V - bias) / (1 + scale d), averaged.

@@ -72,7 +72,7 @@ protected:
 };
 
 /**
- * Read a mesh from the data root given with -D (../shared/data), e.g.
+ * Read a mesh from the data root given with -D (Testing/Data), e.g.
  * "meshes/bunny.ply"; prints the path and returns nullptr when unreadable.
  */
 vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath);

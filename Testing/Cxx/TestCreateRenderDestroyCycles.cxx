@@ -7,12 +7,14 @@
 //   leak of one object per cycle would add 900); the count is shown to see a
 //   deliberate leak of 8 textures. (Cycle 100, not earlier: VTK's mappers
 //   create their reusable GPU timer queries, 2 each, once, around frame 100.)
-// - memory: the median resident set (sampled every 10 cycles after
-//   malloc_trim) of cycles 900-1000 exceeds that of cycles 100-200 by at most
-//   12 MiB, half of what leaking one released chain per cycle adds (27 KiB a
-//   cycle, 24 MiB over the 900). The bound is that wide because llvmpipe's
-//   heap grows in steps of 1.5-3 MiB at random frames even with no PostFX
-//   object made (docs/stability.md: the cycles measured 0 to +6.5 MiB);
+// - memory: the heap bytes in use (allocated and not yet freed, as the
+//   allocator counts them: glibc's mallinfo2, or AddressSanitizer's own count
+//   under ASan, whose quarantine keeps freed blocks resident) in cycles
+//   900-1000 exceed those of cycles 100-200 by at most HeapBoundMiB, a quarter
+//   of what leaking one released chain per cycle adds; a deliberate leak of
+//   that size must show. Resident-set size is printed, not asserted: it counts
+//   the allocator's free lists and ASan's quarantine, not live allocations.
+//   Leaks themselves are LeakSanitizer's job (scripts/asan-test.sh).
 // - no pass reports being destroyed before ReleaseGraphicsResources, and no
 //   other error or warning is printed, also when the last chain is released
 //   by finalizing its window instead (the other documented way);
@@ -39,12 +41,16 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/allocator_interface.h>
+#endif
+
 namespace
 {
 constexpr int Cycles = 1000;
 constexpr int Side = 64;
 constexpr int ObjectSlack = 2;
-constexpr double RSSBoundMiB = 12.0;
+constexpr double HeapBoundMiB = 6.0;
 
 // GL objects alive in the window's context, counted by asking glIs* about
 // every name up to the next one the driver hands out (Mesa reuses deleted
@@ -92,15 +98,29 @@ double Median(std::vector<double> values)
   return values[values.size() / 2];
 }
 
-// Resident memory, after glibc has returned its cached free memory
-// (malloc_trim): what the process holds, not what the allocator keeps.
+double MiB(double bytes)
+{
+  return bytes / (1024.0 * 1024.0);
+}
+
+// Heap bytes allocated and not yet freed, by whichever allocator is in use.
+double HeapInUseMiB()
+{
+#if defined(__SANITIZE_ADDRESS__)
+  return MiB(static_cast<double>(__sanitizer_get_current_allocated_bytes()));
+#else
+  const struct mallinfo2 info = mallinfo2();
+  return MiB(static_cast<double>(info.uordblks + info.hblkhd)); // arenas + mmapped blocks
+#endif
+}
+
+// Resident memory (printed only).
 double ResidentMiB()
 {
-  malloc_trim(0);
   std::ifstream statm("/proc/self/statm");
   long pages = 0, resident = 0;
   statm >> pages >> resident;
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+  return MiB(resident * static_cast<double>(sysconf(_SC_PAGESIZE)));
 }
 
 // One cycle; `check` adds the per-frame checks.
@@ -164,6 +184,29 @@ bool CountSeesALeak(vtkRenderWindow* window, const LiveObjects& before)
   return PostFXTest::Check(after.Textures == before.Textures + 8, "the count sees leaked textures");
 }
 
+// Leaking HeapBoundMiB in chain-sized blocks (27 KiB, what one released chain
+// holds) must show in the heap count at (nearly) its full size.
+bool HeapCountSeesALeak()
+{
+  constexpr size_t BlockBytes = 27 * 1024;
+  const size_t blocks = static_cast<size_t>(HeapBoundMiB * 1024 * 1024 / BlockBytes) + 1;
+  const double leakedMiB = MiB(static_cast<double>(blocks * BlockBytes));
+  const double before = HeapInUseMiB();
+  std::vector<char*> leaked;
+  for (size_t i = 0; i < blocks; ++i)
+  {
+    leaked.push_back(new char[BlockBytes]());
+  }
+  const double growth = HeapInUseMiB() - before;
+  for (char* block : leaked)
+  {
+    delete[] block;
+  }
+  std::printf("after leaking %zu blocks of 27 KiB (%.2f MiB) on purpose: heap %+.2f MiB\n", blocks,
+    leakedMiB, growth);
+  return PostFXTest::Check(growth >= 0.95 * leakedMiB, "the heap count sees a leak at its size");
+}
+
 // A chain released by finalizing its window, not by the caller; a pass
 // destroyed unreleased would report an error (counted by the caller).
 void ReleasedByTheWindow()
@@ -193,7 +236,8 @@ int TestCreateRenderDestroyCycles(int, char*[])
 
   bool ok = true;
   LiveObjects early;
-  std::vector<double> earlyMemory, lateMemory; // every 10 cycles in 100-200 and 900-1000
+  // Sampled every 10 cycles in 100-200 and 900-1000.
+  std::vector<double> earlyHeap, lateHeap, earlyResident, lateResident;
   const auto start = std::chrono::steady_clock::now();
   for (int cycle = 1; cycle <= Cycles; ++cycle)
   {
@@ -204,25 +248,30 @@ int TestCreateRenderDestroyCycles(int, char*[])
     }
     if (cycle % 10 == 0 && cycle >= 100 && cycle <= 200)
     {
-      earlyMemory.push_back(ResidentMiB());
+      earlyHeap.push_back(HeapInUseMiB());
+      earlyResident.push_back(ResidentMiB());
     }
     if (cycle % 10 == 0 && cycle >= Cycles - 100)
     {
-      lateMemory.push_back(ResidentMiB());
+      lateHeap.push_back(HeapInUseMiB());
+      lateResident.push_back(ResidentMiB());
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const LiveObjects last = CountLiveObjects(window);
   PrintLive("after cycle 100:", early);
   PrintLive("after the last cycle:", last);
-  const double growth = Median(lateMemory) - Median(earlyMemory);
-  std::printf("%d cycles in %.1f s (%.1f ms each); median resident set %.2f MiB in cycles 100-200, "
-              "%.2f MiB in cycles %d-%d (%+.2f MiB)\n",
-    Cycles, seconds, 1000.0 * seconds / Cycles, Median(earlyMemory), Median(lateMemory), Cycles - 100,
-    Cycles, growth);
+  const double growth = Median(lateHeap) - Median(earlyHeap);
+  std::printf("%d cycles in %.1f s (%.1f ms each)\n", Cycles, seconds, 1000.0 * seconds / Cycles);
+  std::printf("median heap in use %.2f MiB in cycles 100-200, %.2f MiB in cycles %d-%d (%+.2f MiB, "
+              "bound %+.1f)\n",
+    Median(earlyHeap), Median(lateHeap), Cycles - 100, Cycles, growth, HeapBoundMiB);
+  std::printf("median resident set %.2f MiB, then %.2f MiB (%+.2f MiB; printed, not asserted)\n",
+    Median(earlyResident), Median(lateResident), Median(lateResident) - Median(earlyResident));
   ok &= PostFXTest::Check(NoGrowth(last, early, ObjectSlack), "no growth in live GL objects");
-  ok &= PostFXTest::Check(growth <= RSSBoundMiB, "no growth in resident memory");
+  ok &= PostFXTest::Check(growth <= HeapBoundMiB, "no growth in heap memory in use");
   ok &= CountSeesALeak(window, last);
+  ok &= HeapCountSeesALeak();
 
   window = nullptr; // the cycles' window goes first
   ReleasedByTheWindow();

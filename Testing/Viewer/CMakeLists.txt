@@ -31,7 +31,7 @@ postfx_viewer_test(RejectsUnsupportedType 1 ARGS "--input ${CMAKE_CURRENT_SOURCE
 postfx_viewer_test(RejectsUnwritableOutput 1 ARGS "--size 32x32 --output /nonexistent-dir/x.png"
   OUTPUT "cannot write")
 
-# Volumes: every supported format in ../shared, presets, a mesh inside, bad input.
+# Volumes: every supported format in Testing/Data, presets, a mesh inside, bad input.
 postfx_viewer_test(HeadsqBoneVolume 0 ARGS "--input ${data}/volumes/headsq/quarter.1 --up -z --tf bone --ao horizon --size 160x120 --output ${out}/viewer-headsq.png"
   OUTPUT "wrote" FILE "${out}/viewer-headsq.png")
 postfx_viewer_test(MRHeadMHD 0 ARGS "--input ${data}/volumes/HeadMRVolume.mhd --tf skin --size 160x120 --output ${out}/viewer-mr.png"

@@ -9,12 +9,16 @@
 //   create their reusable GPU timer queries, 2 each, once, around frame 100.)
 // - memory: the heap bytes in use (allocated and not yet freed, as the
 //   allocator counts them: glibc's mallinfo2, or AddressSanitizer's own count
-//   under ASan, whose quarantine keeps freed blocks resident) in cycles
-//   900-1000 exceed those of cycles 100-200 by at most HeapBoundMiB, a quarter
-//   of what leaking one released chain per cycle adds; a deliberate leak of
-//   that size must show. Resident-set size is printed, not asserted: it counts
-//   the allocator's free lists and ASan's quarantine, not live allocations.
-//   Leaks themselves are LeakSanitizer's job (scripts/asan-test.sh).
+//   under ASan, whose quarantine keeps freed blocks resident), sampled every
+//   10 cycles from cycle 100 on: the median growth per cycle over those 90
+//   windows is at most 1 KiB, a 27th of what leaking one released chain per
+//   cycle adds (27 KiB). A median, because llvmpipe's own heap steps up by
+//   1.5-8 MiB in a few windows at random, with no PostFX object made
+//   (docs/stability.md); a leak adds to every window. A deliberate leak of
+//   chain-sized blocks must show at its full size. Resident-set size and the
+//   total growth are printed, not asserted: the first counts the allocator's
+//   free lists and ASan's quarantine, the second llvmpipe's steps. Leaks
+//   themselves are LeakSanitizer's job (scripts/asan-test.sh).
 // - no pass reports being destroyed before ReleaseGraphicsResources, and no
 //   other error or warning is printed, also when the last chain is released
 //   by finalizing its window instead (the other documented way);
@@ -42,7 +46,9 @@
 #include <unistd.h>
 
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
+// AddressSanitizer's public allocator interface (<sanitizer/allocator_interface.h>,
+// which GCC 12 does not install): bytes allocated and not yet freed.
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 namespace
@@ -50,7 +56,8 @@ namespace
 constexpr int Cycles = 1000;
 constexpr int Side = 64;
 constexpr int ObjectSlack = 2;
-constexpr double HeapBoundMiB = 6.0;
+constexpr double GrowthPerCycleBoundKiB = 1.0;
+constexpr int SampleEvery = 10;
 
 // GL objects alive in the window's context, counted by asking glIs* about
 // every name up to the next one the driver hands out (Mesa reuses deleted
@@ -184,16 +191,16 @@ bool CountSeesALeak(vtkRenderWindow* window, const LiveObjects& before)
   return PostFXTest::Check(after.Textures == before.Textures + 8, "the count sees leaked textures");
 }
 
-// Leaking HeapBoundMiB in chain-sized blocks (27 KiB, what one released chain
-// holds) must show in the heap count at (nearly) its full size.
+// Leaking chain-sized blocks (27 KiB, what one released chain holds), 100 of
+// them, must show in the heap count at (nearly) their full size.
 bool HeapCountSeesALeak()
 {
   constexpr size_t BlockBytes = 27 * 1024;
-  const size_t blocks = static_cast<size_t>(HeapBoundMiB * 1024 * 1024 / BlockBytes) + 1;
-  const double leakedMiB = MiB(static_cast<double>(blocks * BlockBytes));
+  constexpr size_t Blocks = 100;
+  const double leakedMiB = MiB(static_cast<double>(Blocks * BlockBytes));
   const double before = HeapInUseMiB();
   std::vector<char*> leaked;
-  for (size_t i = 0; i < blocks; ++i)
+  for (size_t i = 0; i < Blocks; ++i)
   {
     leaked.push_back(new char[BlockBytes]());
   }
@@ -202,7 +209,7 @@ bool HeapCountSeesALeak()
   {
     delete[] block;
   }
-  std::printf("after leaking %zu blocks of 27 KiB (%.2f MiB) on purpose: heap %+.2f MiB\n", blocks,
+  std::printf("after leaking %zu blocks of 27 KiB (%.2f MiB) on purpose: heap %+.2f MiB\n", Blocks,
     leakedMiB, growth);
   return PostFXTest::Check(growth >= 0.95 * leakedMiB, "the heap count sees a leak at its size");
 }
@@ -236,8 +243,7 @@ int TestCreateRenderDestroyCycles(int, char*[])
 
   bool ok = true;
   LiveObjects early;
-  // Sampled every 10 cycles in 100-200 and 900-1000.
-  std::vector<double> earlyHeap, lateHeap, earlyResident, lateResident;
+  std::vector<double> heap, resident; // every SampleEvery cycles from cycle 100 on
   const auto start = std::chrono::steady_clock::now();
   for (int cycle = 1; cycle <= Cycles; ++cycle)
   {
@@ -246,30 +252,33 @@ int TestCreateRenderDestroyCycles(int, char*[])
     {
       early = CountLiveObjects(window);
     }
-    if (cycle % 10 == 0 && cycle >= 100 && cycle <= 200)
+    if (cycle >= 100 && cycle % SampleEvery == 0)
     {
-      earlyHeap.push_back(HeapInUseMiB());
-      earlyResident.push_back(ResidentMiB());
-    }
-    if (cycle % 10 == 0 && cycle >= Cycles - 100)
-    {
-      lateHeap.push_back(HeapInUseMiB());
-      lateResident.push_back(ResidentMiB());
+      heap.push_back(HeapInUseMiB());
+      resident.push_back(ResidentMiB());
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const LiveObjects last = CountLiveObjects(window);
   PrintLive("after cycle 100:", early);
   PrintLive("after the last cycle:", last);
-  const double growth = Median(lateHeap) - Median(earlyHeap);
+  std::vector<double> perCycleKiB; // growth per cycle in each window
+  int steps = 0;
+  for (size_t i = 1; i < heap.size(); ++i)
+  {
+    perCycleKiB.push_back(1024.0 * (heap[i] - heap[i - 1]) / SampleEvery);
+    steps += heap[i] - heap[i - 1] > 0.5 ? 1 : 0;
+  }
+  const double medianKiB = Median(perCycleKiB);
   std::printf("%d cycles in %.1f s (%.1f ms each)\n", Cycles, seconds, 1000.0 * seconds / Cycles);
-  std::printf("median heap in use %.2f MiB in cycles 100-200, %.2f MiB in cycles %d-%d (%+.2f MiB, "
-              "bound %+.1f)\n",
-    Median(earlyHeap), Median(lateHeap), Cycles - 100, Cycles, growth, HeapBoundMiB);
-  std::printf("median resident set %.2f MiB, then %.2f MiB (%+.2f MiB; printed, not asserted)\n",
-    Median(earlyResident), Median(lateResident), Median(lateResident) - Median(earlyResident));
+  std::printf("heap in use %.2f MiB at cycle 100, %.2f MiB at cycle %d (%+.2f MiB, %d windows of %d "
+              "cycles grew by more than 0.5 MiB); median growth %+.3f KiB a cycle (bound %.1f)\n",
+    heap.front(), heap.back(), Cycles, heap.back() - heap.front(), steps, SampleEvery, medianKiB,
+    GrowthPerCycleBoundKiB);
+  std::printf("resident set %.2f MiB, then %.2f MiB (%+.2f MiB; printed, not asserted)\n",
+    resident.front(), resident.back(), resident.back() - resident.front());
   ok &= PostFXTest::Check(NoGrowth(last, early, ObjectSlack), "no growth in live GL objects");
-  ok &= PostFXTest::Check(growth <= HeapBoundMiB, "no growth in heap memory in use");
+  ok &= PostFXTest::Check(medianKiB <= GrowthPerCycleBoundKiB, "no steady growth of the heap in use");
   ok &= CountSeesALeak(window, last);
   ok &= HeapCountSeesALeak();
 

@@ -3,6 +3,7 @@
 //
 //   postfx-bench [--quick] [--images] [--effects-only | --progressive-only |
 //                --methods 'Method Preset,...'] --output DIR [--data DIR]
+//   postfx-bench --list-methods
 //
 // Writes DIR/results.csv and PNG charts: pareto-<scene>.png (AO time against
 // RMSE, Pareto front dashed), scaling-pixels.png and scaling-triangles.png;
@@ -11,6 +12,7 @@
 // --progressive-only writes DIR/progressive.csv and progressive-<scene>.png,
 // progressive-noise-<scene>.png instead: the progressive mode's error against
 // the reference, and its noise, against the number of frames averaged.
+// --list-methods prints the PostFX AO methods' names (the rows they get), one a line.
 //
 // AO time is the glFinish-fenced time of a frame with the AO pass minus that of
 // the same frame without it: the median of the paired differences (each AO
@@ -113,6 +115,12 @@ struct Method
 
 std::vector<Method> Methods();
 
+// What the first sample count of a method with presets counts (the params column).
+std::string CountName(int method)
+{
+  return method == vtkPostFXSSAOPass::Horizon ? "slices" : "directions";
+}
+
 // The preset search's grid: Horizon slices x steps and Hemisphere directions x
 // steps (custom sample counts), with vtkSSAOPass k32 and the floor as yardsticks.
 std::vector<Method> SearchMethods()
@@ -130,9 +138,9 @@ std::vector<Method> SearchMethods()
       for (int st : steps)
       {
         Method m;
-        m.Name = horizon ? "Horizon" : "Hemisphere";
+        m.Name = vtkPostFXSSAOPass::GetMethodName(method);
         m.Preset = std::to_string(d) + "x" + std::to_string(st);
-        m.Params = std::string(horizon ? "slices=" : "directions=") + std::to_string(d) +
+        m.Params = CountName(method) + "=" + std::to_string(d) +
           ";steps=" + std::to_string(st) + ";blur=1";
         m.Make = [method, d, st](vtkRenderPass* scene, double radius) {
           vtkNew<vtkPostFXSSAOPass> ao;
@@ -160,17 +168,38 @@ std::vector<Method> SearchMethods()
 std::vector<Method> Methods()
 {
   std::vector<Method> methods;
-  for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly })
+  // Every method of the table: those without presets (the seed's) with their
+  // own parameters, blur on and off; the others at every preset.
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
   {
-    for (bool blur : { true, false })
+    const bool presets = vtkPostFXSSAOPass::GetMethodUsesQuality(method);
+    const std::vector<std::pair<int, bool>> configurations = presets // (quality, blur)
+      ? std::vector<std::pair<int, bool>>{ { vtkPostFXSSAOPass::Low, true },
+          { vtkPostFXSSAOPass::Medium, true }, { vtkPostFXSSAOPass::High, true },
+          { vtkPostFXSSAOPass::Ultra, true } }
+      : std::vector<std::pair<int, bool>>{ { vtkPostFXSSAOPass::High, true },
+          { vtkPostFXSSAOPass::High, false } };
+    for (const auto& configuration : configurations)
     {
+      const int quality = configuration.first;
+      const bool blur = configuration.second;
+      static const char* const names[] = { "Low", "Medium", "High", "Ultra" };
+      vtkNew<vtkPostFXSSAOPass> probe;
+      probe->SetMethod(method);
+      probe->SetQuality(quality);
+      int directions = 0, steps = 0;
+      probe->GetSampleCounts(directions, steps);
       Method m;
-      m.Name = method == vtkPostFXSSAOPass::Crytek ? "Crytek" : "DepthOnly";
-      m.Preset = "seed";
-      m.Params = std::string("samples=16;blur=") + (blur ? "1" : "0");
-      m.Make = [method, blur](vtkRenderPass* steps, double radius) {
+      m.Name = vtkPostFXSSAOPass::GetMethodName(method);
+      m.Preset = presets ? names[quality] : "seed";
+      m.Params = presets ? CountName(method) + "=" + std::to_string(directions) +
+          ";steps=" + std::to_string(steps)
+                         : "samples=" + std::to_string(directions * steps);
+      m.Params += std::string(";blur=") + (blur ? "1" : "0");
+      m.Make = [method, quality, blur](vtkRenderPass* steps, double radius) {
         vtkNew<vtkPostFXSSAOPass> ao;
         ao->SetMethod(method);
+        ao->SetQuality(quality);
         ao->SetBlur(blur);
         ao->SetRadius(radius);
         // Every timed frame is the same frame: without this the pass would
@@ -182,44 +211,22 @@ std::vector<Method> Methods()
       methods.push_back(m);
     }
   }
-  for (int method : { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  // Half resolution: High for each method with presets, and Horizon Low (the
+  // fastest candidate).
+  std::vector<std::pair<int, int>> halves; // (method, quality)
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
   {
-    for (int quality : { vtkPostFXSSAOPass::Low, vtkPostFXSSAOPass::Medium, vtkPostFXSSAOPass::High,
-           vtkPostFXSSAOPass::Ultra })
+    if (vtkPostFXSSAOPass::GetMethodUsesQuality(method))
     {
-      static const char* const names[] = { "Low", "Medium", "High", "Ultra" };
-      vtkNew<vtkPostFXSSAOPass> probe;
-      probe->SetMethod(method);
-      probe->SetQuality(quality);
-      int directions = 0, steps = 0;
-      probe->GetSampleCounts(directions, steps);
-      Method m;
-      m.Name = method == vtkPostFXSSAOPass::Horizon ? "Horizon" : "Hemisphere";
-      m.Preset = names[quality];
-      m.Params = std::string(method == vtkPostFXSSAOPass::Horizon ? "slices=" : "directions=") +
-        std::to_string(directions) + ";steps=" + std::to_string(steps) + ";blur=1";
-      m.Make = [method, quality](vtkRenderPass* steps, double radius) {
-        vtkNew<vtkPostFXSSAOPass> ao;
-        ao->SetMethod(method);
-        ao->SetQuality(quality);
-        ao->SetRadius(radius);
-        // Every timed frame is the same frame: without this the pass would
-        // (rightly) reuse its occlusion and the benchmark would time nothing.
-        ao->ReuseUnchangedOcclusionOff();
-        ao->SetDelegatePass(steps);
-        return vtkSmartPointer<vtkRenderPass>(ao.Get());
-      };
-      methods.push_back(m);
+      halves.emplace_back(method, vtkPostFXSSAOPass::High);
     }
   }
-  // Half resolution: High for both, and Horizon Low (the fastest candidate).
-  for (const auto& half : { std::make_pair(vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::High),
-         std::make_pair(vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::High),
-         std::make_pair(vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low) })
+  halves.emplace_back(vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low);
+  for (const auto& half : halves)
   {
     const int method = half.first, quality = half.second;
     Method m;
-    m.Name = method == vtkPostFXSSAOPass::Horizon ? "Horizon" : "Hemisphere";
+    m.Name = vtkPostFXSSAOPass::GetMethodName(method);
     m.Preset = quality == vtkPostFXSSAOPass::Low ? "Low-half" : "High-half";
     m.Params = "half resolution;blur=1";
     m.Make = [method, quality](vtkRenderPass* steps, double radius) {
@@ -820,8 +827,7 @@ void MeasureProgressive(vtkRenderWindow* window, Scene& scene, const Settings& s
   vtkNew<vtkRenderStepsPass> steps;
   const Comparison comparison =
     Compare(window, scene, steps, settings, settings.ProgressiveReferenceRays);
-  for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
-         vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
   {
     for (bool blur : { true, false })
     {
@@ -836,9 +842,8 @@ void MeasureProgressive(vtkRenderWindow* window, Scene& scene, const Settings& s
       scene.Renderer->SetPass(ao);
       ProgressiveRow r;
       r.Scene = scene.Name;
-      static const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
-      r.Method = names[method];
-      r.Preset = method >= vtkPostFXSSAOPass::Hemisphere ? "High" : "seed";
+      r.Method = vtkPostFXSSAOPass::GetMethodName(method);
+      r.Preset = vtkPostFXSSAOPass::GetMethodUsesQuality(method) ? "High" : "seed";
       r.Blur = blur;
       std::vector<vtkSmartPointer<vtkImageData>> averages;
       for (int frame = 1; frame <= 2 * settings.ProgressiveFrames; ++frame)
@@ -1229,7 +1234,8 @@ int Usage(const std::string& problem)
 {
   std::cerr << "postfx-bench: " << problem << "\n"
             << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
-               "                    --preset-search | --methods 'Method Preset,...'] --output DIR [--data DIR]\n";
+               "                    --preset-search | --methods 'Method Preset,...'] --output DIR [--data DIR]\n"
+               "       postfx-bench --list-methods\n";
   return 2;
 }
 }
@@ -1240,7 +1246,15 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string flag = argv[i];
-    if (flag == "--quick")
+    if (flag == "--list-methods")
+    {
+      for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
+      {
+        std::cout << vtkPostFXSSAOPass::GetMethodName(method) << "\n";
+      }
+      return 0;
+    }
+    else if (flag == "--quick")
     {
       settings.Quick = true;
     }

@@ -1,15 +1,16 @@
 // postfx-view: render the default PostFX scene, a mesh, a volume, or a volume
 // with meshes inside it, with SSAO and bloom.
 //
-//   postfx-view [--ao crytek|depth|hemisphere|horizon|off] [--bloom mipchain|seed|off] [--size WxH]
+//   postfx-view [--ao METHOD|off] [--bloom mipchain|seed|off] [--size WxH]
 //               [--output FILE.png|FILE.exr] [--input MESH|VOLUME]... [--radius R]
 //               [--up [-]x|y|z] [--ao-only] [--fxaa]
 //               [--tf ramp|skin|bone|glow|points:V:O,...] [--blend composite|mip|minip|average]
 //               [--iso VALUE] [--volume-threshold T] [--bloom-threshold T]
 //
-// With --output it renders once offscreen and writes the image; otherwise it
-// opens a window (keys: a = cycle AO method, b = cycle bloom, o = toggle the
-// AO-only view, q = quit).
+// METHOD: a vtkPostFXSSAOPass method's command-line or class name, any case
+// (--help lists them). With --output it renders once offscreen and writes the
+// image; otherwise it opens a window (keys: a = cycle AO method, b = cycle
+// bloom, o = toggle the AO-only view, q = quit).
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
 #include "PostFXVolumeScene.h"
@@ -50,18 +51,11 @@
 
 namespace
 {
-enum class AOChoice
-{
-  Crytek,
-  Depth,
-  Hemisphere,
-  Horizon,
-  Off
-};
+constexpr int NoAO = -1; // Options::AO: off
 
 struct Options
 {
-  AOChoice AO = AOChoice::Crytek;
+  int AO = vtkPostFXSSAOPass::Crytek; // a vtkPostFXSSAOPass method, or NoAO
   bool Bloom = true;
   bool SeedBloom = false; // --bloom seed: the report's kernel instead of the mip chain
   bool AOOnly = false;
@@ -89,10 +83,21 @@ bool ParsePositive(const std::string& text, double low, double high, double& out
   return end != text.c_str() && *end == '\0' && out >= low && out <= high;
 }
 
+// The --ao choices, from the method table: "crytek|depth|...|off".
+std::string AOChoices(const char* separator, const char* last)
+{
+  std::string choices = vtkPostFXSSAOPass::GetMethodCommandLineName(0);
+  for (int method = 1; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
+  {
+    choices = choices + separator + vtkPostFXSSAOPass::GetMethodCommandLineName(method);
+  }
+  return choices + last + "off";
+}
+
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-view: " << problem << "\n"
-            << "usage: postfx-view [--ao crytek|depth|hemisphere|horizon|off] [--bloom mipchain|seed|off] [--size WxH]\n"
+            << "usage: postfx-view [--ao " << AOChoices("|", "|") << "] [--bloom mipchain|seed|off] [--size WxH]\n"
             << "                   [--output FILE.png|FILE.exr]\n"
             << "                   [--input MESH.{ply,vtp,stl,obj,vtk} | VOLUME.{vti,mhd,mha,nrrd,nhdr,vtk} | headsq/quarter.1]...\n"
             << "                   [--radius WORLD_UNITS] [--quality low|medium|high|ultra]\n"
@@ -122,19 +127,10 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     {
       if (!value(v))
         return false;
-      if (v == "crytek")
-        options.AO = AOChoice::Crytek;
-      else if (v == "depth")
-        options.AO = AOChoice::Depth;
-      else if (v == "hemisphere")
-        options.AO = AOChoice::Hemisphere;
-      else if (v == "horizon")
-        options.AO = AOChoice::Horizon;
-      else if (v == "off")
-        options.AO = AOChoice::Off;
-      else
+      options.AO = v == "off" ? NoAO : vtkPostFXSSAOPass::GetMethodFromName(v.c_str());
+      if (v != "off" && options.AO < 0)
       {
-        problem = "unknown --ao '" + v + "' (crytek, depth, hemisphere, horizon or off)";
+        problem = "unknown --ao '" + v + "' (" + AOChoices(", ", " or ") + ")";
         return false;
       }
     }
@@ -448,11 +444,9 @@ struct Chain
   void Apply(vtkRenderer* renderer, const Options& o)
   {
     vtkRenderPass* top = this->Steps;
-    if (o.AO != AOChoice::Off)
+    if (o.AO != NoAO)
     {
-      static const int methods[] = { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
-        vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon };
-      this->AO->SetMethod(methods[static_cast<int>(o.AO)]);
+      this->AO->SetMethod(o.AO);
       this->AO->SetQuality(o.Quality);
       this->AO->SetOutputMode(o.AOOnly ? vtkPostFXSSAOPass::OcclusionOnly
                                        : vtkPostFXSSAOPass::Composite);
@@ -489,7 +483,8 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   Options& o = viewer->Settings;
   if (key == "a")
   {
-    o.AO = static_cast<AOChoice>((static_cast<int>(o.AO) + 1) % 5);
+    // Every method in table order, then off, then the first method again.
+    o.AO = o.AO + 1 < vtkPostFXSSAOPass::GetNumberOfMethods() ? o.AO + 1 : NoAO;
   }
   else if (key == "b")
   {
@@ -516,8 +511,7 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   {
     return;
   }
-  static const char* const aoNames[] = { "crytek", "depth", "hemisphere", "horizon", "off" };
-  std::cout << "AO: " << aoNames[static_cast<int>(o.AO)]
+  std::cout << "AO: " << (o.AO == NoAO ? "off" : vtkPostFXSSAOPass::GetMethodCommandLineName(o.AO))
             << ", bloom: " << (!o.Bloom ? "off" : o.SeedBloom ? "seed" : "mipchain") << ", view: " << (o.AOOnly ? "AO only" : "composite")
             << std::endl;
   viewer->Passes.Apply(viewer->Renderer, o);
@@ -583,7 +577,8 @@ int main(int argc, char* argv[])
   keys->SetCallback(OnKey);
   keys->SetClientData(&viewer);
   interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
-  std::cout << "keys: a = cycle AO (crytek/depth/hemisphere/horizon/off), b = cycle bloom (mipchain/seed/off), o = AO-only view, q = quit\n";
+  std::cout << "keys: a = cycle AO (" << AOChoices("/", "/")
+            << "), b = cycle bloom (mipchain/seed/off), o = AO-only view, q = quit\n";
   window->Render();
   interactor->Start();
   return 0;

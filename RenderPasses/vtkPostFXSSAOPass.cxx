@@ -22,6 +22,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "vtkPostFXAOAccumulateFS.h"
 #include "vtkPostFXAOBlurFS.h"
@@ -34,6 +35,63 @@
 
 namespace
 {
+// The AO methods, one row each in MethodType order: what the pass needs to know
+// about a method, and the list that the examples and tests iterate through the
+// static API (docs/design.md, "Adding an AO method"). The uniforms are common to
+// all methods: each shader reads those it needs.
+struct AOMethod
+{
+  int Method;                  // the MethodType of the row (checked below)
+  const char* Name;            // GetMethodName, PrintSelf, benchmark rows
+  const char* CommandLineName; // postfx-view --ao
+  const char* const* Shader;   // the embedded fragment shader
+  bool ReadsNormals;           // false: only the G-buffer's view depth
+  bool UsesQuality;            // whether Quality and the custom sample counts apply
+  int Presets[4][2];           // (directions or slices, steps) at Low, Medium, High, Ultra
+};
+
+constexpr AOMethod Methods[] = {
+  { vtkPostFXSSAOPass::Crytek, "Crytek", "crytek", &vtkPostFXCrytekAOFS, true, false,
+    // The seed's 16 samples at every quality (docs/algorithms.md, the seed).
+    { { 16, 1 }, { 16, 1 }, { 16, 1 }, { 16, 1 } } },
+  { vtkPostFXSSAOPass::DepthOnly, "DepthOnly", "depth", &vtkPostFXDepthOnlyAOFS, false, false,
+    // The seed's 16 neighbours at every quality (docs/algorithms.md, the seed).
+    { { 16, 1 }, { 16, 1 }, { 16, 1 }, { 16, 1 } } },
+  { vtkPostFXSSAOPass::Hemisphere, "Hemisphere", "hemisphere", &vtkPostFXHemisphereAOFS, true,
+    true,
+    { { 4, 2 },     // Low: preset search 2026-12-13 (0.85x k32), docs/algorithms.md
+      { 4, 3 },     // Medium: preset search 2026-12-13 (0.9x k32), docs/algorithms.md
+      { 4, 6 },     // High: preset search 2026-12-13 (0.95x k32), docs/algorithms.md
+      { 8, 8 } } }, // Ultra: preset search 2026-12-13 (2x k32), docs/algorithms.md
+  { vtkPostFXSSAOPass::Horizon, "Horizon", "horizon", &vtkPostFXHorizonAOFS, true, true,
+    { { 2, 2 },      // Low: preset search 2026-12-13 (0.85x k32), docs/algorithms.md
+      { 1, 6 },      // Medium: preset search 2026-12-13 (0.9x k32), docs/algorithms.md
+      { 2, 6 },      // High: preset search 2026-12-13 (0.95x k32), docs/algorithms.md
+      { 3, 16 } } }, // Ultra: preset search 2026-12-13 (2x k32), docs/algorithms.md
+};
+constexpr int NumberOfMethods = static_cast<int>(sizeof(Methods) / sizeof(Methods[0]));
+
+constexpr bool RowsInEnumOrder(int i = 0)
+{
+  return i == NumberOfMethods || (Methods[i].Method == i && RowsInEnumOrder(i + 1));
+}
+static_assert(NumberOfMethods == vtkPostFXSSAOPass::Horizon + 1,
+  "one row per MethodType; the Method clamp in the header ends at the last one");
+static_assert(RowsInEnumOrder(), "the rows of Methods are in MethodType order");
+
+bool EqualIgnoringCase(const char* a, const char* b)
+{
+  for (; *a && *b; ++a, ++b)
+  {
+    if (std::tolower(static_cast<unsigned char>(*a)) !=
+      std::tolower(static_cast<unsigned char>(*b)))
+    {
+      return false;
+    }
+  }
+  return *a == *b;
+}
+
 // Whether the prop puts a surface into the G-buffer: opaque geometry, or a
 // volume whose blend mode has a first surface along the ray (see
 // vtkPostFXGBufferPass). Translucent polygons and MIP-like volumes do not.
@@ -73,12 +131,49 @@ vtkPostFXSSAOPass::~vtkPostFXSSAOPass()
 }
 
 //------------------------------------------------------------------------------
+int vtkPostFXSSAOPass::GetNumberOfMethods()
+{
+  return NumberOfMethods;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPostFXSSAOPass::GetMethodName(int method)
+{
+  return method >= 0 && method < NumberOfMethods ? Methods[method].Name : nullptr;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPostFXSSAOPass::GetMethodCommandLineName(int method)
+{
+  return method >= 0 && method < NumberOfMethods ? Methods[method].CommandLineName : nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXSSAOPass::GetMethodFromName(const char* name)
+{
+  for (int method = 0; name && method < NumberOfMethods; ++method)
+  {
+    if (EqualIgnoringCase(name, Methods[method].Name) ||
+      EqualIgnoringCase(name, Methods[method].CommandLineName))
+    {
+      return method;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXSSAOPass::GetMethodUsesQuality(int method)
+{
+  return method >= 0 && method < NumberOfMethods && Methods[method].UsesQuality;
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* const methods[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
   static const char* const qualities[] = { "Low", "Medium", "High", "Ultra" };
-  os << indent << "Method: " << methods[this->Method] << "\n";
+  os << indent << "Method: " << Methods[this->Method].Name << "\n";
   os << indent << "Quality: " << qualities[this->Quality] << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Bias: " << this->Bias << "\n";
@@ -118,30 +213,10 @@ void vtkPostFXSSAOPass::SetCustomSampleCounts(int directions, int steps)
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
 {
-  // (directions or slices, steps per direction or side) per quality; see
-  // docs/algorithms.md for how they were chosen against the reference.
-  static const int horizon[4][2] = { { 2, 2 }, { 1, 6 }, { 2, 6 }, { 3, 16 } };
-  static const int hemisphere[4][2] = { { 4, 2 }, { 4, 3 }, { 4, 6 }, { 8, 8 } };
-  if (this->CustomSampleCounts[0] > 0 && (this->Method == Horizon || this->Method == Hemisphere))
-  {
-    directions = this->CustomSampleCounts[0];
-    steps = this->CustomSampleCounts[1];
-    return;
-  }
-  switch (this->Method)
-  {
-    case Horizon:
-      directions = horizon[this->Quality][0];
-      steps = horizon[this->Quality][1];
-      break;
-    case Hemisphere:
-      directions = hemisphere[this->Quality][0];
-      steps = hemisphere[this->Quality][1];
-      break;
-    default: // the seed methods: 16 samples, as the article
-      directions = 16;
-      steps = 1;
-  }
+  const AOMethod& row = Methods[this->Method];
+  const bool custom = row.UsesQuality && this->CustomSampleCounts[0] > 0;
+  directions = custom ? this->CustomSampleCounts[0] : row.Presets[this->Quality][0];
+  steps = custom ? this->CustomSampleCounts[1] : row.Presets[this->Quality][1];
 }
 
 //------------------------------------------------------------------------------
@@ -388,10 +463,8 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
 {
-  static const char* const sources[] = { vtkPostFXCrytekAOFS, vtkPostFXDepthOnlyAOFS,
-    vtkPostFXHemisphereAOFS, vtkPostFXHorizonAOFS };
-  const char* source = sources[this->Method];
-  vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source, this);
+  const AOMethod& row = Methods[this->Method];
+  vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, *row.Shader, this);
   if (!program)
   {
     return;
@@ -400,7 +473,8 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
   int size[2];
   this->GetOcclusionSize(size);
   vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
-  vtkTextureObject* normals = this->GetSceneGBuffer()->GetNormalTexture();
+  vtkTextureObject* normals =
+    row.ReadsNormals ? this->GetSceneGBuffer()->GetNormalTexture() : nullptr;
   depth->Activate();
   this->RandomMap->Activate();
   this->SetGBufferReadUniforms(program, depth);

@@ -99,7 +99,8 @@ public:
 
   ///@{
   /**
-   * The occlusion estimator. Default: Crytek.
+   * The occlusion estimator. Default: Crytek. Horizon is the last method (the
+   * .cxx asserts that its method table has a row per MethodType).
    */
   vtkSetClampMacro(Method, int, Crytek, Horizon);
   vtkGetMacro(Method, int);
@@ -111,9 +112,24 @@ public:
 
   ///@{
   /**
+   * The methods, from one table in the .cxx: their number, names ("Horizon";
+   * nullptr out of range), command-line names (postfx-view --ao: "depth" for
+   * DepthOnly) and whether Quality and SetCustomSampleCounts apply to them.
+   * GetMethodFromName takes either name, in any case; -1 if unknown or null.
+   */
+  static int GetNumberOfMethods();
+  static const char* GetMethodName(int method);
+  static const char* GetMethodCommandLineName(int method);
+  static int GetMethodFromName(const char* name);
+  static bool GetMethodUsesQuality(int method);
+  ///@}
+
+  ///@{
+  /**
    * Sample counts of Hemisphere and Horizon (Crytek and DepthOnly keep the
-   * seed's 16 samples). Default: High. The preset table and how it was chosen
-   * are in docs/algorithms.md; GetSampleCounts() returns the current pair.
+   * seed's 16 samples). Default: High. The presets are in the .cxx's method
+   * table, how they were chosen in docs/algorithms.md; GetSampleCounts()
+   * returns the current pair.
    */
   vtkSetClampMacro(Quality, int, Low, Ultra);
   vtkGetMacro(Quality, int);

@@ -1,5 +1,13 @@
 # ctest smoke test of postfx-bench --quick: it runs end to end and writes the
-# CSV files with the documented columns and the charts.
+# CSV files with the documented columns and the charts, with rows for every
+# AO method of vtkPostFXSSAOPass's table (postfx-bench --list-methods).
+execute_process(COMMAND "${BENCH}" --list-methods RESULT_VARIABLE rc OUTPUT_VARIABLE methods)
+string(REGEX REPLACE "\n+$" "" methods "${methods}")
+string(REPLACE "\n" ";" methods "${methods}")
+list(LENGTH methods count)
+if (rc OR count LESS 1)
+  message(FATAL_ERROR "postfx-bench --list-methods failed (${rc}): '${methods}'")
+endif ()
 file(REMOVE_RECURSE "${OUT}")
 execute_process(COMMAND "${BENCH}" --quick --output "${OUT}" RESULT_VARIABLE rc
   OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -13,7 +21,7 @@ foreach (column scene method preset params width height ao_ms_median ao_ms_min r
     message(FATAL_ERROR "results.csv lacks the column '${column}': ${header}")
   endif ()
 endforeach ()
-foreach (method Crytek DepthOnly Hemisphere Horizon vtkSSAOPass GBufferReadFloor)
+foreach (method ${methods} vtkSSAOPass GBufferReadFloor)
   if (NOT lines MATCHES ",${method},")
     message(FATAL_ERROR "results.csv has no row for ${method}")
   endif ()
@@ -37,7 +45,7 @@ list(GET lines 0 header)
 if (NOT header STREQUAL "scene,method,preset,blur,frame,accumulated,rmse,ssim,noise")
   message(FATAL_ERROR "progressive.csv has the header '${header}'")
 endif ()
-foreach (method Crytek DepthOnly Hemisphere Horizon)
+foreach (method ${methods})
   if (NOT lines MATCHES ",${method},")
     message(FATAL_ERROR "progressive.csv has no row for ${method}")
   endif ()

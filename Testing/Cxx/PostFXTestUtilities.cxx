@@ -352,16 +352,20 @@ std::string MessageCounter::GetText() const
   return static_cast<CountingOutputWindow*>(this->Counting.Get())->Text;
 }
 
-const char* MethodName(int method)
+std::vector<int> AOMethods()
 {
-  static const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
-  return method >= 0 && method < 4 ? names[method] : "unknown";
+  std::vector<int> all;
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
+  {
+    all.push_back(method);
+  }
+  return all;
 }
 
 std::vector<AOConfiguration> AOConfigurations()
 {
   std::vector<AOConfiguration> all;
-  for (int method : AOMethods)
+  for (int method : AOMethods())
   {
     all.push_back({ method, false });
   }

@@ -139,10 +139,8 @@ private:
   vtkSmartPointer<vtkOutputWindow> Counting;
 };
 
-/** The four AO methods, in enum order, and their names. */
-constexpr int AOMethods[] = { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
-  vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon };
-const char* MethodName(int method);
+/** Every AO method, in enum order (vtkPostFXSSAOPass's method table). */
+std::vector<int> AOMethods();
 
 /** What the AO tests sweep: every method, and Hemisphere and Horizon at half resolution. */
 struct AOConfiguration

@@ -14,11 +14,6 @@
 
 #include <iostream>
 
-namespace
-{
-const char* const MethodNames[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
-}
-
 int TestAOCreaseDarkerThanOpenFloor(int, char*[])
 {
   vtkNew<vtkRenderer> renderer;
@@ -50,8 +45,7 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
   const int creaseRow = static_cast<int>(display[1]);
 
   bool ok = true;
-  for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
-           vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  for (int method : PostFXTest::AOMethods())
   {
     ao->SetMethod(method);
     window->Render();
@@ -62,7 +56,7 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
       PostFXTest::Measure(occlusion, 60, creaseRow - 8, 140, creaseRow - 2);
     PostFXTest::Statistics openFloor = PostFXTest::Measure(occlusion, 60, 5, 140, 25);
     PostFXTest::Statistics all = PostFXTest::Measure(occlusion, 0, 0, size - 1, size - 1);
-    std::cout << MethodNames[method]
+    std::cout << vtkPostFXSSAOPass::GetMethodName(method)
               << ": crease row " << creaseRow << ", near crease " << nearCrease.Mean
               << ", open floor " << openFloor.Mean << ", range [" << all.Min << ", " << all.Max
               << "]\n";

@@ -14,11 +14,6 @@
 
 #include <iostream>
 
-namespace
-{
-const char* const MethodNames[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
-}
-
 int TestAOFacingPlaneUnoccluded(int, char*[])
 {
   vtkNew<vtkRenderer> renderer;
@@ -43,8 +38,7 @@ int TestAOFacingPlaneUnoccluded(int, char*[])
     camera->SetParallelProjection(parallel);
     camera->SetParallelScale(3.0);
     renderer->ResetCameraClippingRange();
-    for (int method : { vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::DepthOnly,
-           vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+    for (int method : PostFXTest::AOMethods())
     {
       ao->SetMethod(method);
       window->Render();
@@ -52,7 +46,7 @@ int TestAOFacingPlaneUnoccluded(int, char*[])
       ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
       // The plane covers the whole view in both projections.
       PostFXTest::Statistics stats = PostFXTest::Measure(occlusion, 0, 0, size - 1, size - 1);
-      std::cout << MethodNames[method]
+      std::cout << vtkPostFXSSAOPass::GetMethodName(method)
                 << (parallel ? " parallel" : " perspective") << ": mean " << stats.Mean << ", max "
                 << stats.Max << "\n";
       ok &= PostFXTest::Check(stats.Count == size * size, "plane covers the view");

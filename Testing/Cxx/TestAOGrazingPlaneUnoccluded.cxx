@@ -110,7 +110,7 @@ int TestAOGrazingPlaneUnoccluded(int, char*[])
         max = std::max(max, v);
       }
       const double mean = sum / plane.size();
-      std::cout << degrees << " deg, " << PostFXTest::MethodName(method)
+      std::cout << degrees << " deg, " << vtkPostFXSSAOPass::GetMethodName(method)
                 << (c.HalfResolution ? " half resolution" : "") << ": mean " << mean
                 << ", max " << max << " over " << plane.size() << " plane pixels\n";
       ok &= PostFXTest::Check(std::isfinite(mean), "finite occlusion");

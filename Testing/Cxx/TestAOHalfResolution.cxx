@@ -242,14 +242,14 @@ int TestAOHalfResolution(int, char*[])
             << "\n";
 
   bool ok = true;
-  for (int method : PostFXTest::AOMethods)
+  for (int method : PostFXTest::AOMethods())
   {
     ao->SetMethod(method);
     ao->HalfResolutionOff();
     const Result full = Measure(window, ao, referenceOcclusion, mask, silhouettes);
     ao->HalfResolutionOn();
     const Result half = Measure(window, ao, referenceOcclusion, mask, silhouettes);
-    std::cout << std::fixed << std::setprecision(4) << PostFXTest::MethodName(method)
+    std::cout << std::fixed << std::setprecision(4) << vtkPostFXSSAOPass::GetMethodName(method)
               << ": RMSE full " << full.RMSE << ", half " << half.RMSE << " ("
               << std::setprecision(2) << half.RMSE / full.RMSE << "x); at silhouettes " << std::setprecision(4)
               << full.SilhouetteRMSE << ", " << half.SilhouetteRMSE << " (" << std::setprecision(2)
@@ -266,7 +266,7 @@ int TestAOHalfResolution(int, char*[])
   // shader code. The OcclusionOnly view (1 - occlusion as gray, 8 bits) must
   // match ReadOcclusion at every pixel, for every method.
   ao->SetOutputModeToOcclusionOnly();
-  for (int method : PostFXTest::AOMethods)
+  for (int method : PostFXTest::AOMethods())
   {
     ao->SetMethod(method);
     window->Render();
@@ -280,7 +280,7 @@ int TestAOHalfResolution(int, char*[])
     {
       largest = std::max(largest, std::abs(1.0 - read->GetComponent(i, 0) - shown->GetComponent(i, 0)));
     }
-    std::cout << PostFXTest::MethodName(method)
+    std::cout << vtkPostFXSSAOPass::GetMethodName(method)
               << " half resolution: shown vs read, largest difference " << std::setprecision(4)
               << largest << "\n";
     ok &= PostFXTest::Check(largest <= 1.0 / 255.0, "the composite shows the occlusion ReadOcclusion returns");
@@ -310,7 +310,7 @@ int TestAOHalfResolution(int, char*[])
   {
     const double full = BleedOntoFloatingSphere(method, false);
     const double half = BleedOntoFloatingSphere(method, true);
-    std::cout << PostFXTest::MethodName(method) << ": floating sphere before the crease, max AO "
+    std::cout << vtkPostFXSSAOPass::GetMethodName(method) << ": floating sphere before the crease, max AO "
               << std::setprecision(4) << full << " full, " << half << " half resolution\n";
     ok &= PostFXTest::Check(half < 0.05, "half resolution: no occlusion across the silhouette");
   }

@@ -229,7 +229,7 @@ int TestAONoHaloOnDistantWall(int, char*[])
       const Bound all = Measure(occlusion, wall.Interior);
       const Bound band = Measure(occlusion, wall.Band);
       const Bound border = Measure(occlusion, wall.Border);
-      std::cout << "gap " << gapInRadii << " R, " << PostFXTest::MethodName(method)
+      std::cout << "gap " << gapInRadii << " R, " << vtkPostFXSSAOPass::GetMethodName(method)
                 << (c.HalfResolution ? " half resolution" : "") << ": interior "
                 << all << ", band " << band << ", border " << border << "\n";
       ok &= PostFXTest::Check(CheckBounds(c, all, band, border), "halo bounds");

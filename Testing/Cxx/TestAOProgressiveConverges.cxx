@@ -203,7 +203,7 @@ int TestAOProgressiveConverges(int, char*[])
   vtkImageData* mask = reference.Covered;
 
   bool ok = true;
-  for (int method : PostFXTest::AOMethods)
+  for (int method : PostFXTest::AOMethods())
   {
     ao->SetMethod(method);
     ok &= CheckBookkeeping(window, renderer, ao);
@@ -216,7 +216,7 @@ int TestAOProgressiveConverges(int, char*[])
       }
       ao->SetBlur(blur);
       const Curves c = Converge(window, ao, referenceOcclusion, mask, ok);
-      std::cout << std::fixed << std::setprecision(4) << PostFXTest::MethodName(method)
+      std::cout << std::fixed << std::setprecision(4) << vtkPostFXSSAOPass::GetMethodName(method)
                 << (blur ? " blur:   " : " no blur:") << " vs reference " << c.Reference[0]
                 << " -> " << c.Reference[3] << " (4) -> " << c.Reference[Frames - 1] << " (16), "
                 << std::setprecision(2) << c.Reference[Frames - 1] / c.Reference[0]

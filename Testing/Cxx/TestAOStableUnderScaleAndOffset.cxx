@@ -163,31 +163,31 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
     // data coordinates, and 1e6 from the origin its own color image of the
     // box is already speckled (docs/stability.md).
     { "vol. +1e6", 1, 1e6, 0.0, 0.0, false, false, true } };
-  const char* const names[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(nullptr, 160, 120);
   bool ok = true;
   std::printf("%-12s", "PSNR dB");
-  for (const char* name : names)
+  for (int method : PostFXTest::AOMethods())
   {
-    std::printf("%12s", name);
+    std::printf("%12s", vtkPostFXSSAOPass::GetMethodName(method));
   }
   std::printf("\n");
   std::vector<vtkSmartPointer<vtkImageData>> reference;
   std::vector<vtkSmartPointer<vtkImageData>> parallelReference;
   std::vector<vtkSmartPointer<vtkImageData>> volumeReference;
-  for (int method = 0; method < 4; ++method)
+  for (int method : PostFXTest::AOMethods())
   {
     parallelReference.push_back(Occlusion(window, method, { "reference", 1, 0, 0.0, 0.0, true }));
     reference.push_back(Occlusion(window, method, { "reference", 1, 0 }));
     volumeReference.push_back(
       Occlusion(window, method, { "reference", 1, 0, 0.0, 0.0, false, true, true }));
     PostFXTest::Statistics s = PostFXTest::Measure(reference.back(), 0, 0, 159, 119);
-    ok &= PostFXTest::Check(s.Max > 0.1, std::string(names[method]) + " shows occlusion at scale 1");
+    ok &= PostFXTest::Check(s.Max > 0.1,
+      std::string(vtkPostFXSSAOPass::GetMethodName(method)) + " shows occlusion at scale 1");
   }
   for (const Placement& p : placements)
   {
     std::printf("%-12s", p.Name.c_str());
-    for (int method = 0; method < 4; ++method)
+    for (int method : PostFXTest::AOMethods())
     {
       vtkSmartPointer<vtkImageData> occlusion = Occlusion(window, method, p);
       PostFXTest::Statistics s = PostFXTest::Measure(occlusion, 0, 0, 159, 119);

@@ -54,7 +54,6 @@ constexpr int Height = 120;
 constexpr double OcclusionBound = 1e-6;
 constexpr double PixelBound = 1.0 / 255.0 + 1e-9;
 constexpr double DarkenedBound = 2.0 / 255.0 + 1e-9;
-const char* const MethodNames[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
 
 enum class Peeling
 {
@@ -223,7 +222,7 @@ bool PeelingWithoutTranslucency(const Frame& reference, const Frame& depthOnlyRe
       setup.Peel = peel;
       setup.Method = method;
       const std::string label = std::string(PeelingNames[static_cast<int>(peel)]) + ", " +
-        MethodNames[method] + ", opaque";
+        vtkPostFXSSAOPass::GetMethodName(method) + ", opaque";
       ok &= MatchesReference(Render(setup), method == vtkPostFXSSAOPass::DepthOnly ? depthOnlyReference : reference,
         label, Asserted(method, peel, false));
     }
@@ -236,7 +235,7 @@ bool TranslucentInFront()
   bool ok = true;
   for (Peeling peel : { Peeling::None, Peeling::RendererFlag, Peeling::DualDepthPeeling })
   {
-    for (int method = vtkPostFXSSAOPass::Crytek; method <= vtkPostFXSSAOPass::Horizon; ++method)
+    for (int method : PostFXTest::AOMethods())
     {
       Setup opaque;
       opaque.Method = method;
@@ -251,7 +250,8 @@ bool TranslucentInFront()
       PixelDifference(frame.Pixels, opaqueOnly.Pixels, max, mean);
       const bool asserted = Asserted(method, peel, true);
       const std::string label =
-        std::string("plane, ") + PeelingNames[static_cast<int>(peel)] + ", " + MethodNames[method];
+        std::string("plane, ") + PeelingNames[static_cast<int>(peel)] + ", " +
+        vtkPostFXSSAOPass::GetMethodName(method);
       const PostFXTest::Statistics s = PostFXTest::Measure(frame.Occlusion, 0, 0, Width - 1, Height - 1);
       std::printf("%-46s occlusion vs opaque %-9g |PostFX - VTK x (1-AO)| %-7.4f plane changes %.3f", label.c_str(),
         occlusion, darkened, max);

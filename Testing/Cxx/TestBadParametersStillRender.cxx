@@ -108,7 +108,7 @@ bool EffectPasses()
         SetEverything(scene.AO, bloom, value.second);
         window->Render();
         ok &= CheckFrame(window, scene.AO, capture, "all settings " + value.first + ", " +
-            (method == vtkPostFXSSAOPass::Crytek ? "Crytek" : "Horizon") +
+            vtkPostFXSSAOPass::GetMethodName(method) +
             (bloomMethod == vtkPostFXBloomPass::Seed ? ", seed" : ", mip chain"));
       }
     }

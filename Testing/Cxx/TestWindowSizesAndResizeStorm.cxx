@@ -27,7 +27,6 @@
 
 namespace
 {
-const char* const MethodNames[] = { "Crytek", "DepthOnly", "Hemisphere", "Horizon" };
 constexpr double MinimumBrightness = 0.05;
 
 double Seconds()
@@ -113,15 +112,16 @@ bool LargeWindow(vtkRenderWindow* window, Chain& chain, int side)
 {
   bool ok = true;
   chain.Scene.AO->SetQuality(vtkPostFXSSAOPass::Low);
-  for (int method = vtkPostFXSSAOPass::Crytek; method <= vtkPostFXSSAOPass::Horizon; ++method)
+  for (int method : PostFXTest::AOMethods())
   {
     chain.Scene.AO->SetMethod(method);
     const double start = Seconds();
     double frame = 0.0, brightness = 0.0;
-    ok &= RenderAndCheck(window, chain, side, side, std::to_string(side) + "^2 " + MethodNames[method],
-      frame, brightness);
+    const char* name = vtkPostFXSSAOPass::GetMethodName(method);
+    ok &= RenderAndCheck(window, chain, side, side, std::to_string(side) + "^2 " + name, frame,
+      brightness);
     std::printf("%dx%d %-10s frame %5.2f s, with the checks %5.2f s, brightness %.3f\n", side, side,
-      MethodNames[method], frame, Seconds() - start, brightness);
+      name, frame, Seconds() - start, brightness);
   }
   chain.Scene.AO->SetQuality(vtkPostFXSSAOPass::High);
   return ok;
@@ -149,10 +149,11 @@ bool ResizeStorm(vtkRenderWindow* window, Chain& chain)
   const double start = Seconds();
   for (const auto& size : StormSizes())
   {
-    const int method = frame % 4;
+    const int method = frame % vtkPostFXSSAOPass::GetNumberOfMethods();
     chain.Scene.AO->SetMethod(method);
     const std::string label = "storm frame " + std::to_string(frame) + " (" +
-      std::to_string(size.first) + "x" + std::to_string(size.second) + ", " + MethodNames[method] + ")";
+      std::to_string(size.first) + "x" + std::to_string(size.second) + ", " +
+      vtkPostFXSSAOPass::GetMethodName(method) + ")";
     double seconds = 0.0, brightness = 0.0;
     ok &= RenderAndCheck(window, chain, size.first, size.second, label, seconds, brightness);
     darkest = std::min(darkest, brightness);

@@ -1,6 +1,6 @@
 // Setters clamp to their documented ranges (negative, zero, huge and infinite
 // arguments included), ignore NaN with one warning per pass, and PrintSelf
-// lists every setting.
+// lists every setting. The AO method table's names round-trip.
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
@@ -13,9 +13,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -40,23 +42,94 @@ TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
 TEST(PostFXParameters, QualityPresetsGrowWithQuality)
 {
   vtkNew<vtkPostFXSSAOPass> ao;
-  for (int method : { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
   {
     ao->SetMethod(method);
+    const bool presets = vtkPostFXSSAOPass::GetMethodUsesQuality(method);
     int previous = 0;
     for (int quality = vtkPostFXSSAOPass::Low; quality <= vtkPostFXSSAOPass::Ultra; ++quality)
     {
       ao->SetQuality(quality);
       int directions = 0, steps = 0;
       ao->GetSampleCounts(directions, steps);
-      EXPECT_GT(directions * steps, previous) << "method " << method << " quality " << quality;
+      const char* name = vtkPostFXSSAOPass::GetMethodName(method);
+      if (presets)
+      {
+        EXPECT_GT(directions * steps, previous) << name << " quality " << quality;
+      }
+      else
+      {
+        EXPECT_EQ(directions * steps, 16) << name; // the seed's 16 samples whatever the quality
+      }
       previous = directions * steps;
     }
   }
-  ao->SetMethodToCrytek();
-  int directions = 0, steps = 0;
-  ao->GetSampleCounts(directions, steps);
-  EXPECT_EQ(directions * steps, 16); // the seed's 16 samples whatever the quality
+}
+
+namespace
+{
+std::string ChangeCase(std::string text, int (*change)(int))
+{
+  for (char& c : text)
+  {
+    c = static_cast<char>(change(static_cast<unsigned char>(c)));
+  }
+  return text;
+}
+}
+
+TEST(PostFXParameters, MethodTableNamesRoundTrip)
+{
+  const int count = vtkPostFXSSAOPass::GetNumberOfMethods();
+  vtkNew<vtkPostFXSSAOPass> ao;
+  EXPECT_EQ(ao->GetMethodMinValue(), 0); // the clamp covers the table
+  EXPECT_EQ(ao->GetMethodMaxValue(), count - 1);
+  for (int method = 0; method < count; ++method)
+  {
+    const char* name = vtkPostFXSSAOPass::GetMethodName(method);
+    const char* cli = vtkPostFXSSAOPass::GetMethodCommandLineName(method);
+    ASSERT_NE(name, nullptr) << method;
+    ASSERT_NE(cli, nullptr) << method;
+    for (const std::string& text : { std::string(name), std::string(cli),
+           ChangeCase(name, ::toupper), ChangeCase(name, ::tolower), ChangeCase(cli, ::toupper) })
+    {
+      EXPECT_EQ(vtkPostFXSSAOPass::GetMethodFromName(text.c_str()), method) << text;
+    }
+    ao->SetMethod(method);
+    std::ostringstream text;
+    ao->Print(text);
+    EXPECT_NE(text.str().find(std::string("Method: ") + name + "\n"), std::string::npos) << name;
+  }
+}
+
+TEST(PostFXParameters, MethodNamesAreTheDocumentedOnes)
+{
+  // The class names and postfx-view's --ao names (docs/user-guide.md).
+  EXPECT_STREQ(vtkPostFXSSAOPass::GetMethodName(vtkPostFXSSAOPass::Horizon), "Horizon");
+  EXPECT_STREQ(vtkPostFXSSAOPass::GetMethodName(vtkPostFXSSAOPass::DepthOnly), "DepthOnly");
+  EXPECT_STREQ(vtkPostFXSSAOPass::GetMethodCommandLineName(vtkPostFXSSAOPass::DepthOnly), "depth");
+  EXPECT_STREQ(vtkPostFXSSAOPass::GetMethodCommandLineName(vtkPostFXSSAOPass::Crytek), "crytek");
+  EXPECT_EQ(vtkPostFXSSAOPass::GetMethodFromName("Depth"), vtkPostFXSSAOPass::DepthOnly);
+  EXPECT_EQ(vtkPostFXSSAOPass::GetMethodFromName("hemiSPHERE"), vtkPostFXSSAOPass::Hemisphere);
+  EXPECT_FALSE(vtkPostFXSSAOPass::GetMethodUsesQuality(vtkPostFXSSAOPass::Crytek));
+  EXPECT_TRUE(vtkPostFXSSAOPass::GetMethodUsesQuality(vtkPostFXSSAOPass::Horizon));
+}
+
+TEST(PostFXParameters, UnknownMethodsAreRejected)
+{
+  for (const char* name : { "", "off", "hbao", "horizon ", "horizo", "horizons", "depth-only" })
+  {
+    EXPECT_EQ(vtkPostFXSSAOPass::GetMethodFromName(name), -1) << "'" << name << "'";
+  }
+  EXPECT_EQ(vtkPostFXSSAOPass::GetMethodFromName(nullptr), -1);
+  const int count = vtkPostFXSSAOPass::GetNumberOfMethods();
+  for (int method : { -1, count, count + 1, std::numeric_limits<int>::min(),
+         std::numeric_limits<int>::max() })
+  {
+    EXPECT_EQ(vtkPostFXSSAOPass::GetMethodName(method), nullptr) << method;
+    EXPECT_EQ(vtkPostFXSSAOPass::GetMethodCommandLineName(method), nullptr) << method;
+    EXPECT_FALSE(vtkPostFXSSAOPass::GetMethodUsesQuality(method)) << method;
+  }
 }
 
 TEST(PostFXParameters, CustomSampleCountsReplaceThePresetAndClamp)
@@ -104,7 +177,7 @@ TEST(PostFXParameters, SSAOSettersClamp)
   ao->SetIntensity(1e3);
   EXPECT_DOUBLE_EQ(ao->GetIntensity(), 100.0);
   ao->SetMethod(7);
-  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Horizon);
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::GetNumberOfMethods() - 1);
   ao->SetQuality(9);
   EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::Ultra);
   ao->SetQuality(-2);
@@ -313,7 +386,7 @@ TEST(PostFXParameters, EnumSettersClampTheWholeIntRange)
   ao->SetMethod(low);
   EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Crytek);
   ao->SetMethod(high);
-  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::Horizon);
+  EXPECT_EQ(ao->GetMethod(), vtkPostFXSSAOPass::GetNumberOfMethods() - 1);
   ao->SetQuality(low);
   EXPECT_EQ(ao->GetQuality(), vtkPostFXSSAOPass::Low);
   ao->SetQuality(high);

@@ -83,6 +83,19 @@ vtkSmartPointer<vtkActor> MakePlane(
   return actor;
 }
 
+void AddCreaseScene(vtkRenderer* renderer, double cameraX)
+{
+  const double floorOrigin[3] = { -5, 0, -5 }, floorP1[3] = { 5, 0, -5 }, floorP2[3] = { -5, 0, 5 };
+  const double wallOrigin[3] = { -5, 0, -2 }, wallP1[3] = { 5, 0, -2 }, wallP2[3] = { -5, 6, -2 };
+  renderer->AddActor(MakePlane(floorOrigin, floorP1, floorP2));
+  renderer->AddActor(MakePlane(wallOrigin, wallP1, wallP2));
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(cameraX, 4, 8);
+  camera->SetFocalPoint(0, 0, -2);
+  camera->SetViewUp(0, 1, 0);
+  renderer->ResetCameraClippingRange();
+}
+
 Statistics Measure(vtkImageData* image, int x0, int y0, int x1, int y1)
 {
   Statistics stats;

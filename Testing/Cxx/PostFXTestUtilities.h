@@ -32,6 +32,13 @@ int CountGLErrors(vtkRenderWindow* window, const std::string& where);
 vtkSmartPointer<vtkActor> MakePlane(
   const double origin[3], const double point1[3], const double point2[3]);
 
+/**
+ * The crease scene of the AO tests: a 10 x 10 floor (y = 0, z in [-5, 5]) meeting
+ * a 6 high wall at z = -2, seen from (cameraX, 4, 8) looking at the crease's
+ * middle (0, 0, -2), y up. The crease line projects to one image row.
+ */
+void AddCreaseScene(vtkRenderer* renderer, double cameraX = 0.0);
+
 /** Statistics of the first scalar component over the pixels in [x0,x1]x[y0,y1]. */
 struct Statistics
 {

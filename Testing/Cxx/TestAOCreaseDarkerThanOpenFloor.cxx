@@ -4,7 +4,6 @@
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPostFXSSAOPass.h"
@@ -17,15 +16,7 @@
 int TestAOCreaseDarkerThanOpenFloor(int, char*[])
 {
   vtkNew<vtkRenderer> renderer;
-  const double floorOrigin[3] = { -5, 0, -5 }, floorP1[3] = { 5, 0, -5 }, floorP2[3] = { -5, 0, 5 };
-  const double wallOrigin[3] = { -5, 0, -2 }, wallP1[3] = { 5, 0, -2 }, wallP2[3] = { -5, 6, -2 };
-  renderer->AddActor(PostFXTest::MakePlane(floorOrigin, floorP1, floorP2));
-  renderer->AddActor(PostFXTest::MakePlane(wallOrigin, wallP1, wallP2));
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0, 4, 8);
-  camera->SetFocalPoint(0, 0, -2);
-  camera->SetViewUp(0, 1, 0);
-  renderer->ResetCameraClippingRange();
+  PostFXTest::AddCreaseScene(renderer);
 
   const int size = 200;
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, size, size);

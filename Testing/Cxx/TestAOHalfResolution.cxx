@@ -153,10 +153,7 @@ Result Measure(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkImageData* ref
 double BleedOntoFloatingSphere(int method, bool halfResolution)
 {
   vtkNew<vtkRenderer> renderer;
-  const double floorOrigin[3] = { -5, 0, -5 }, floorP1[3] = { 5, 0, -5 }, floorP2[3] = { -5, 0, 5 };
-  const double wallOrigin[3] = { -5, 0, -2 }, wallP1[3] = { 5, 0, -2 }, wallP2[3] = { -5, 6, -2 };
-  renderer->AddActor(PostFXTest::MakePlane(floorOrigin, floorP1, floorP2));
-  renderer->AddActor(PostFXTest::MakePlane(wallOrigin, wallP1, wallP2));
+  PostFXTest::AddCreaseScene(renderer, 0.3); // the sphere hides the crease's middle
   const double center[3] = { 0.0, 2.0, 3.0 }, sphereRadius = 0.5;
   vtkNew<vtkSphereSource> sphere;
   sphere->SetCenter(center[0], center[1], center[2]);
@@ -168,10 +165,6 @@ double BleedOntoFloatingSphere(int method, bool halfResolution)
   vtkNew<vtkActor> ball;
   ball->SetMapper(mapper);
   renderer->AddActor(ball);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.3, 4, 8); // the sphere hides the crease's middle
-  camera->SetFocalPoint(0, 0, -2);
-  camera->SetViewUp(0, 1, 0);
   renderer->ResetCameraClippingRange();
 
   const int size = 200;

@@ -4,7 +4,6 @@
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPostFXBloomPass.h"
@@ -17,17 +16,11 @@
 
 int TestViewportsAndChainOrder(int, char*[])
 {
-  const double floorOrigin[3] = { -5, 0, -5 }, floorP1[3] = { 5, 0, -5 }, floorP2[3] = { -5, 0, 5 };
-  const double wallOrigin[3] = { -5, 0, -2 }, wallP1[3] = { 5, 0, -2 }, wallP2[3] = { -5, 6, -2 };
   vtkNew<vtkRenderer> left, right;
   left->SetViewport(0.0, 0.0, 0.5, 1.0);
   right->SetViewport(0.5, 0.0, 1.0, 1.0);
   right->SetBackground(0.0, 1.0, 0.0);
-  left->AddActor(PostFXTest::MakePlane(floorOrigin, floorP1, floorP2));
-  left->AddActor(PostFXTest::MakePlane(wallOrigin, wallP1, wallP2));
-  left->GetActiveCamera()->SetPosition(0, 4, 8);
-  left->GetActiveCamera()->SetFocalPoint(0, 0, -2);
-  left->ResetCameraClippingRange();
+  PostFXTest::AddCreaseScene(left);
   vtkNew<vtkRenderStepsPass> steps;
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetDelegatePass(steps);

@@ -409,6 +409,17 @@ ReferenceImages ComputeReferenceAO(
   return images;
 }
 
+DefaultSceneReference::DefaultSceneReference(int width, int height, int raysPerPixel)
+{
+  this->Radius = PostFXDemo::BuildDefaultScene(this->Renderer);
+  this->Window = MakeWindow(this->Renderer, width, height);
+  this->AO->SetDelegatePass(this->Steps);
+  this->AO->SetRadius(this->Radius);
+  this->Renderer->SetPass(this->AO);
+  this->Window->Render(); // the camera as rendered, for the reference
+  this->Reference = ComputeReferenceAO(this->Renderer, width, height, this->Radius, raysPerPixel);
+}
+
 void PixelRay(vtkRenderer* renderer, int width, int height, int i, int j, double origin[3],
   double direction[3])
 {

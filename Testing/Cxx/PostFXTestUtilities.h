@@ -170,6 +170,23 @@ ReferenceImages ComputeReferenceAO(
   vtkRenderer* renderer, int width, int height, double radius, int raysPerPixel);
 
 /**
+ * The set-up of the tests that compare AO with the reference on the default
+ * scene: the scene in a width x height window under render steps -> a
+ * vtkPostFXSSAOPass (its defaults, the scene's radius), rendered once, and the
+ * reference AO (`raysPerPixel` rays) for the camera as rendered.
+ */
+struct DefaultSceneReference
+{
+  DefaultSceneReference(int width, int height, int raysPerPixel);
+  vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkPostFXSSAOPass> AO;
+  double Radius = 0.0;
+  ReferenceImages Reference;
+};
+
+/**
  * The world-space ray through the centre of pixel (i, j) (row 0 at the bottom)
  * of a width x height view of the renderer's active camera, built from the
  * camera's composite projection as the GPU uses it: `origin` on the near

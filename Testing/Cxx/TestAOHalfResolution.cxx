@@ -212,21 +212,15 @@ double BleedOntoFloatingSphere(int method, bool halfResolution)
 
 int TestAOHalfResolution(int, char*[])
 {
-  vtkNew<vtkRenderer> renderer;
-  const double radius = PostFXDemo::BuildDefaultScene(renderer);
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetDelegatePass(steps);
-  ao->SetRadius(radius);
-  ao->ReuseUnchangedOcclusionOff(); // every timed frame computes
-  renderer->SetPass(ao);
-  window->Render(); // the camera as rendered, for the reference
-
-  const PostFXTest::ReferenceImages reference =
-    PostFXTest::ComputeReferenceAO(renderer, Width, Height, radius, 256);
+  PostFXTest::DefaultSceneReference scene(Width, Height, 256);
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
+  vtkPostFXSSAOPass* ao = scene.AO;
+  const double radius = scene.Radius;
+  const PostFXTest::ReferenceImages& reference = scene.Reference;
   vtkImageData* referenceOcclusion = reference.Occlusion;
   vtkImageData* mask = reference.Covered;
+  ao->ReuseUnchangedOcclusionOff(); // every timed frame computes
 
   vtkSmartPointer<vtkImageData> silhouettes = SilhouetteMask(
     window, renderer, reference.Covered->GetPointData()->GetScalars(), radius);

@@ -187,18 +187,12 @@ bool CheckBookkeeping(vtkRenderWindow* window, vtkRenderer* renderer, vtkPostFXS
 
 int TestAOProgressiveConverges(int, char*[])
 {
-  vtkNew<vtkRenderer> renderer;
-  const double radius = PostFXDemo::BuildDefaultScene(renderer);
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetDelegatePass(steps);
-  ao->SetRadius(radius);
-  renderer->SetPass(ao);
-  window->Render(); // the camera as rendered, for the reference
-
-  const PostFXTest::ReferenceImages reference =
-    PostFXTest::ComputeReferenceAO(renderer, Width, Height, radius, 1024);
+  PostFXTest::DefaultSceneReference scene(Width, Height, 1024);
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
+  vtkPostFXSSAOPass* ao = scene.AO;
+  const double radius = scene.Radius;
+  const PostFXTest::ReferenceImages& reference = scene.Reference;
   vtkImageData* referenceOcclusion = reference.Occlusion;
   vtkImageData* mask = reference.Covered;
 

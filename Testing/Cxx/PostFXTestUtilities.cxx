@@ -409,6 +409,20 @@ ReferenceImages ComputeReferenceAO(
   return images;
 }
 
+vtkSmartPointer<vtkImageData> RenderOcclusion(
+  vtkRenderWindow* window, vtkPostFXSSAOPass* ao, const AOConfiguration& c)
+{
+  ao->SetMethod(c.Method);
+  ao->SetHalfResolution(c.HalfResolution);
+  window->Render();
+  vtkNew<vtkImageData> occlusion;
+  if (!Check(ao->ReadOcclusion(occlusion), "occlusion read back"))
+  {
+    return nullptr;
+  }
+  return occlusion.GetPointer();
+}
+
 DefaultSceneReference::DefaultSceneReference(int width, int height, int raysPerPixel)
 {
   this->Radius = PostFXDemo::BuildDefaultScene(this->Renderer);

@@ -158,6 +158,13 @@ struct AOConfiguration
 std::vector<AOConfiguration> AOConfigurations();
 
 /**
+ * Switch `ao` to configuration `c`, render one frame and read the occlusion
+ * back; nullptr (and a failed check printed) when it cannot be read.
+ */
+vtkSmartPointer<vtkImageData> RenderOcclusion(
+  vtkRenderWindow* window, vtkPostFXSSAOPass* ao, const AOConfiguration& c);
+
+/**
  * The ray-traced reference AO (vtkPostFXReferenceAO) of the renderer's scene,
  * as two one-component images: the occlusion and the pixels it covers.
  */

@@ -96,11 +96,12 @@ int TestAOGrazingPlaneUnoccluded(int, char*[])
     for (const PostFXTest::AOConfiguration& c : PostFXTest::AOConfigurations())
     {
       const int method = c.Method;
-      ao->SetMethod(method);
-      ao->SetHalfResolution(c.HalfResolution);
-      window->Render();
-      vtkNew<vtkImageData> occlusion;
-      ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
+      vtkSmartPointer<vtkImageData> occlusion = PostFXTest::RenderOcclusion(window, ao, c);
+      if (!occlusion)
+      {
+        ok = false;
+        continue;
+      }
       vtkDataArray* values = occlusion->GetPointData()->GetScalars();
       double sum = 0.0, max = 0.0;
       for (vtkIdType index : plane)

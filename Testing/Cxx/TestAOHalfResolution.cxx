@@ -213,17 +213,10 @@ double BleedOntoFloatingSphere(int method, bool halfResolution)
 int TestAOHalfResolution(int, char*[])
 {
   PostFXTest::DefaultSceneReference scene(Width, Height, 256);
-  vtkRenderer* renderer = scene.Renderer;
-  vtkRenderWindow* window = scene.Window;
-  vtkPostFXSSAOPass* ao = scene.AO;
-  const double radius = scene.Radius;
-  const PostFXTest::ReferenceImages& reference = scene.Reference;
-  vtkImageData* referenceOcclusion = reference.Occlusion;
-  vtkImageData* mask = reference.Covered;
-  ao->ReuseUnchangedOcclusionOff(); // every timed frame computes
+  scene.AO->ReuseUnchangedOcclusionOff(); // every timed frame computes
 
   vtkSmartPointer<vtkImageData> silhouettes = SilhouetteMask(
-    window, renderer, reference.Covered->GetPointData()->GetScalars(), radius);
+    scene.Window, scene.Renderer, scene.Reference.Covered->GetPointData()->GetScalars(), scene.Radius);
   std::cout << "silhouette pixels: "
             << PostFXTest::Measure(silhouettes, 0, 0, Width - 1, Height - 1).Mean * Width * Height
             << "\n";
@@ -231,11 +224,11 @@ int TestAOHalfResolution(int, char*[])
   bool ok = true;
   for (int method : PostFXTest::AOMethods())
   {
-    ao->SetMethod(method);
-    ao->HalfResolutionOff();
-    const Result full = Measure(window, ao, referenceOcclusion, mask, silhouettes);
-    ao->HalfResolutionOn();
-    const Result half = Measure(window, ao, referenceOcclusion, mask, silhouettes);
+    scene.AO->SetMethod(method);
+    scene.AO->HalfResolutionOff();
+    const Result full = Measure(scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, silhouettes);
+    scene.AO->HalfResolutionOn();
+    const Result half = Measure(scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, silhouettes);
     std::cout << std::fixed << std::setprecision(4) << vtkPostFXSSAOPass::GetMethodName(method)
               << ": RMSE full " << full.RMSE << ", half " << half.RMSE << " ("
               << std::setprecision(2) << half.RMSE / full.RMSE << "x); at silhouettes " << std::setprecision(4)
@@ -252,15 +245,15 @@ int TestAOHalfResolution(int, char*[])
   // as it draws, ReadOcclusion through a separate full-size pass with the same
   // shader code. The OcclusionOnly view (1 - occlusion as gray, 8 bits) must
   // match ReadOcclusion at every pixel, for every method.
-  ao->SetOutputModeToOcclusionOnly();
+  scene.AO->SetOutputModeToOcclusionOnly();
   for (int method : PostFXTest::AOMethods())
   {
-    ao->SetMethod(method);
-    window->Render();
+    scene.AO->SetMethod(method);
+    scene.Window->Render();
     vtkNew<vtkImageData> occlusion;
-    ao->ReadOcclusion(occlusion);
+    scene.AO->ReadOcclusion(occlusion);
     vtkNew<vtkFloatArray> shown;
-    window->GetRGBAPixelData(0, 0, Width - 1, Height - 1, 0, shown);
+    scene.Window->GetRGBAPixelData(0, 0, Width - 1, Height - 1, 0, shown);
     vtkDataArray* read = occlusion->GetPointData()->GetScalars();
     double largest = 0.0;
     for (vtkIdType i = 0; i < Width * Height; ++i)
@@ -272,26 +265,26 @@ int TestAOHalfResolution(int, char*[])
               << largest << "\n";
     ok &= PostFXTest::Check(largest <= 1.0 / 255.0, "the composite shows the occlusion ReadOcclusion returns");
   }
-  ao->SetOutputModeToComposite();
+  scene.AO->SetOutputModeToComposite();
 
   // Progressive mode averages at half resolution and upsamples the average.
-  ao->SetMethodToHorizon();
-  ao->ReuseUnchangedOcclusionOn();
-  ao->ProgressiveOn();
+  scene.AO->SetMethodToHorizon();
+  scene.AO->ReuseUnchangedOcclusionOn();
+  scene.AO->ProgressiveOn();
   std::vector<double> progressive;
   for (int frame = 0; frame < 8; ++frame)
   {
-    window->Render();
+    scene.Window->Render();
     vtkNew<vtkImageData> occlusion;
-    ao->ReadOcclusion(occlusion);
-    progressive.push_back(RMSE(occlusion, referenceOcclusion, mask));
+    scene.AO->ReadOcclusion(occlusion);
+    progressive.push_back(RMSE(occlusion, scene.Reference.Occlusion, scene.Reference.Covered));
   }
   std::cout << "Horizon half resolution, progressive: RMSE " << std::setprecision(4)
             << progressive.front() << " (1 frame) -> " << progressive.back() << " (8 frames)\n";
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 8, "half resolution accumulates");
+  ok &= PostFXTest::Check(scene.AO->GetNumberOfAccumulatedFrames() == 8, "half resolution accumulates");
   ok &= PostFXTest::Check(
     progressive.back() <= progressive.front() + 0.001, "and does not get worse with frames");
-  ao->ProgressiveOff();
+  scene.AO->ProgressiveOff();
 
   for (int method : { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::Horizon })
   {
@@ -301,8 +294,8 @@ int TestAOHalfResolution(int, char*[])
               << std::setprecision(4) << full << " full, " << half << " half resolution\n";
     ok &= PostFXTest::Check(half < 0.05, "half resolution: no occlusion across the silhouette");
   }
-  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
-  renderer->SetPass(nullptr);
-  ao->ReleaseGraphicsResources(window);
+  ok &= PostFXTest::CountGLErrors(scene.Window, "after rendering") == 0;
+  scene.Renderer->SetPass(nullptr);
+  scene.AO->ReleaseGraphicsResources(scene.Window);
   return ok ? 0 : 1;
 }

@@ -221,11 +221,12 @@ int TestAONoHaloOnDistantWall(int, char*[])
     for (const PostFXTest::AOConfiguration& c : PostFXTest::AOConfigurations())
     {
       const int method = c.Method;
-      ao->SetMethod(method);
-      ao->SetHalfResolution(c.HalfResolution);
-      window->Render();
-      vtkNew<vtkImageData> occlusion;
-      ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
+      vtkSmartPointer<vtkImageData> occlusion = PostFXTest::RenderOcclusion(window, ao, c);
+      if (!occlusion)
+      {
+        ok = false;
+        continue;
+      }
       const Bound all = Measure(occlusion, wall.Interior);
       const Bound band = Measure(occlusion, wall.Band);
       const Bound border = Measure(occlusion, wall.Border);

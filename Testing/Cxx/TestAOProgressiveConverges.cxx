@@ -188,19 +188,12 @@ bool CheckBookkeeping(vtkRenderWindow* window, vtkRenderer* renderer, vtkPostFXS
 int TestAOProgressiveConverges(int, char*[])
 {
   PostFXTest::DefaultSceneReference scene(Width, Height, 1024);
-  vtkRenderer* renderer = scene.Renderer;
-  vtkRenderWindow* window = scene.Window;
-  vtkPostFXSSAOPass* ao = scene.AO;
-  const double radius = scene.Radius;
-  const PostFXTest::ReferenceImages& reference = scene.Reference;
-  vtkImageData* referenceOcclusion = reference.Occlusion;
-  vtkImageData* mask = reference.Covered;
 
   bool ok = true;
   for (int method : PostFXTest::AOMethods())
   {
-    ao->SetMethod(method);
-    ok &= CheckBookkeeping(window, renderer, ao);
+    scene.AO->SetMethod(method);
+    ok &= CheckBookkeeping(scene.Window, scene.Renderer, scene.AO);
     // Blur off too for the accurate methods, where it is the noisier choice.
     for (bool blur : { true, false })
     {
@@ -208,8 +201,8 @@ int TestAOProgressiveConverges(int, char*[])
       {
         continue;
       }
-      ao->SetBlur(blur);
-      const Curves c = Converge(window, ao, referenceOcclusion, mask, ok);
+      scene.AO->SetBlur(blur);
+      const Curves c = Converge(scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, ok);
       std::cout << std::fixed << std::setprecision(4) << vtkPostFXSSAOPass::GetMethodName(method)
                 << (blur ? " blur:   " : " no blur:") << " vs reference " << c.Reference[0]
                 << " -> " << c.Reference[3] << " (4) -> " << c.Reference[Frames - 1] << " (16), "
@@ -219,10 +212,10 @@ int TestAOProgressiveConverges(int, char*[])
                 << std::setprecision(2) << c.Noise[Frames - 1] / c.Noise[0] << "x\n";
       ok &= CheckCurves(c);
     }
-    ao->SetBlur(true);
+    scene.AO->SetBlur(true);
   }
-  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
-  renderer->SetPass(nullptr);
-  ao->ReleaseGraphicsResources(window);
+  ok &= PostFXTest::CountGLErrors(scene.Window, "after rendering") == 0;
+  scene.Renderer->SetPass(nullptr);
+  scene.AO->ReleaseGraphicsResources(scene.Window);
   return ok ? 0 : 1;
 }

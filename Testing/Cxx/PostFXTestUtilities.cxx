@@ -423,6 +423,37 @@ vtkSmartPointer<vtkImageData> RenderOcclusion(
   return occlusion.GetPointer();
 }
 
+bool ForEachConfiguration(vtkRenderWindow* window, vtkPostFXSSAOPass* ao,
+  const std::vector<AOConfiguration>& configurations,
+  const std::function<bool(const AOConfiguration&, vtkImageData*)>& check)
+{
+  bool ok = true;
+  for (const AOConfiguration& c : configurations)
+  {
+    vtkSmartPointer<vtkImageData> occlusion = RenderOcclusion(window, ao, c);
+    ok &= occlusion && check(c, occlusion);
+  }
+  return ok;
+}
+
+AOView::AOView(vtkRenderer* renderer, int width, int height, double radius)
+{
+  this->Window = MakeWindow(renderer, width, height);
+  this->AO->SetDelegatePass(this->Steps);
+  this->AO->SetRadius(radius);
+  renderer->SetPass(this->AO);
+}
+
+double MaskedRMSE(vtkImageData* image, vtkImageData* reference, vtkImageData* mask)
+{
+  vtkNew<vtkPostFXImageError> error;
+  error->SetInputData(image);
+  error->SetReferenceData(reference);
+  error->SetMaskData(mask);
+  error->Update();
+  return error->GetRMSE();
+}
+
 DefaultSceneReference::DefaultSceneReference(int width, int height, int raysPerPixel)
 {
   this->Radius = PostFXDemo::BuildDefaultScene(this->Renderer);

@@ -9,6 +9,7 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -163,6 +164,29 @@ std::vector<AOConfiguration> AOConfigurations();
  */
 vtkSmartPointer<vtkImageData> RenderOcclusion(
   vtkRenderWindow* window, vtkPostFXSSAOPass* ao, const AOConfiguration& c);
+
+/**
+ * RenderOcclusion for each of `configurations`, handing each image to
+ * `check`; true when every image was read and every check passed.
+ */
+bool ForEachConfiguration(vtkRenderWindow* window, vtkPostFXSSAOPass* ao,
+  const std::vector<AOConfiguration>& configurations,
+  const std::function<bool(const AOConfiguration&, vtkImageData*)>& check);
+
+/**
+ * A width x height window showing `renderer` through render steps ->
+ * vtkPostFXSSAOPass (its defaults) at AO radius `radius`, set on the renderer.
+ */
+struct AOView
+{
+  AOView(vtkRenderer* renderer, int width, int height, double radius);
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkPostFXSSAOPass> AO;
+};
+
+/** RMSE of `image` against `reference` over the pixels where `mask` is 1. */
+double MaskedRMSE(vtkImageData* image, vtkImageData* reference, vtkImageData* mask);
 
 /**
  * The ray-traced reference AO (vtkPostFXReferenceAO) of the renderer's scene,

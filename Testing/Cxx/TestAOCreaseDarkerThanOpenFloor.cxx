@@ -19,12 +19,9 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
   PostFXTest::AddCreaseScene(renderer);
 
   const int size = 200;
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, size, size);
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetDelegatePass(steps);
-  ao->SetRadius(1.0);
-  renderer->SetPass(ao);
+  PostFXTest::AOView view(renderer, size, size, 1.0);
+  vtkRenderWindow* window = view.Window;
+  vtkPostFXSSAOPass* ao = view.AO;
 
   // The crease: project the floor/wall line (y = 0, z = -2) to find its row.
   double crease[4] = { 0, 0, -2, 1 };
@@ -38,10 +35,11 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
   bool ok = true;
   for (int method : PostFXTest::AOMethods())
   {
-    ao->SetMethod(method);
-    window->Render();
-    vtkNew<vtkImageData> occlusion;
-    ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
+    vtkSmartPointer<vtkImageData> occlusion = PostFXTest::RenderOcclusion(window, ao, { method, false });
+    if (!occlusion)
+    {
+      return 1;
+    }
     // Floor rows just below the crease versus rows near the bottom of the image.
     PostFXTest::Statistics nearCrease =
       PostFXTest::Measure(occlusion, 60, creaseRow - 8, 140, creaseRow - 2);

@@ -25,12 +25,9 @@ int TestAOFacingPlaneUnoccluded(int, char*[])
   camera->SetViewUp(0, 1, 0);
 
   const int size = 128;
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, size, size);
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetDelegatePass(steps);
-  ao->SetRadius(0.5);
-  renderer->SetPass(ao);
+  PostFXTest::AOView view(renderer, size, size, 0.5);
+  vtkRenderWindow* window = view.Window;
+  vtkPostFXSSAOPass* ao = view.AO;
 
   bool ok = true;
   for (int parallel : { 0, 1 })
@@ -40,10 +37,12 @@ int TestAOFacingPlaneUnoccluded(int, char*[])
     renderer->ResetCameraClippingRange();
     for (int method : PostFXTest::AOMethods())
     {
-      ao->SetMethod(method);
-      window->Render();
-      vtkNew<vtkImageData> occlusion;
-      ok &= PostFXTest::Check(ao->ReadOcclusion(occlusion), "occlusion read back");
+      vtkSmartPointer<vtkImageData> occlusion =
+        PostFXTest::RenderOcclusion(window, ao, { method, false });
+      if (!occlusion)
+      {
+        return 1;
+      }
       // The plane covers the whole view in both projections.
       PostFXTest::Statistics stats = PostFXTest::Measure(occlusion, 0, 0, size - 1, size - 1);
       std::cout << vtkPostFXSSAOPass::GetMethodName(method)

@@ -74,12 +74,9 @@ int TestAOGrazingPlaneUnoccluded(int, char*[])
   const double origin[3] = { -HalfSize, 0, -HalfSize }, p1[3] = { HalfSize, 0, -HalfSize },
                p2[3] = { -HalfSize, 0, HalfSize };
   renderer->AddActor(PostFXTest::MakePlane(origin, p1, p2));
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetDelegatePass(steps);
-  ao->SetRadius(AORadius);
-  renderer->SetPass(ao);
+  PostFXTest::AOView view(renderer, Width, Height, AORadius);
+  vtkRenderWindow* window = view.Window;
+  vtkPostFXSSAOPass* ao = view.AO;
 
   bool ok = true;
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -93,15 +90,8 @@ int TestAOGrazingPlaneUnoccluded(int, char*[])
     window->Render(); // the clipping range and aspect as rendered
     const std::vector<vtkIdType> plane = PlanePixels(renderer);
     ok &= PostFXTest::Check(plane.size() > Width * Height / 3, "the plane fills the lower half");
-    for (const PostFXTest::AOConfiguration& c : PostFXTest::AOConfigurations())
-    {
-      const int method = c.Method;
-      vtkSmartPointer<vtkImageData> occlusion = PostFXTest::RenderOcclusion(window, ao, c);
-      if (!occlusion)
-      {
-        ok = false;
-        continue;
-      }
+    const auto checkPlane = [&](const PostFXTest::AOConfiguration& c, vtkImageData* occlusion) {
+      bool planeOk = true;
       vtkDataArray* values = occlusion->GetPointData()->GetScalars();
       double sum = 0.0, max = 0.0;
       for (vtkIdType index : plane)
@@ -111,20 +101,22 @@ int TestAOGrazingPlaneUnoccluded(int, char*[])
         max = std::max(max, v);
       }
       const double mean = sum / plane.size();
-      std::cout << degrees << " deg, " << vtkPostFXSSAOPass::GetMethodName(method)
+      std::cout << degrees << " deg, " << vtkPostFXSSAOPass::GetMethodName(c.Method)
                 << (c.HalfResolution ? " half resolution" : "") << ": mean " << mean
                 << ", max " << max << " over " << plane.size() << " plane pixels\n";
-      ok &= PostFXTest::Check(std::isfinite(mean), "finite occlusion");
-      if (method == vtkPostFXSSAOPass::Hemisphere && c.HalfResolution)
+      planeOk &= PostFXTest::Check(std::isfinite(mean), "finite occlusion");
+      if (c.Method == vtkPostFXSSAOPass::Hemisphere && c.HalfResolution)
       {
         // Known: misses the target at half resolution (see above); against regressions.
-        ok &= PostFXTest::Check(mean < 0.05, "grazing plane, Hemisphere half resolution: < 0.05");
+        planeOk &= PostFXTest::Check(mean < 0.05, "grazing plane, Hemisphere half resolution: < 0.05");
       }
-      else if (method == vtkPostFXSSAOPass::Hemisphere || method == vtkPostFXSSAOPass::Horizon)
+      else if (c.Method == vtkPostFXSSAOPass::Hemisphere || c.Method == vtkPostFXSSAOPass::Horizon)
       {
-        ok &= PostFXTest::Check(mean < 0.02, "grazing plane: mean AO < 0.02");
+        planeOk &= PostFXTest::Check(mean < 0.02, "grazing plane: mean AO < 0.02");
       }
-    }
+      return planeOk;
+    };
+    ok &= PostFXTest::ForEachConfiguration(window, ao, PostFXTest::AOConfigurations(), checkPlane);
   }
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);

@@ -28,7 +28,6 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkPostFXImageError.h"
 #include "vtkPostFXReferenceAO.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderStepsPass.h"
@@ -88,16 +87,6 @@ vtkSmartPointer<vtkImageData> SilhouetteMask(
   return image;
 }
 
-double RMSE(vtkImageData* image, vtkImageData* reference, vtkImageData* mask)
-{
-  vtkNew<vtkPostFXImageError> error;
-  error->SetInputData(image);
-  error->SetReferenceData(reference);
-  error->SetMaskData(mask);
-  error->Update();
-  return error->GetRMSE();
-}
-
 struct Result
 {
   double RMSE = 0.0;
@@ -140,8 +129,8 @@ Result Measure(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkImageData* ref
     }
   }
   r.Valid &= PostFXTest::Check(background == 0.0, "no occlusion on the background");
-  r.RMSE = RMSE(occlusion, reference, mask);
-  r.SilhouetteRMSE = RMSE(occlusion, reference, silhouettes);
+  r.RMSE = PostFXTest::MaskedRMSE(occlusion, reference, mask);
+  r.SilhouetteRMSE = PostFXTest::MaskedRMSE(occlusion, reference, silhouettes);
   return r;
 }
 }
@@ -168,17 +157,13 @@ double BleedOntoFloatingSphere(int method, bool halfResolution)
   renderer->ResetCameraClippingRange();
 
   const int size = 200;
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, size, size);
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetDelegatePass(steps);
-  ao->SetRadius(1.0);
-  ao->SetMethod(method);
-  ao->SetHalfResolution(halfResolution);
-  renderer->SetPass(ao);
-  window->Render();
-  vtkNew<vtkImageData> occlusion;
-  ao->ReadOcclusion(occlusion);
+  PostFXTest::AOView view(renderer, size, size, 1.0);
+  vtkSmartPointer<vtkImageData> occlusion =
+    PostFXTest::RenderOcclusion(view.Window, view.AO, { method, halfResolution });
+  if (!occlusion)
+  {
+    return 1.0; // fails the caller's bound
+  }
   vtkDataArray* values = occlusion->GetPointData()->GetScalars();
   double max = 0.0;
   for (int j = 0; j < size; ++j)
@@ -206,7 +191,7 @@ double BleedOntoFloatingSphere(int method, bool halfResolution)
     }
   }
   renderer->SetPass(nullptr);
-  ao->ReleaseGraphicsResources(window);
+  view.AO->ReleaseGraphicsResources(view.Window);
   return max;
 }
 
@@ -277,7 +262,7 @@ int TestAOHalfResolution(int, char*[])
     scene.Window->Render();
     vtkNew<vtkImageData> occlusion;
     scene.AO->ReadOcclusion(occlusion);
-    progressive.push_back(RMSE(occlusion, scene.Reference.Occlusion, scene.Reference.Covered));
+    progressive.push_back(PostFXTest::MaskedRMSE(occlusion, scene.Reference.Occlusion, scene.Reference.Covered));
   }
   std::cout << "Horizon half resolution, progressive: RMSE " << std::setprecision(4)
             << progressive.front() << " (1 frame) -> " << progressive.back() << " (8 frames)\n";

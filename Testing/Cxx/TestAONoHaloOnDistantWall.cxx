@@ -205,12 +205,9 @@ int TestAONoHaloOnDistantWall(int, char*[])
     camera->SetViewUp(0, 1, 0);
     renderer->ResetCameraClippingRange();
 
-    vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
-    vtkNew<vtkRenderStepsPass> steps;
-    vtkNew<vtkPostFXSSAOPass> ao;
-    ao->SetDelegatePass(steps);
-    ao->SetRadius(AORadius);
-    renderer->SetPass(ao);
+    PostFXTest::AOView view(renderer, Width, Height, AORadius);
+    vtkRenderWindow* window = view.Window;
+    vtkPostFXSSAOPass* ao = view.AO;
     window->Render(); // the camera's aspect and clipping range as rendered
 
     const WallPixels wall = ClassifyWall(renderer, wallZ, half);
@@ -218,23 +215,16 @@ int TestAONoHaloOnDistantWall(int, char*[])
               << wall.Band.size() << " in the band), " << wall.Border.size() << " border\n";
     ok &= PostFXTest::Check(wall.Interior.size() > 15000 && wall.Band.size() > 1500,
       "the wall fills the view around the sphere");
-    for (const PostFXTest::AOConfiguration& c : PostFXTest::AOConfigurations())
-    {
-      const int method = c.Method;
-      vtkSmartPointer<vtkImageData> occlusion = PostFXTest::RenderOcclusion(window, ao, c);
-      if (!occlusion)
-      {
-        ok = false;
-        continue;
-      }
+    const auto checkHalo = [&](const PostFXTest::AOConfiguration& c, vtkImageData* occlusion) {
       const Bound all = Measure(occlusion, wall.Interior);
       const Bound band = Measure(occlusion, wall.Band);
       const Bound border = Measure(occlusion, wall.Border);
-      std::cout << "gap " << gapInRadii << " R, " << vtkPostFXSSAOPass::GetMethodName(method)
+      std::cout << "gap " << gapInRadii << " R, " << vtkPostFXSSAOPass::GetMethodName(c.Method)
                 << (c.HalfResolution ? " half resolution" : "") << ": interior "
                 << all << ", band " << band << ", border " << border << "\n";
-      ok &= PostFXTest::Check(CheckBounds(c, all, band, border), "halo bounds");
-    }
+      return PostFXTest::Check(CheckBounds(c, all, band, border), "halo bounds");
+    };
+    ok &= PostFXTest::ForEachConfiguration(window, ao, PostFXTest::AOConfigurations(), checkHalo);
     ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
     renderer->SetPass(nullptr);
     ao->ReleaseGraphicsResources(window);

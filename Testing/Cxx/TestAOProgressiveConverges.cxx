@@ -26,7 +26,6 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkPostFXImageError.h"
 #include "vtkPostFXReferenceAO.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderStepsPass.h"
@@ -50,16 +49,6 @@ vtkSmartPointer<vtkImageData> Occlusion(vtkPostFXSSAOPass* ao)
   vtkNew<vtkImageData> image;
   ao->ReadOcclusion(image);
   return image;
-}
-
-double RMSE(vtkImageData* image, vtkImageData* reference, vtkImageData* mask)
-{
-  vtkNew<vtkPostFXImageError> error;
-  error->SetInputData(image);
-  error->SetReferenceData(reference);
-  error->SetMaskData(mask);
-  error->Update();
-  return error->GetRMSE();
 }
 
 bool Identical(vtkImageData* a, vtkImageData* b)
@@ -102,8 +91,8 @@ Curves Converge(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkImageData* re
   Curves c;
   for (vtkImageData* average : averages)
   {
-    c.Reference.push_back(RMSE(average, reference, mask));
-    c.Noise.push_back(RMSE(average, converged, mask));
+    c.Reference.push_back(PostFXTest::MaskedRMSE(average, reference, mask));
+    c.Noise.push_back(PostFXTest::MaskedRMSE(average, converged, mask));
   }
   return c;
 }

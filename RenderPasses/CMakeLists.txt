@@ -48,3 +48,6 @@ vtk_module_add_module(PostFX::RenderPasses
   NOWRAP_CLASSES  ${nowrap_classes}
   SOURCES         ${shader_sources}
   PRIVATE_HEADERS ${shader_headers})
+# GLM (header-only) is used in vtkPostFXMath.cxx only, never in a header, so it
+# stays out of the exported targets.
+vtk_module_link(PostFX::RenderPasses PRIVATE "$<BUILD_INTERFACE:glm::glm>")

@@ -3,6 +3,9 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -53,10 +56,11 @@ void vtkPostFXMath::ViewPosition(
 void vtkPostFXMath::ViewPositionAtDistance(
   const Projection& p, double u, double v, double depth, double position[3])
 {
-  const double scale = p.Parallel ? 1.0 : depth;
-  position[0] = (2.0 * u - 1.0 + p.XCenter) / p.XScale * scale;
-  position[1] = (2.0 * v - 1.0 + p.YCenter) / p.YScale * scale;
-  position[2] = -depth;
+  // Line for line viewPosition() of vtkPostFXGBufferReadFS.glsl.
+  const glm::dvec2 uv(u, v), center(p.XCenter, p.YCenter), scale(p.XScale, p.YScale);
+  const glm::dvec2 xy = (2.0 * uv - 1.0 + center) / scale;
+  const glm::dvec3 result(p.Parallel ? xy : xy * depth, -depth);
+  std::copy_n(glm::value_ptr(result), 3, position);
 }
 
 //------------------------------------------------------------------------------

@@ -2,9 +2,18 @@
  * @class   vtkPostFXMath
  * @brief   CPU-side math shared by the PostFX passes and their tests.
  *
- * The GLSL in shaders/gbuffer_read.glsl mirrors LinearDepth() and
- * ViewPosition() exactly; the unit tests check these C++ twins against
- * closed forms, so a change to one must be made to the other.
+ * The shaders get the same Projection terms as uniforms (from vtkPostFXQuad and
+ * vtkPostFXGBufferPass), and these functions are their CPU twins, so a change
+ * to one must be made to the other:
+ * - ViewPositionAtDistance() is viewPosition() of
+ *   shaders/vtkPostFXGBufferReadFS.glsl, which takes the stored depth code and
+ *   turns it into the distance first (linearDepth(): 1/code, or code for
+ *   parallel cameras);
+ * - LinearDepth() is postfxViewDepthFromWindow() of
+ *   shaders/vtkPostFXGBufferDepthCodeFS.glsl, the fallback for mapper shaders
+ *   without a view-space position; ViewPosition() combines the two and has no
+ *   GLSL twin (no shader rebuilds positions from window depth).
+ * The unit tests check them against GLM's projection of the same camera.
  */
 #ifndef vtkPostFXMath_h
 #define vtkPostFXMath_h

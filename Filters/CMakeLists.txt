@@ -6,4 +6,6 @@ vtk_module_add_module(PostFX::Filters
   CLASSES ${classes})
 # Embree traces the reference AO; it is an implementation detail of the shared
 # library, so downstream projects need neither its headers nor its package.
-vtk_module_link(PostFX::Filters PRIVATE embree)
+# GLM (header-only) is used in the sources only: BUILD_INTERFACE keeps it out of
+# the exported targets, static builds included.
+vtk_module_link(PostFX::Filters PRIVATE embree "$<BUILD_INTERFACE:glm::glm>")

@@ -28,6 +28,8 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -41,29 +43,11 @@ vtkCxxSetObjectMacro(vtkPostFXReferenceAO, Renderer, vtkRenderer);
 
 namespace
 {
-struct Vec3
+using glm::dvec3;
+
+double MaxAbs(const dvec3& a)
 {
-  double X, Y, Z;
-};
-Vec3 operator+(const Vec3& a, const Vec3& b)
-{
-  return { a.X + b.X, a.Y + b.Y, a.Z + b.Z };
-}
-Vec3 operator-(const Vec3& a, const Vec3& b)
-{
-  return { a.X - b.X, a.Y - b.Y, a.Z - b.Z };
-}
-Vec3 operator*(double s, const Vec3& a)
-{
-  return { s * a.X, s * a.Y, s * a.Z };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a.X * b.X + a.Y * b.Y + a.Z * b.Z;
-}
-double MaxAbs(const Vec3& a)
-{
-  return std::max({ std::abs(a.X), std::abs(a.Y), std::abs(a.Z) });
+  return std::max({ std::abs(a.x), std::abs(a.y), std::abs(a.z) });
 }
 
 /**
@@ -99,16 +83,19 @@ private:
 };
 
 /**
- * A right-handed orthonormal basis (t, b, n) around the unit vector n, stable
- * for every n (Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 2017).
+ * The tangent frame of the unit vector n: the columns (t, b, n) are a
+ * right-handed orthonormal basis, stable for every n (Duff et al., "Building an
+ * Orthonormal Basis, Revisited", JCGT 2017); it maps tangent space (z along n)
+ * to world space.
  */
-void OrthonormalBasis(const Vec3& n, Vec3& t, Vec3& b)
+glm::dmat3 TangentFrame(const dvec3& n)
 {
-  const double sign = std::copysign(1.0, n.Z);
-  const double a = -1.0 / (sign + n.Z);
-  const double c = n.X * n.Y * a;
-  t = { 1.0 + sign * n.X * n.X * a, sign * c, -sign * n.X };
-  b = { c, sign + n.Y * n.Y * a, -n.Y };
+  const double sign = std::copysign(1.0, n.z);
+  const double a = -1.0 / (sign + n.z);
+  const double c = n.x * n.y * a;
+  const dvec3 t(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
+  const dvec3 b(c, sign + n.y * n.y * a, -n.y);
+  return glm::dmat3(t, b, n);
 }
 
 /**
@@ -145,8 +132,8 @@ void ForEachVisibleActor(vtkRenderer* renderer, Visit&& visit)
 /** The scene's opaque triangles in world coordinates, merged into one mesh. */
 struct TriangleMesh
 {
-  std::vector<float> Points;            // x, y, z per vertex
-  std::vector<std::uint32_t> Triangles; // three vertex indices per triangle
+  std::vector<glm::vec3> Points;     // Embree's RTC_FORMAT_FLOAT3 vertices
+  std::vector<glm::uvec3> Triangles; // and RTC_FORMAT_UINT3 triangles
 
   /** Appends the polygons and strips of the polydata; false if indices would overflow. */
   bool Append(vtkPolyData* input, vtkMatrix4x4* toWorld)
@@ -162,7 +149,7 @@ struct TriangleMesh
     {
       return true;
     }
-    const vtkIdType first = static_cast<vtkIdType>(this->Points.size() / 3);
+    const vtkIdType first = static_cast<vtkIdType>(this->Points.size());
     const vtkIdType count = points->GetNumberOfPoints();
     if (first + count > std::numeric_limits<std::uint32_t>::max())
     {
@@ -172,17 +159,12 @@ struct TriangleMesh
     for (vtkIdType k = 0; k < count; ++k)
     {
       double local[4] = { 0.0, 0.0, 0.0, 1.0 };
-      double world[4];
+      glm::dvec4 world;
       points->GetPoint(k, local);
-      toWorld->MultiplyPoint(local, world);
-      bool ok = true;
-      for (int c = 0; c < 3; ++c)
-      {
-        const float value = static_cast<float>(world[c] / world[3]);
-        ok = ok && std::isfinite(value);
-        this->Points.push_back(value);
-      }
-      finite[k] = ok;
+      toWorld->MultiplyPoint(local, glm::value_ptr(world));
+      const glm::vec3 point(dvec3(world) / world.w);
+      this->Points.push_back(point);
+      finite[k] = std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z);
     }
     // Triangles with a NaN or infinite vertex are left out: they have no
     // meaningful surface and Embree's results on them are unspecified.
@@ -194,19 +176,15 @@ struct TriangleMesh
       cell->GetCurrentCell(size, ids);
       if (size == 3 && finite[ids[0]] && finite[ids[1]] && finite[ids[2]])
       {
-        for (int c = 0; c < 3; ++c)
-        {
-          this->Triangles.push_back(static_cast<std::uint32_t>(first + ids[c]));
-        }
+        this->Triangles.emplace_back(first + ids[0], first + ids[1], first + ids[2]);
       }
     }
     return true;
   }
 
-  Vec3 Vertex(std::uint32_t triangle, int corner) const
+  dvec3 Vertex(std::uint32_t triangle, int corner) const
   {
-    const float* p = &this->Points[3 * static_cast<size_t>(this->Triangles[3 * triangle + corner])];
-    return { p[0], p[1], p[2] };
+    return dvec3(this->Points[this->Triangles[triangle][corner]]);
   }
 };
 
@@ -255,16 +233,17 @@ public:
     rtcSetSceneFlags(this->Scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(this->Scene, RTC_BUILD_QUALITY_HIGH);
     RTCGeometry geometry = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    const size_t vertexCount = mesh.Points.size() / 3;
-    const size_t triangleCount = mesh.Triangles.size() / 3;
-    void* vertices = rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertexCount);
+    // GLM's vectors are packed (no SIMD alignment is requested), so the mesh's
+    // arrays are Embree's buffers as they are.
+    static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::uvec3) == 12, "unpadded GLM vectors");
+    void* vertices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+      RTC_FORMAT_FLOAT3, sizeof(glm::vec3), mesh.Points.size());
     void* indices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-      3 * sizeof(std::uint32_t), triangleCount);
+      sizeof(glm::uvec3), mesh.Triangles.size());
     if (vertices && indices)
     {
-      std::copy(mesh.Points.begin(), mesh.Points.end(), static_cast<float*>(vertices));
-      std::copy(mesh.Triangles.begin(), mesh.Triangles.end(), static_cast<std::uint32_t*>(indices));
+      std::copy(mesh.Points.begin(), mesh.Points.end(), static_cast<glm::vec3*>(vertices));
+      std::copy(mesh.Triangles.begin(), mesh.Triangles.end(), static_cast<glm::uvec3*>(indices));
     }
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(this->Scene, geometry);
@@ -294,13 +273,17 @@ struct PixelTracer
   int Rays;
   unsigned int Seed;
 
-  /** World position of the normalized device coordinates (x, y, z). */
-  Vec3 Unproject(double x, double y, double z) const
+  /**
+   * World position of the normalized device coordinates (x, y, z). The product
+   * is VTK's, like the inverse: GLM's mat4 * vec4 adds the four terms pairwise,
+   * which would move the rays by an ulp (docs/design.md, "Dependencies").
+   */
+  dvec3 Unproject(double x, double y, double z) const
   {
     const double ndc[4] = { x, y, z, 1.0 };
-    double world[4];
-    vtkMatrix4x4::MultiplyPoint(this->NDCToWorld, ndc, world);
-    return { world[0] / world[3], world[1] / world[3], world[2] / world[3] };
+    glm::dvec4 world;
+    vtkMatrix4x4::MultiplyPoint(this->NDCToWorld, ndc, glm::value_ptr(world));
+    return dvec3(world) / world.w;
   }
 
   void Trace(vtkIdType pixel, float& occlusion, unsigned char& covered) const
@@ -310,14 +293,14 @@ struct PixelTracer
     const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
     const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
     // From the near to the far clipping plane, as the GPU sees it.
-    const Vec3 origin = this->Unproject(x, y, -1.0);
-    const Vec3 segment = this->Unproject(x, y, 1.0) - origin;
-    const double length = std::sqrt(Dot(segment, segment));
+    const dvec3 origin = this->Unproject(x, y, -1.0);
+    const dvec3 segment = this->Unproject(x, y, 1.0) - origin;
+    const double length = glm::length(segment);
     if (!(length > 0.0) || !std::isfinite(length))
     {
       return;
     }
-    const Vec3 direction = (1.0 / length) * segment;
+    const dvec3 direction = glm::normalize(segment);
 
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -332,15 +315,17 @@ struct PixelTracer
     }
     covered = 1;
 
-    Vec3 normal = { primary.hit.Ng_x, primary.hit.Ng_y, primary.hit.Ng_z };
-    const double normalLength = std::sqrt(Dot(normal, normal));
+    const dvec3 geometric(primary.hit.Ng_x, primary.hit.Ng_y, primary.hit.Ng_z);
+    const double normalLength = glm::length(geometric);
     if (!(normalLength > 0.0) || this->Radius <= 0.0)
     {
       return; // no usable normal, or no radius: no occlusion
     }
-    normal = ((Dot(normal, direction) > 0.0 ? -1.0 : 1.0) / normalLength) * normal;
+    // Unit length, turned to face the viewer (the sign taken before scaling).
+    const double facing = glm::dot(geometric, direction) > 0.0 ? -1.0 : 1.0;
+    const dvec3 normal = (facing / normalLength) * geometric;
     const double t = primary.ray.tfar;
-    const Vec3 p = origin + t * direction;
+    const dvec3 p = origin + t * direction;
 
     // Lift the occlusion rays off the surface so that they cannot hit the
     // triangle they start on. Embree works in float: the hit point, and each
@@ -358,10 +343,9 @@ struct PixelTracer
       scale = std::max(scale, MaxAbs(this->Mesh->Vertex(primary.hit.primID, corner) - p));
     }
     const double epsilon = 1e-4 * this->Radius + 0x1.0p-20 * scale;
-    const Vec3 start = p + epsilon * normal;
+    const dvec3 start = p + epsilon * normal;
 
-    Vec3 tangent, bitangent;
-    OrthonormalBasis(normal, tangent, bitangent);
+    const glm::dmat3 frame = TangentFrame(normal);
     SplitMix64 random(
       SplitMix64::Mix(SplitMix64::Mix(this->Seed) + static_cast<std::uint64_t>(pixel)));
     int hits = 0;
@@ -373,8 +357,7 @@ struct PixelTracer
       const double u2 = random.NextDouble();
       const double r = std::sqrt(u1);
       const double phi = 2.0 * vtkMath::Pi() * u2;
-      const Vec3 w = (r * std::cos(phi)) * tangent + (r * std::sin(phi)) * bitangent +
-        std::sqrt(1.0 - u1) * normal;
+      const dvec3 w = frame * dvec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(1.0 - u1));
       RTCRay ray;
       SetRay(ray, start, w, this->Radius);
       rtcOccluded1(this->Scene, &context, &ray);
@@ -383,15 +366,15 @@ struct PixelTracer
     occlusion = static_cast<float>(static_cast<double>(hits) / this->Rays);
   }
 
-  static void SetRay(RTCRay& ray, const Vec3& origin, const Vec3& direction, double tfar)
+  static void SetRay(RTCRay& ray, const dvec3& origin, const dvec3& direction, double tfar)
   {
-    ray.org_x = static_cast<float>(origin.X);
-    ray.org_y = static_cast<float>(origin.Y);
-    ray.org_z = static_cast<float>(origin.Z);
+    ray.org_x = static_cast<float>(origin.x);
+    ray.org_y = static_cast<float>(origin.y);
+    ray.org_z = static_cast<float>(origin.z);
     ray.tnear = 0.0f;
-    ray.dir_x = static_cast<float>(direction.X);
-    ray.dir_y = static_cast<float>(direction.Y);
-    ray.dir_z = static_cast<float>(direction.Z);
+    ray.dir_x = static_cast<float>(direction.x);
+    ray.dir_y = static_cast<float>(direction.y);
+    ray.dir_z = static_cast<float>(direction.z);
     ray.time = 0.0f;
     ray.tfar = static_cast<float>(tfar);
     ray.mask = 0xFFFFFFFFu;

@@ -7,7 +7,7 @@ add_executable(PostFXUnitTests
   TestPostFXReferenceAO.cxx)
 target_link_libraries(PostFXUnitTests PRIVATE
   PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel
-  VTK::RenderingOpenGL2 GTest::gtest GTest::gtest_main)
+  VTK::RenderingOpenGL2 glm::glm GTest::gtest GTest::gtest_main)
 vtk_module_autoinit(TARGETS PostFXUnitTests MODULES VTK::RenderingOpenGL2)
 include(GoogleTest)
 gtest_discover_tests(PostFXUnitTests TEST_PREFIX "PostFX.Unit." PROPERTIES LABELS "unit")

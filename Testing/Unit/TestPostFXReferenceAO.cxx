@@ -25,6 +25,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,7 +43,7 @@
 
 namespace
 {
-using Vec = std::array<double, 3>;
+using Vec = glm::dvec3;
 
 // The parallelogram origin + s u + t v (s, t in [0, 1]) as n x n four-sided
 // polygons, which the filter has to triangulate. Its normal is u x v.
@@ -53,8 +55,7 @@ vtkSmartPointer<vtkPolyData> Quad(const Vec& origin, const Vec& u, const Vec& v,
     for (int a = 0; a <= n; ++a)
     {
       const double s = static_cast<double>(a) / n, t = static_cast<double>(b) / n;
-      points->InsertNextPoint(origin[0] + s * u[0] + t * v[0], origin[1] + s * u[1] + t * v[1],
-        origin[2] + s * u[2] + t * v[2]);
+      points->InsertNextPoint(glm::value_ptr(origin + s * u + t * v));
     }
   }
   vtkNew<vtkCellArray> polys;

@@ -1,6 +1,7 @@
 #include "vtkPostFXPass.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFXAAPass.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderStepsPass.h"
@@ -12,6 +13,7 @@ vtkPostFXPass::vtkPostFXPass()
   : ScenePass(vtkRenderStepsPass::New())
   , SSAO(vtkPostFXSSAOPass::New())
   , BloomPass(vtkPostFXBloomPass::New())
+  , FXAAPass(vtkOpenGLFXAAPass::New())
 {
 }
 
@@ -21,6 +23,8 @@ vtkPostFXPass::~vtkPostFXPass()
   // Break the delegate links before the passes go.
   this->SSAO->SetDelegatePass(nullptr);
   this->BloomPass->SetDelegatePass(nullptr);
+  this->FXAAPass->SetDelegatePass(nullptr);
+  this->FXAAPass->Delete();
   this->SSAO->Delete();
   this->BloomPass->Delete();
   this->ScenePass->Delete();
@@ -45,7 +49,7 @@ void vtkPostFXPass::SetScenePass(vtkRenderPass* scenePass)
 //------------------------------------------------------------------------------
 void vtkPostFXPass::Render(const vtkRenderState* s)
 {
-  // The chain, built in one place from the switches: scene -> [AO] -> [bloom].
+  // The chain, built in one place from the switches: scene -> [AO] -> [bloom] -> [FXAA].
   vtkRenderPass* top = this->ScenePass;
   if (this->AmbientOcclusion)
   {
@@ -57,6 +61,11 @@ void vtkPostFXPass::Render(const vtkRenderState* s)
     this->BloomPass->SetDelegatePass(top);
     top = this->BloomPass;
   }
+  if (this->AntiAliasing)
+  {
+    this->FXAAPass->SetDelegatePass(top);
+    top = this->FXAAPass;
+  }
   top->Render(s);
   this->NumberOfRenderedProps = top->GetNumberOfRenderedProps();
 }
@@ -67,6 +76,7 @@ void vtkPostFXPass::ReleaseGraphicsResources(vtkWindow* w)
   this->ScenePass->ReleaseGraphicsResources(w);
   this->SSAO->ReleaseGraphicsResources(w);
   this->BloomPass->ReleaseGraphicsResources(w);
+  this->FXAAPass->ReleaseGraphicsResources(w);
 }
 
 //------------------------------------------------------------------------------
@@ -75,6 +85,7 @@ void vtkPostFXPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AmbientOcclusion: " << (this->AmbientOcclusion ? "On" : "Off") << "\n";
   os << indent << "Bloom: " << (this->Bloom ? "On" : "Off") << "\n";
+  os << indent << "AntiAliasing: " << (this->AntiAliasing ? "On" : "Off") << "\n";
   os << indent << "ScenePass: " << this->ScenePass->GetClassName() << "\n";
   os << indent << "SSAOPass:\n";
   this->SSAO->PrintSelf(os, indent.GetNextIndent());

@@ -1,6 +1,6 @@
 /**
  * @class   vtkPostFXPass
- * @brief   The usual PostFX chain from one object: scene -> [SSAO] -> [bloom].
+ * @brief   The usual PostFX chain from one object: scene -> [SSAO] -> [bloom] -> [FXAA].
  *
  * For the common case: set it on a renderer and switch effects on and off.
  * It owns a vtkRenderStepsPass (VTK's standard scene pass; replace it with
@@ -22,6 +22,7 @@
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkRenderPass.h"
 
+class vtkOpenGLFXAAPass;
 class vtkPostFXBloomPass;
 class vtkPostFXSSAOPass;
 
@@ -44,6 +45,18 @@ public:
   vtkSetMacro(Bloom, bool);
   vtkGetMacro(Bloom, bool);
   vtkBooleanMacro(Bloom, bool);
+  ///@}
+
+  ///@{
+  /**
+   * FXAA (VTK's vtkOpenGLFXAAPass) over the result, last in the chain as VTK
+   * and F3D order it. The PostFX targets are single-sampled, so without it
+   * silhouettes are as jagged as without MSAA. Default off (the result is then
+   * exactly the effects' output, as the regression images expect).
+   */
+  vtkSetMacro(AntiAliasing, bool);
+  vtkGetMacro(AntiAliasing, bool);
+  vtkBooleanMacro(AntiAliasing, bool);
   ///@}
 
   /** The AO pass (method, radius, ...). Never null. */
@@ -69,9 +82,11 @@ protected:
 
   bool AmbientOcclusion = true;
   bool Bloom = true;
+  bool AntiAliasing = false;
   vtkRenderPass* ScenePass = nullptr;
   vtkPostFXSSAOPass* SSAO = nullptr;
   vtkPostFXBloomPass* BloomPass = nullptr;
+  vtkOpenGLFXAAPass* FXAAPass = nullptr;
 
 private:
   vtkPostFXPass(const vtkPostFXPass&) = delete;

@@ -1,6 +1,7 @@
-// vtkPostFXPass builds the usual chain from two switches: with both on it draws
-// exactly what the hand-built chain (bloom <- SSAO <- render steps) draws; an
-// effect switched off does no work at all.
+// vtkPostFXPass builds the usual chain from its switches: with both effects on
+// it draws exactly what the hand-built chain (bloom <- SSAO <- render steps)
+// draws, and with anti-aliasing on what FXAA <- bloom <- SSAO draws (which
+// differs from no FXAA at silhouettes); an effect switched off does no work.
 #include "PostFXDemoScene.h"
 #include "PostFXTestUtilities.h"
 
@@ -8,6 +9,7 @@
 #include "vtkImageData.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
+#include "vtkOpenGLFXAAPass.h"
 #include "vtkPointData.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXPass.h"
@@ -52,11 +54,16 @@ int TestPostFXPassFacade(int, char*[])
   renderer->SetPass(bloom);
   window->Render();
   vtkSmartPointer<vtkImageData> byHand = PostFXTest::ReadWindow(window);
+  vtkNew<vtkOpenGLFXAAPass> fxaa;
+  fxaa->SetDelegatePass(bloom);
+  renderer->SetPass(fxaa);
+  window->Render();
+  vtkSmartPointer<vtkImageData> byHandAntiAliased = PostFXTest::ReadWindow(window);
   renderer->SetPass(steps);
   window->Render();
   vtkSmartPointer<vtkImageData> plain = PostFXTest::ReadWindow(window);
   renderer->SetPass(nullptr);
-  bloom->ReleaseGraphicsResources(window);
+  fxaa->ReleaseGraphicsResources(window);
 
   vtkNew<vtkPostFXPass> postfx;
   postfx->GetSSAOPass()->SetRadius(radius);
@@ -84,6 +91,18 @@ int TestPostFXPassFacade(int, char*[])
   const double plainDifference = MaxDifference(off, plain);
   std::cout << "both off vs plain render: largest difference " << plainDifference << "\n";
   ok &= PostFXTest::Check(plainDifference == 0.0, "both off is the plain render");
+
+  postfx->AmbientOcclusionOn();
+  postfx->BloomOn();
+  postfx->AntiAliasingOn();
+  window->Render();
+  vtkSmartPointer<vtkImageData> antiAliased = PostFXTest::ReadWindow(window);
+  const double sameAntiAliased = MaxDifference(byHandAntiAliased, antiAliased);
+  const double smoothed = MaxDifference(facade, antiAliased);
+  std::cout << "with anti-aliasing: vs the hand-built FXAA chain " << sameAntiAliased
+            << ", vs no anti-aliasing " << smoothed << "\n";
+  ok &= PostFXTest::Check(sameAntiAliased == 0.0, "anti-aliasing is FXAA last in the chain");
+  ok &= PostFXTest::Check(smoothed > 0.05, "FXAA changes the silhouettes");
 
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);

@@ -14,7 +14,9 @@ set(shaders
   vtkPostFXAOAccumulateFS
   vtkPostFXAOBlurFS
   vtkPostFXAOCompositeFS
+  vtkPostFXAOFS
   vtkPostFXAOHalfResolutionReadFS
+  vtkPostFXAORandomMapFS
   vtkPostFXAOUpsampleFS
   vtkPostFXBloomCompositeFS
   vtkPostFXBloomDownsampleFS

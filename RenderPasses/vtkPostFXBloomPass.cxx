@@ -211,8 +211,7 @@ void vtkPostFXBloomPass::RenderedWithoutCapture(const vtkRenderState* s)
   // The delegate drew straight to the window. Test this frame's scene color,
   // held by the inner effect's G-buffer, so the next frame knows whether to
   // capture. Without a fresh inner capture, capture next frame to find out.
-  vtkPostFXGBufferPass* scene =
-    vtkPostFXEffectPass::SafeDownCast(this->DelegatePass)->GetSceneGBuffer();
+  vtkPostFXGBufferPass* scene = this->GetSceneGBuffer();
   if (!scene->IsValid() || scene->GetNumberOfCaptures() == this->LastInnerCapture)
   {
     this->NothingBrightLastFrame = false;
@@ -358,12 +357,7 @@ void vtkPostFXBloomPass::ReleaseEffectResources(vtkWindow* w)
     this->BrightQuery = 0;
     this->QueryPending = false;
   }
-  if (this->ChainFrameBuffer)
-  {
-    this->ChainFrameBuffer->ReleaseGraphicsResources(w);
-    this->ChainFrameBuffer->Delete();
-    this->ChainFrameBuffer = nullptr;
-  }
+  vtkPostFXQuad::ReleaseAndDelete(this->ChainFrameBuffer, w);
   ReleaseLevels(this->Down, w);
   ReleaseLevels(this->Up, w);
 }

@@ -4,8 +4,9 @@
  *
  * Captures the delegate's HDR color (RGBA16F, values above 1 kept) and depth,
  * then draws color plus bloom into the caller's framebuffer, writing the
- * delegate's depth so later passes depth-test correctly. It reads no normals,
- * so placed over a vtkRenderStepsPass it costs one color + depth capture.
+ * delegate's depth so later passes depth-test correctly. It reads only the
+ * color (GetInputs()), so placed over a vtkRenderStepsPass it costs one
+ * color + depth capture and changes no mapper shader.
  *
  * Methods:
  * - MipChain (default): HDR in, HDR out. The light above `Threshold` (with a
@@ -139,7 +140,6 @@ protected:
   vtkPostFXBloomPass();
   ~vtkPostFXBloomPass() override;
 
-  bool NeedsGeometry() const override { return false; }
   bool NeedsCapture(const vtkRenderState* s) override;
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color);

@@ -22,6 +22,7 @@ vtkPostFXEffectPass::~vtkPostFXEffectPass()
 void vtkPostFXEffectPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Inputs: " << vtkPostFXGBufferPass::GetInputsAsString(this->GetInputs()) << "\n";
   os << indent << "CaptureUnsupported: " << (this->CaptureUnsupported ? "yes" : "no") << "\n";
   os << indent << "GBuffer:\n";
   this->GBuffer->PrintSelf(os, indent.GetNextIndent());
@@ -57,6 +58,10 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     return; // zero-size viewport: nothing visible to process
   }
 
+  // Before any path renders the delegate: an inner effect captures for us.
+  this->SceneGBuffer = this->PrepareSceneInputs();
+  this->OuterRequest = SceneRequest(); // answered by this frame
+
   if (this->CaptureUnsupported || !this->NeedsCapture(s))
   {
     this->DelegatePass->Render(s);
@@ -68,20 +73,7 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     return;
   }
 
-  // Geometry is written where the meshes are drawn: by the innermost PostFX
-  // G-buffer of a directly chained group of effects.
-  const bool geometry = this->NeedsGeometry() || this->GeometryRequestedByOuterEffect;
-  const double threshold = this->NeedsGeometry() ? this->GetCaptureVolumeOpacityThreshold()
-                                                 : this->VolumeOpacityThresholdOfOuterEffect;
-  vtkPostFXEffectPass* innerEffect = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
-  if (innerEffect)
-  {
-    innerEffect->GeometryRequestedByOuterEffect = geometry;
-    innerEffect->VolumeOpacityThresholdOfOuterEffect = threshold;
-  }
   this->GBuffer->SetDelegatePass(this->DelegatePass);
-  this->GBuffer->SetCaptureGeometry(geometry && !innerEffect);
-  this->GBuffer->SetVolumeOpacityThreshold(threshold);
   this->GBuffer->Render(s);
   if (!this->GBuffer->IsValid())
   {
@@ -114,10 +106,39 @@ void vtkPostFXEffectPass::IgnoreNotANumber(const char* setter, double kept)
 }
 
 //------------------------------------------------------------------------------
+int vtkPostFXEffectPass::GetInputs() const
+{
+  return vtkPostFXGBufferPass::Color | (this->NeedsGeometry() ? vtkPostFXGBufferPass::Geometry : 0);
+}
+
+//------------------------------------------------------------------------------
 vtkPostFXGBufferPass* vtkPostFXEffectPass::GetSceneGBuffer()
 {
-  vtkPostFXEffectPass* innerEffect = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
-  return innerEffect ? innerEffect->GetSceneGBuffer() : this->GBuffer;
+  return this->SceneGBuffer ? this->SceneGBuffer.Get() : this->GBuffer;
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXGBufferPass* vtkPostFXEffectPass::RequestSceneInputs(
+  int inputs, double volumeOpacityThreshold)
+{
+  this->OuterRequest.Inputs = inputs & vtkPostFXGBufferPass::Geometry;
+  this->OuterRequest.VolumeOpacityThreshold = volumeOpacityThreshold;
+  return this->PrepareSceneInputs();
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXGBufferPass* vtkPostFXEffectPass::PrepareSceneInputs()
+{
+  const int own = this->GetInputs() & vtkPostFXGBufferPass::Geometry;
+  const int geometry = own | this->OuterRequest.Inputs;
+  const double threshold =
+    own ? this->GetCaptureVolumeOpacityThreshold() : this->OuterRequest.VolumeOpacityThreshold;
+  // Over another effect, the geometry is captured where the meshes are drawn:
+  // by the innermost G-buffer. Ours keeps the color of what the inner draws.
+  vtkPostFXEffectPass* inner = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
+  this->GBuffer->SetInputs(inner ? vtkPostFXGBufferPass::Color : geometry);
+  this->GBuffer->SetVolumeOpacityThreshold(threshold);
+  return inner ? inner->RequestSceneInputs(geometry, threshold) : this->GBuffer;
 }
 
 //------------------------------------------------------------------------------

@@ -16,9 +16,24 @@
  * renderer->SetPass(bloom);
  * @endcode
  *
- * Subclasses say whether they read normals and implement RenderEffect().
- * When effects are chained directly (an effect's delegate is another PostFX
- * effect), normals are captured once, by the innermost G-buffer, and shared.
+ * Subclasses say what they read of the scene (GetInputs(): color, normals,
+ * view depth, as vtkPostFXGBufferPass::InputBits) and implement
+ * RenderEffect(); the G-buffer allocates and writes only those targets.
+ *
+ * Sharing the G-buffer. Only a G-buffer that captures the scene pass itself
+ * sees the meshes; over another PostFX effect it sees a full-screen quad. So
+ * an effect whose delegate is a PostFX effect asks it for the scene inputs it
+ * reads (RequestSceneInputs), every frame before rendering it; the request
+ * travels down the directly chained effects to the innermost one, whose
+ * G-buffer captures the union of what the chain reads, and the answer is
+ * that G-buffer (GetSceneGBuffer()). The effect's own G-buffer then holds the
+ * color only: the inner effects' output, which it processes. The request
+ * passes only from a PostFX effect to its direct delegate: over any other
+ * pass (e.g. vtkOpenGLFXAAPass between two PostFX effects) an effect
+ * captures its own inputs, and an image-processing pass draws no geometry
+ * into them, so effects that read normals or depth find none (no AO there);
+ * effects that read only color (bloom) work anywhere.
+ *
  * When the G-buffer cannot be captured (unsupported float targets), the
  * delegate is rendered directly: the user sees the plain scene, never a black
  * frame. The failure is reported once (an error from the G-buffer, a warning
@@ -34,6 +49,8 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkImageProcessingPass.h"
+
+#include "vtkWeakPointer.h" // For SceneGBuffer
 
 #include <cmath> // For std::isnan
 
@@ -78,19 +95,37 @@ public:
   vtkPostFXGBufferPass* GetGBuffer() { return this->GBuffer; }
 
   /**
-   * The G-buffer that saw the geometry: this pass's own, or, when the delegate
-   * is another PostFX effect, that effect's scene G-buffer. Geometry (normals, view depth) is only
-   * ever written there (the outer captures see a full-screen quad, not
-   * meshes), so effects read normals from it.
+   * What the effect reads of the scene: a mask of
+   * vtkPostFXGBufferPass::InputBits (Color is always among them).
+   * Default: Color, with Normals | ViewDepth where NeedsGeometry() says so.
+   */
+  virtual int GetInputs() const;
+
+  /**
+   * The G-buffer that holds the scene inputs this effect reads beyond the
+   * color: the answer of the last Render()'s request (see the class
+   * comment), this pass's own G-buffer before the first one.
    */
   vtkPostFXGBufferPass* GetSceneGBuffer();
+
+  /**
+   * Called by an effect drawn over this one, before each Render() of it: also
+   * capture `inputs` (InputBits) of the scene, with volume surfaces at
+   * `volumeOpacityThreshold` unless this effect reads geometry itself (its
+   * own threshold wins). Holds for the next Render() only. Returns the
+   * G-buffer that will hold them.
+   */
+  vtkPostFXGBufferPass* RequestSceneInputs(int inputs, double volumeOpacityThreshold);
 
 protected:
   vtkPostFXEffectPass();
   ~vtkPostFXEffectPass() override;
 
-  /** Whether the effect reads the geometry targets (normal, view depth). */
-  virtual bool NeedsGeometry() const = 0;
+  /**
+   * Effects written before GetInputs() say here whether they read the
+   * geometry targets (normal and view depth). Default: false.
+   */
+  virtual bool NeedsGeometry() const { return false; }
 
   /** The volume opacity threshold the effect wants the geometry captured at. */
   virtual double GetCaptureVolumeOpacityThreshold() const { return 0.5; }
@@ -116,11 +151,20 @@ protected:
   bool WarnedNoDelegate = false;
   bool WarnedNotANumber = false;
   bool CaptureUnsupported = false; // the G-buffer failed in this context
-  // Set by an outer PostFX effect that reads this chain's normals.
-  bool GeometryRequestedByOuterEffect = false;
-  double VolumeOpacityThresholdOfOuterEffect = 0.5;
 
 private:
+  // Sets up this frame's capture for what this effect and the one over it
+  // read; returns the G-buffer that holds the scene inputs.
+  vtkPostFXGBufferPass* PrepareSceneInputs();
+
+  struct SceneRequest
+  {
+    int Inputs = 0; // geometry bits asked for by the effect over this one
+    double VolumeOpacityThreshold = 0.5;
+  };
+  SceneRequest OuterRequest;                     // for the next Render() only
+  vtkWeakPointer<vtkPostFXGBufferPass> SceneGBuffer; // owned by an inner effect, or GBuffer
+
   vtkPostFXEffectPass(const vtkPostFXEffectPass&) = delete;
   void operator=(const vtkPostFXEffectPass&) = delete;
 };

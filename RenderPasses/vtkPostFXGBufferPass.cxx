@@ -110,10 +110,47 @@ void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DelegatePass: " << (this->DelegatePass ? this->DelegatePass->GetClassName() : "(none)")
      << "\n";
-  os << indent << "CaptureGeometry: " << (this->CaptureGeometry ? "On" : "Off") << "\n";
+  os << indent << "Inputs: " << GetInputsAsString(this->Inputs) << "\n";
   os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "Valid: " << (this->Valid ? "yes" : "no") << "\n";
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+int NormalizedInputs(int inputs)
+{
+  // Positions are rebuilt from the view depth: normals alone are of no use.
+  return vtkPostFXGBufferPass::Color |
+    (inputs & vtkPostFXGBufferPass::Normals ? vtkPostFXGBufferPass::Geometry
+                                            : inputs & vtkPostFXGBufferPass::ViewDepth);
+}
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPostFXGBufferPass::GetInputsAsString(int inputs)
+{
+  inputs = NormalizedInputs(inputs);
+  return inputs & Normals ? "Color | Normals | ViewDepth"
+                          : (inputs & ViewDepth ? "Color | ViewDepth" : "Color");
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::SetInputs(int inputs)
+{
+  inputs = NormalizedInputs(inputs);
+  if (inputs == this->Inputs)
+  {
+    return;
+  }
+  // The mapper shaders write the geometry targets: rebuild them for the new set.
+  if ((inputs & Geometry) != (this->Inputs & Geometry))
+  {
+    this->ShaderStageTime.Modified();
+  }
+  this->Inputs = inputs;
+  this->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -144,9 +181,7 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   if (this->DepthTexture && depthFormat != this->DepthFormat)
   {
     this->FrameBuffer->RemoveDepthAttachment();
-    this->DepthTexture->ReleaseGraphicsResources(renWin);
-    this->DepthTexture->Delete();
-    this->DepthTexture = nullptr;
+    vtkPostFXQuad::ReleaseAndDelete(this->DepthTexture, renWin);
   }
   this->DepthFormat = depthFormat;
   if (!this->FrameBuffer)
@@ -156,32 +191,35 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   }
   if (!this->ColorTexture)
   {
-    this->ColorTexture = NewTarget(renWin);
-    // Linear filtering so effects may sample the color between texels.
-    this->ColorTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    this->ColorTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->ColorTexture->SetInternalFormat(GL_RGBA16F);
-    this->ColorTexture->SetFormat(GL_RGBA);
-    this->ColorTexture->SetDataType(GL_HALF_FLOAT);
-    this->ColorTexture->Allocate2D(width, height, 4, VTK_FLOAT);
+    // RGBA16F, linearly filtered so effects may sample the color between texels.
+    this->ColorTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 4);
     ++this->NumberOfTargetCreations;
   }
-  if (this->CaptureGeometry && !this->NormalTexture)
+  // The geometry targets exist only while their input is captured.
+  if (this->CapturesNormals() && !this->NormalTexture)
   {
     // RGBA rather than RGB: RGB16F is not a required color-renderable format.
-    this->NormalTexture = NewTarget(renWin);
-    this->NormalTexture->SetInternalFormat(GL_RGBA16F);
-    this->NormalTexture->SetFormat(GL_RGBA);
-    this->NormalTexture->SetDataType(GL_HALF_FLOAT);
-    this->NormalTexture->Allocate2D(width, height, 4, VTK_FLOAT);
+    this->NormalTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 4);
+    this->NormalTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->NormalTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
     ++this->NumberOfTargetCreations;
   }
-  if (this->CaptureGeometry && !this->ViewDepthTexture)
+  else if (!this->CapturesNormals() && this->NormalTexture)
+  {
+    this->FrameBuffer->RemoveColorAttachment(1); // detach before the texture goes
+    vtkPostFXQuad::ReleaseAndDelete(this->NormalTexture, renWin);
+  }
+  if (this->CapturesGeometry() && !this->ViewDepthTexture)
   {
     // Linearly filtered: the stored code is affine in screen space on a plane
     // (see header). 32-bit: the whole point is its precision.
     this->ViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
     ++this->NumberOfTargetCreations;
+  }
+  else if (!this->CapturesGeometry() && this->ViewDepthTexture)
+  {
+    this->FrameBuffer->RemoveColorAttachment(2);
+    vtkPostFXQuad::ReleaseAndDelete(this->ViewDepthTexture, renWin);
   }
   if (!this->DepthTexture)
   {
@@ -201,12 +239,13 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   }
 
   // Resize() is a no-op when the size did not change.
-  this->ColorTexture->Resize(width, height);
-  this->DepthTexture->Resize(width, height);
-  if (this->CaptureGeometry)
+  for (vtkTextureObject* tex :
+    { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture, this->DepthTexture })
   {
-    this->NormalTexture->Resize(width, height);
-    this->ViewDepthTexture->Resize(width, height);
+    if (tex)
+    {
+      tex->Resize(width, height);
+    }
   }
   this->Size[0] = width;
   this->Size[1] = height;
@@ -242,7 +281,7 @@ vtkStandardNewMacro(CloseGeometryTargetsPass);
 void vtkPostFXGBufferPass::RenderDelegate(const vtkRenderState* s)
 {
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
-  if (!this->CaptureGeometry || !this->DelegateUsesDualDepthPeeling())
+  if (!this->CapturesGeometry() || !this->DelegateUsesDualDepthPeeling())
   {
     this->DelegatePass->Render(s);
     return;
@@ -302,18 +341,7 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
 
   ostate->PushFramebufferBindings();
   this->FrameBuffer->Bind();
-  this->FrameBuffer->AddColorAttachment(0, this->ColorTexture);
-  if (this->CaptureGeometry)
-  {
-    this->FrameBuffer->AddColorAttachment(1, this->NormalTexture);
-    this->FrameBuffer->AddColorAttachment(2, this->ViewDepthTexture);
-  }
-  else
-  {
-    this->FrameBuffer->RemoveColorAttachment(1);
-    this->FrameBuffer->RemoveColorAttachment(2);
-  }
-  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
+  this->AttachTargets();
   // Keeps the FBO's LastSize (what nested passes and VTK's camera pass read)
   // in step with the viewport; a no-op for textures already of this size.
   this->FrameBuffer->Resize(region[2], region[3]);
@@ -337,13 +365,13 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   fboState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   fboState.SetFrameBuffer(this->FrameBuffer);
 
-  if (this->CaptureGeometry)
+  if (this->CapturesGeometry())
   {
     this->PreRender(&fboState);
   }
   this->RenderDelegate(&fboState);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  if (this->CaptureGeometry)
+  if (this->CapturesGeometry())
   {
     this->PostRender(&fboState);
   }
@@ -353,6 +381,25 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   this->Valid = true;
   ++this->NumberOfCaptures;
   vtkOpenGLCheckErrorMacro("failed after capturing the G-buffer");
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::AttachTargets()
+{
+  // Attachment i holds target i of the table in the header, or nothing.
+  vtkTextureObject* targets[3] = { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture };
+  for (unsigned int i = 0; i < 3; ++i)
+  {
+    if (targets[i])
+    {
+      this->FrameBuffer->AddColorAttachment(i, targets[i]);
+    }
+    else
+    {
+      this->FrameBuffer->RemoveColorAttachment(i);
+    }
+  }
+  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
 }
 
 //------------------------------------------------------------------------------
@@ -390,9 +437,11 @@ void vtkPostFXGBufferPass::ActivateTargets(bool geometry)
   // cache compares only the first n entries, so shrinking from three buffers
   // to one is skipped and shaders that do not write the geometry targets
   // would leave garbage in them (seen with MIP volumes).
+  // A geometry target that is not captured stays closed too.
   const unsigned int closed = GL_NONE;
-  unsigned int buffers[3] = { GL_COLOR_ATTACHMENT0, geometry ? GL_COLOR_ATTACHMENT1 : closed,
-    geometry ? GL_COLOR_ATTACHMENT2 : closed };
+  unsigned int buffers[3] = { GL_COLOR_ATTACHMENT0,
+    geometry && this->NormalTexture ? GL_COLOR_ATTACHMENT1 : closed,
+    geometry && this->ViewDepthTexture ? GL_COLOR_ATTACHMENT2 : closed };
   this->FrameBuffer->GetContext()->GetState()->vtkDrawBuffers(3, buffers, this->FrameBuffer);
 }
 
@@ -408,11 +457,11 @@ void vtkPostFXGBufferPass::ClearTargets(int width, int height)
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglViewport(0, 0, width, height);
   ostate->vtkglDepthMask(GL_TRUE);
-  this->ActivateTargets(this->CaptureGeometry);
+  this->ActivateTargets(true);
   ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (this->CaptureGeometry)
+  if (this->ViewDepthTexture)
   {
     const float background[4] = { BackgroundDepthCode(this->CurrentParallel), 0.f, 0.f, 0.f };
     glClearBufferfv(GL_COLOR, 2, background);
@@ -423,7 +472,7 @@ void vtkPostFXGBufferPass::ClearTargets(int width, int height)
 bool vtkPostFXGBufferPass::PreReplaceShaderValues(std::string&, std::string&,
   std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
-  if (!this->CaptureGeometry || SharedWithOtherPasses(prop))
+  if (!this->CapturesGeometry() || SharedWithOtherPasses(prop))
   {
     return true;
   }
@@ -477,10 +526,11 @@ bool vtkPostFXGBufferPass::InjectVolumeCapture(std::string& fragmentShader, vtkA
 bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
   std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
-  if (!this->CaptureGeometry)
+  if (!this->CapturesGeometry())
   {
     return true;
   }
+  const char* const normals = this->CapturesNormals() ? "1" : "0";
   if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) != std::string::npos &&
     fragmentShader.find("uniform sampler3D in_volume[1];") == std::string::npos)
   {
@@ -507,6 +557,7 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
       fragmentShader.find("float computeOpacity(vec4 scalar)") != std::string::npos &&
       fragmentShader.find("scalar = vec4(scalar.r);") != std::string::npos;
     vtkShaderProgram::Substitute(fragmentShader, "POSTFX_BISECT_SURFACE", singleComponent ? "1" : "0");
+    vtkShaderProgram::Substitute(fragmentShader, "POSTFX_CAPTURE_NORMALS", normals);
     return true;
   }
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
@@ -529,6 +580,7 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
   vtkShaderProgram::Substitute(code, "POSTFX_FLIP_TO_VIEWER", hasNormal ? "false" : "true");
   vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION",
     hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)");
+  vtkShaderProgram::Substitute(code, "POSTFX_CAPTURE_NORMALS", normals);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
     std::string("//VTK::Output::Dec\n") + vtkPostFXGBufferDepthCodeFS, false);
   vtkShaderProgram::Substitute(fragmentShader, GBufferTag, code, false);
@@ -553,7 +605,7 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
 {
   // Other passes (translucency, VTK's own FBOs) may draw with our key set:
   // only touch draw buffers while our FBO is the one being drawn into.
-  if (!this->CaptureGeometry || !this->IsBoundForDrawing() || !program)
+  if (!this->CapturesGeometry() || !this->IsBoundForDrawing() || !program)
   {
     return true;
   }
@@ -587,21 +639,11 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  if (this->FrameBuffer)
-  {
-    this->FrameBuffer->ReleaseGraphicsResources(w);
-    this->FrameBuffer->Delete();
-    this->FrameBuffer = nullptr;
-  }
+  vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
   for (vtkTextureObject** tex :
     { &this->ColorTexture, &this->NormalTexture, &this->ViewDepthTexture, &this->DepthTexture })
   {
-    if (*tex)
-    {
-      (*tex)->ReleaseGraphicsResources(w);
-      (*tex)->Delete();
-      *tex = nullptr;
-    }
+    vtkPostFXQuad::ReleaseAndDelete(*tex, w);
   }
   this->Valid = false;
 }

@@ -6,20 +6,22 @@
  * vtkRenderStepsPass) is rendered into an FBO the size of the renderer's
  * viewport with
  *
- * | attachment | format             | content                                         |
- * |------------|--------------------|-------------------------------------------------|
- * | color 0    | RGBA16F            | the lit scene, HDR (values above 1 kept)        |
- * | color 1    | RGBA16F (geometry) | view-space unit normal; (0,0,0) if unknown      |
- * | color 2    | R32F (geometry)    | view depth code: 1/d (perspective) or d (parallel) |
- * | depth      | DEPTH_COMPONENT32  | window-space depth (for later depth tests; 32F under dual depth peeling) |
+ * | attachment | format            | content                                       | input     |
+ * |------------|-------------------|-----------------------------------------------|-----------|
+ * | color 0    | RGBA16F           | the lit scene, HDR (values above 1 kept)      | Color     |
+ * | color 1    | RGBA16F           | view-space unit normal; (0,0,0) if unknown    | Normals   |
+ * | color 2    | R32F              | view depth code: 1/d (perspective), d (parallel) | ViewDepth |
+ * | depth      | DEPTH_COMPONENT32 | window depth, for depth tests (32F under dual depth peeling) | Color |
  *
- * The geometry targets (normal and view depth, d = distance in front of the
- * camera) come from shader replacement through the vtkOpenGLRenderPass hooks,
- * on VTK's OpenGL polydata mappers and on vtkOpenGLGPUVolumeRayCastMapper
+ * Only the targets of the requested inputs (SetInputs) are allocated and
+ * written: bloom asks for Color alone and gets no geometry target and no
+ * modified mapper shader; DepthOnly AO asks for the view depth, not normals.
+ * The geometry (normal and view depth, d = distance in front of the camera)
+ * comes from shader replacement through the vtkOpenGLRenderPass hooks, on
+ * VTK's OpenGL polydata mappers and on vtkOpenGLGPUVolumeRayCastMapper
  * (composite and isosurface blending: the first point along each ray where
  * the accumulated opacity reaches VolumeOpacityThreshold, with the normal of
- * the scalar gradient there). They are written only when CaptureGeometry is
- * on, so an effect that does not read them costs nothing.
+ * the scalar gradient there).
  *
  * The view depth is stored as a float, not rebuilt from window depth: window
  * depth loses all precision for extreme near/far ratios (docs/stability.md).
@@ -37,6 +39,7 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkOpenGLRenderPass.h"
+#include "vtkTimeStamp.h" // For ShaderStageTime
 
 class vtkImageData;
 class vtkOpenGLFramebufferObject;
@@ -58,15 +61,31 @@ public:
   virtual void SetDelegatePass(vtkRenderPass* delegatePass);
   ///@}
 
+  /**
+   * What an effect reads from the G-buffer, as bits of a mask. Color (with
+   * the window depth) is always captured: every effect draws the scene from
+   * it. Normals imply ViewDepth: readers rebuild positions from the view depth.
+   */
+  enum InputBits
+  {
+    Color = 0x1,
+    Normals = 0x2,
+    ViewDepth = 0x4,
+    Geometry = Normals | ViewDepth
+  };
+
   ///@{
   /**
-   * Write the geometry targets (view-space normals into color attachment 1,
-   * view depth into color attachment 2). Default: on.
+   * The inputs (InputBits) the next Render() captures; the targets of the
+   * others are released then. Color is always added, and ViewDepth with
+   * Normals. Default: Color | Normals | ViewDepth.
    */
-  vtkSetMacro(CaptureGeometry, bool);
-  vtkGetMacro(CaptureGeometry, bool);
-  vtkBooleanMacro(CaptureGeometry, bool);
+  virtual void SetInputs(int inputs);
+  vtkGetMacro(Inputs, int);
   ///@}
+
+  /** "Color", "Color | ViewDepth" or "Color | Normals | ViewDepth", as SetInputs() would store `inputs`. */
+  static const char* GetInputsAsString(int inputs);
 
   ///@{
   /**
@@ -105,15 +124,13 @@ public:
 
   ///@{
   /**
-   * The G-buffer textures (nullptr before the first Render()). The normal and
-   * view-depth textures are nullptr while CaptureGeometry is off.
+   * The G-buffer textures of the last Render(): nullptr before it, and for
+   * the normal and view-depth textures, where their input was not captured
+   * (such a target is not allocated).
    */
   vtkTextureObject* GetColorTexture() { return this->ColorTexture; }
-  vtkTextureObject* GetNormalTexture() { return this->CaptureGeometry ? this->NormalTexture : nullptr; }
-  vtkTextureObject* GetViewDepthTexture()
-  {
-    return this->CaptureGeometry ? this->ViewDepthTexture : nullptr;
-  }
+  vtkTextureObject* GetNormalTexture() { return this->NormalTexture; }
+  vtkTextureObject* GetViewDepthTexture() { return this->ViewDepthTexture; }
   vtkTextureObject* GetDepthTexture() { return this->DepthTexture; }
   ///@}
 
@@ -121,7 +138,7 @@ public:
    * Copy the last capture's view depth into `image` (a float array
    * "ViewDepth", one value per pixel, bottom row first): the distance in front
    * of the camera of the surface seen there, 0 where nothing was drawn.
-   * Returns false without a capture or with CaptureGeometry off.
+   * Returns false without a capture or without ViewDepth in it.
    */
   bool ReadViewDepth(vtkImageData* image);
 
@@ -160,6 +177,8 @@ public:
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
   bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  /** When the mapper shaders' replacements last changed (the captured inputs). */
+  vtkMTimeType GetShaderStageMTime() override { return this->ShaderStageTime.GetMTime(); }
 
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
@@ -168,6 +187,9 @@ protected:
   ~vtkPostFXGBufferPass() override;
 
   bool AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
+  void AttachTargets();
+  bool CapturesGeometry() const { return (this->Inputs & Geometry) != 0; }
+  bool CapturesNormals() const { return (this->Inputs & Normals) != 0; }
   bool IsBoundForDrawing() const;
   void ClearTargets(int width, int height);
   void ActivateTargets(bool geometry);
@@ -176,7 +198,8 @@ protected:
   bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
 
   vtkRenderPass* DelegatePass = nullptr;
-  bool CaptureGeometry = true;
+  int Inputs = Color | Normals | ViewDepth;
+  vtkTimeStamp ShaderStageTime; // modified when the geometry inputs change
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
   int DepthFormat = 0; // a vtkTextureObject depth format, chosen in AllocateTargets

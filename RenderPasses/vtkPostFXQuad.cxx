@@ -15,7 +15,22 @@
 #include "vtk_glew.h"
 
 #include "vtkPostFXAOHalfResolutionReadFS.h"
+#include "vtkPostFXAORandomMapFS.h"
 #include "vtkPostFXGBufferReadFS.h"
+
+namespace
+{
+// The snippets shaders share, each written once: a shader names one by its tag.
+const struct
+{
+  const char* Tag;
+  const char* Source;
+} SharedSnippets[] = {
+  { "//PostFX::GBufferRead::Dec", vtkPostFXGBufferReadFS },
+  { "//PostFX::AOHalfResolutionRead::Dec", vtkPostFXAOHalfResolutionReadFS },
+  { "//PostFX::AORandomMap::Dec", vtkPostFXAORandomMapFS },
+};
+}
 
 //------------------------------------------------------------------------------
 vtkPostFXQuad::vtkPostFXQuad() = default;
@@ -26,9 +41,10 @@ vtkShaderProgram* vtkPostFXQuad::Use(
   vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner)
 {
   std::string source = fragmentSource;
-  vtkShaderProgram::Substitute(source, "//PostFX::GBufferRead::Dec", vtkPostFXGBufferReadFS);
-  vtkShaderProgram::Substitute(
-    source, "//PostFX::AOHalfResolutionRead::Dec", vtkPostFXAOHalfResolutionReadFS);
+  for (const auto& snippet : SharedSnippets)
+  {
+    vtkShaderProgram::Substitute(source, snippet.Tag, snippet.Source);
+  }
 
   if (this->Helper && (this->Source != source || this->Context != renWin))
   {

@@ -5,8 +5,10 @@
  * Wraps vtkOpenGLQuadHelper so that a pass keeps one member per shader step:
  * the program is built on first use and rebuilt only when its source changes
  * (a compile-time choice such as the AO method), never because a uniform did.
- * Also holds the few GL helpers every step shares. Not wrapped, not installed
- * as API: a detail of the passes.
+ * Also holds the few GL helpers every step shares. Not wrapped. Its header is
+ * installed with the module's others (a NOWRAP class), so that effects built
+ * outside the module can use it (the benchmark's PostFXFloorPass does), but
+ * it is a detail of the passes, with no promise of a stable API.
  */
 #ifndef vtkPostFXQuad_h
 #define vtkPostFXQuad_h
@@ -35,9 +37,10 @@ public:
   /**
    * Make the program for `fragmentSource` current (building it if needed) and
    * return it, or nullptr after reporting a compile error through `owner`.
-   * `//PostFX::GBufferRead::Dec` in the source is replaced by the shared
-   * G-buffer reading functions, `//PostFX::AOHalfResolutionRead::Dec` by the
-   * half-resolution AO upsample.
+   * The shared snippets are put in place of their tags:
+   * `//PostFX::GBufferRead::Dec` (the G-buffer reading functions),
+   * `//PostFX::AOHalfResolutionRead::Dec` (the half-resolution AO upsample),
+   * `//PostFX::AORandomMap::Dec` (the seed's random vectors).
    */
   vtkShaderProgram* Use(vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner);
 
@@ -95,6 +98,21 @@ public:
   static vtkTextureObject* NewFloat32ScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
   {
     return NewFloat32Target(renWin, width, height, 1);
+  }
+
+  /**
+   * Release a GL object's resources and delete it (a vtkTextureObject or
+   * vtkOpenGLFramebufferObject the pass owns); the pointer becomes nullptr.
+   */
+  template <class T>
+  static void ReleaseAndDelete(T*& object, vtkWindow* w)
+  {
+    if (object)
+    {
+      object->ReleaseGraphicsResources(w);
+      object->Delete();
+      object = nullptr;
+    }
   }
 
 private:

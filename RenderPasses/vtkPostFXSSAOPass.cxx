@@ -23,10 +23,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string>
 
 #include "vtkPostFXAOAccumulateFS.h"
 #include "vtkPostFXAOBlurFS.h"
 #include "vtkPostFXAOCompositeFS.h"
+#include "vtkPostFXAOFS.h"
 #include "vtkPostFXAOUpsampleFS.h"
 #include "vtkPostFXCrytekAOFS.h"
 #include "vtkPostFXDepthOnlyAOFS.h"
@@ -37,15 +39,14 @@ namespace
 {
 // The AO methods, one row each in MethodType order: what the pass needs to know
 // about a method, and the list that the examples and tests iterate through the
-// static API (docs/design.md, "Adding an AO method"). The uniforms are common to
-// all methods: each shader reads those it needs.
+// static API (docs/design.md, "Adding an AO method").
 struct AOMethod
 {
   int Method;                  // the MethodType of the row (checked below)
   const char* Name;            // GetMethodName, PrintSelf, benchmark rows
   const char* CommandLineName; // postfx-view --ao
-  const char* const* Shader;   // the embedded fragment shader
-  bool ReadsNormals;           // false: only the G-buffer's view depth
+  const char* const* Shader;   // its occlusionAt() and uniforms, for vtkPostFXAOFS.glsl
+  bool ReadsNormals;           // false: only the G-buffer's view depth is captured
   bool UsesQuality;            // whether Quality and the custom sample counts apply
   int Presets[4][2];           // (directions or slices, steps) at Low, Medium, High, Ultra
 };
@@ -217,6 +218,13 @@ void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
   const bool custom = row.UsesQuality && this->CustomSampleCounts[0] > 0;
   directions = custom ? this->CustomSampleCounts[0] : row.Presets[this->Quality][0];
   steps = custom ? this->CustomSampleCounts[1] : row.Presets[this->Quality][1];
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXSSAOPass::GetInputs() const
+{
+  return vtkPostFXGBufferPass::Color | vtkPostFXGBufferPass::ViewDepth |
+    (Methods[this->Method].ReadsNormals ? vtkPostFXGBufferPass::Normals : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -463,53 +471,82 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
 {
+  // One entry shader for all methods, with the method's occlusionAt().
   const AOMethod& row = Methods[this->Method];
-  vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, *row.Shader, this);
+  std::string source = vtkPostFXAOFS;
+  vtkShaderProgram::Substitute(source, "//PostFX::AOMethod::Dec", *row.Shader);
+  vtkShaderProgram::Substitute(source, "POSTFX_AO_READS_NORMALS", row.ReadsNormals ? "1" : "0");
+  vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source.c_str(), this);
   if (!program)
   {
     return;
   }
-  // The full-resolution G-buffer, also at half resolution (occlusionCenterUV).
-  int size[2];
-  this->GetOcclusionSize(size);
   vtkTextureObject* depth = this->GetSceneGBuffer()->GetViewDepthTexture();
   vtkTextureObject* normals =
     row.ReadsNormals ? this->GetSceneGBuffer()->GetNormalTexture() : nullptr;
+  // Only the method's samplers take a texture unit.
+  const bool randomMap = program->IsUniformUsed("randomMap");
   depth->Activate();
-  this->RandomMap->Activate();
   this->SetGBufferReadUniforms(program, depth);
   if (normals)
   {
     normals->Activate();
     program->SetUniformi("gbufferNormal", normals->GetTextureUnit());
   }
-  program->SetUniformi("randomMap", this->RandomMap->GetTextureUnit());
-  float tiling[2] = { static_cast<float>(size[0]) / RandomMapSize,
-    static_cast<float>(size[1]) / RandomMapSize };
-  program->SetUniform2f("randomTiling", tiling);
-  program->SetUniformf("radius", static_cast<float>(this->Radius));
-  program->SetUniformf("bias", static_cast<float>(this->Bias));
-  program->SetUniformf("scale", static_cast<float>(this->Scale));
-  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
-  int directions = 0, steps = 0;
-  this->GetSampleCounts(directions, steps);
-  program->SetUniformi("sliceCount", directions);
-  program->SetUniformi("directionCount", directions);
-  program->SetUniformi("stepCount", steps);
-  float pixels[2] = { static_cast<float>(size[0]), static_cast<float>(size[1]) };
-  program->SetUniform2f("viewportPixels", pixels);
-  program->SetUniformf("falloff", 0.2f); // docs/algorithms.md: fade over the last 20% of the radius
-  // Progressive mode: new noise for each frame averaged (0 otherwise).
-  program->SetUniformi("frameIndex", this->NumberOfAccumulatedFrames);
+  if (randomMap)
+  {
+    this->RandomMap->Activate();
+    program->SetUniformi("randomMap", this->RandomMap->GetTextureUnit());
+  }
+  this->SetMethodUniforms(program);
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 
+  if (randomMap)
+  {
+    this->RandomMap->Deactivate();
+  }
   if (normals)
   {
     normals->Deactivate();
   }
-  this->RandomMap->Deactivate();
   depth->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::SetMethodUniforms(vtkShaderProgram* program)
+{
+  // The entry shader's uniforms, then those of the method's file: each
+  // program is given only the uniforms it declares.
+  program->SetUniformf("radius", static_cast<float>(this->Radius));
+  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+  // Progressive mode: new noise for each frame averaged (0 otherwise).
+  program->SetUniformi("frameIndex", this->NumberOfAccumulatedFrames);
+
+  int size[2];
+  this->GetOcclusionSize(size);
+  int directions = 0, steps = 0;
+  this->GetSampleCounts(directions, steps);
+  // Set only where the program has it (IsUniformUsed), silently otherwise.
+  auto setFloat = [program](const char* name, double value) {
+    return !program->IsUniformUsed(name) || program->SetUniformf(name, static_cast<float>(value));
+  };
+  auto setInt = [program](const char* name, int value) {
+    return !program->IsUniformUsed(name) || program->SetUniformi(name, value);
+  };
+  auto setPair = [program](const char* name, double x, double y) {
+    const float pair[2] = { static_cast<float>(x), static_cast<float>(y) };
+    return !program->IsUniformUsed(name) || program->SetUniform2f(name, pair);
+  };
+  setFloat("bias", this->Bias);
+  setFloat("scale", this->Scale);
+  setFloat("falloff", 0.2); // docs/algorithms.md: fade over the last 20% of the radius
+  setInt("sliceCount", directions);
+  setInt("directionCount", directions);
+  setInt("stepCount", steps);
+  setPair("viewportPixels", size[0], size[1]);
+  setPair("randomTiling", static_cast<double>(size[0]) / RandomMapSize,
+    static_cast<double>(size[1]) / RandomMapSize);
 }
 
 //------------------------------------------------------------------------------
@@ -679,21 +716,11 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   this->CompositeQuad->ReleaseGraphicsResources(w);
   this->AccumulateQuad->ReleaseGraphicsResources(w);
   this->UpsampleQuad->ReleaseGraphicsResources(w);
-  if (this->EffectFrameBuffer)
-  {
-    this->EffectFrameBuffer->ReleaseGraphicsResources(w);
-    this->EffectFrameBuffer->Delete();
-    this->EffectFrameBuffer = nullptr;
-  }
+  vtkPostFXQuad::ReleaseAndDelete(this->EffectFrameBuffer, w);
   for (vtkTextureObject** tex :
     { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture,
       &this->AverageTexture, &this->PreviousAverageTexture, &this->UpsampledTexture })
   {
-    if (*tex)
-    {
-      (*tex)->ReleaseGraphicsResources(w);
-      (*tex)->Delete();
-      *tex = nullptr;
-    }
+    vtkPostFXQuad::ReleaseAndDelete(*tex, w);
   }
 }

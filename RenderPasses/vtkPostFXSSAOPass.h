@@ -3,10 +3,11 @@
  * @brief   Screen-space ambient occlusion over a delegate pass.
  *
  * Pass 1 captures the delegate once into the PostFX G-buffer (HDR color,
- * view-space normals, 32-bit view depth). Pass 2 computes an occlusion buffer from
- * it, optionally blurs it without crossing depth discontinuities, and draws the
- * scene color times (1 - occlusion) into the caller's framebuffer together with
- * the scene depth, so later passes depth-test correctly.
+ * 32-bit view depth, and view-space normals for the methods that read them).
+ * Pass 2 computes an occlusion buffer from it, optionally blurs it without
+ * crossing depth discontinuities, and draws the scene color times
+ * (1 - occlusion) into the caller's framebuffer together with the scene
+ * depth, so later passes depth-test correctly.
  *
  * Methods:
  * - Crytek (default): the seed algorithm (docs/algorithms.md):
@@ -147,6 +148,13 @@ public:
    * counts) use.
    */
   void GetSampleCounts(int& directions, int& steps) const;
+
+  /**
+   * What the AO reads of the scene (vtkPostFXGBufferPass::InputBits): color
+   * and view depth, and the normals for the methods that read them (all but
+   * DepthOnly).
+   */
+  int GetInputs() const override;
 
   ///@{
   /**
@@ -315,7 +323,6 @@ protected:
   vtkPostFXSSAOPass();
   ~vtkPostFXSSAOPass() override;
 
-  bool NeedsGeometry() const override { return true; } // every method reads the view depth
   double GetCaptureVolumeOpacityThreshold() const override { return this->VolumeOpacityThreshold; }
   bool NeedsCapture(const vtkRenderState* s) override;
   void WarnAboutVolumesWithoutSurface(const vtkRenderState* s);
@@ -339,6 +346,7 @@ protected:
   int OcclusionStride() const { return this->HalfResolution ? 2 : 1; }
   void GetOcclusionSize(int size[2]) const;
   void SetGBufferReadUniforms(vtkShaderProgram* program, vtkTextureObject* depth);
+  void SetMethodUniforms(vtkShaderProgram* program);
   void SetHalfResolutionReadUniforms(vtkShaderProgram* program);
   bool Accumulates() const { return this->Progressive && this->ReuseUnchangedOcclusion; }
   void ClearOcclusion();

@@ -1,21 +1,11 @@
-//VTK::System::Dec
-// Crytek-style SSAO as restated in docs/algorithms.md (the seed algorithms) and the
-// "simple and practical approach to SSAO" article: 4 base offsets reflected by
-// a tiled random vector, at 4 rings (two of them rotated 45 degrees), each
-// sample occluding by max(0, N.V - bias) / (1 + scale d), averaged.
-in vec2 texCoord;
-//VTK::Output::Dec
-//PostFX::GBufferRead::Dec
-uniform sampler2D gbufferNormal;
-uniform sampler2D randomMap;  // 4x4 random unit vectors, repeated over the screen
-uniform vec2 randomTiling;    // G-buffer size / random map size
-uniform float radius;         // world units
-uniform float bias;           // subtracted from N.V (self-occlusion guard)
-uniform float scale;          // distance falloff per radius
-uniform float intensity;
-uniform int frameIndex;       // progressive mode: frames averaged so far (0 otherwise)
-
-const float PI = 3.14159265;
+// AO method Crytek (vtkPostFXAOFS.glsl calls occlusionAt): the seed as restated
+// in docs/algorithms.md and the "simple and practical approach to SSAO"
+// article: 4 base offsets reflected by a tiled random vector, at 4 rings (two
+// of them rotated 45 degrees), each sample occluding by
+// max(0, N.V - bias) / (1 + scale d), averaged.
+//PostFX::AORandomMap::Dec
+uniform float bias;  // subtracted from N.V (self-occlusion guard)
+uniform float scale; // distance falloff per radius
 
 float occlusionBy(vec2 uv, vec3 position, vec3 normal)
 {
@@ -36,21 +26,9 @@ float occlusionBy(vec2 uv, vec3 position, vec3 normal)
   return max(0.0, dot(normal, toSample / distance) - bias) / (1.0 + scale * d);
 }
 
-void main()
+float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
 {
-  vec2 centerUV = occlusionCenterUV(texCoord);
-  vec3 position, normal;
-  if (!surfaceAt(centerUV, gbufferNormal, position, normal) || !(radius > 0.0))
-  {
-    gl_FragData[0] = occlusionOutput(0.0, centerUV);
-    return;
-  }
-  // From frame to frame (progressive mode) the random vector turns by the
-  // golden angle sequence (R1), so an average of frames is the seed estimator
-  // averaged over rotations, its own randomisation; frame 0 is the seed's.
-  float turn = 2.0 * PI * fract(float(frameIndex) * 0.6180339887);
-  vec2 randomVector = mat2(cos(turn), sin(turn), -sin(turn), cos(turn)) *
-    texture(randomMap, texCoord * randomTiling).xy;
+  vec2 randomVector = randomVectorAt(outputUV);
   vec2 sampleRadius = projectedLengthUV(radius, -position.z);
 
   const vec2 baseOffsets[4] = vec2[4](vec2(1.0, 0.0), vec2(-1.0, 0.0), vec2(0.0, 1.0), vec2(0.0, -1.0));
@@ -65,6 +43,5 @@ void main()
     occlusion += occlusionBy(centerUV + ring * sampleRadius * 0.75, position, normal);
     occlusion += occlusionBy(centerUV + rotated * sampleRadius, position, normal);
   }
-  occlusion = intensity * occlusion / 16.0;
-  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
+  return occlusion / 16.0;
 }

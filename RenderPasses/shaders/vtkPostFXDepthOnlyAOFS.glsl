@@ -1,22 +1,13 @@
-//VTK::System::Dec
-// The seed's "other track": occlusion from depth differences alone, sampled on a
-// square of neighbours (randomised by the same tiled random map). A neighbour
+// AO method DepthOnly (vtkPostFXAOFS.glsl calls occlusionAt): the seed's
+// "other track", occlusion from depth differences alone, sampled on a square
+// of neighbours (randomised by the same tiled random map). A neighbour
 // occludes when it lies in front of the fragment's tangent plane, which is
 // estimated from the depth buffer itself, so no normal is read. Measuring
 // against the tangent plane (rather than the fragment's own depth) keeps
 // slanted planes free of self-occlusion and lets creases seen face-on darken.
-in vec2 texCoord;
-//VTK::Output::Dec
-//PostFX::GBufferRead::Dec
-uniform sampler2D randomMap;
-uniform vec2 randomTiling;
-uniform float radius;    // world units
-uniform float bias;      // minimum height above the tangent plane, per radius
-uniform float scale;     // distance falloff per radius
-uniform float intensity;
-uniform int frameIndex;  // progressive mode: frames averaged so far (0 otherwise)
-
-const float PI = 3.14159265;
+//PostFX::AORandomMap::Dec
+uniform float bias;  // minimum height above the tangent plane, per radius
+uniform float scale; // distance falloff per radius
 
 // A depth that is affine in screen space on any plane: 1/z in perspective, z in parallel.
 float planeDepth(float depth)
@@ -52,24 +43,12 @@ vec2 planeDepthGradient(vec2 centerUV, float center)
     / gbufferTexelSize;
 }
 
-void main()
+float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
 {
-  vec2 centerUV = occlusionCenterUV(texCoord);
-  bool background;
-  float depth = depthAt(centerUV, background);
-  if (background || !(radius > 0.0))
-  {
-    gl_FragData[0] = occlusionOutput(0.0, centerUV);
-    return;
-  }
+  float depth = -position.z;
   float center = planeDepth(depth);
   vec2 gradient = planeDepthGradient(centerUV, center);
-  // From frame to frame (progressive mode) the random vector turns by the
-  // golden angle sequence (R1), so an average of frames is the seed estimator
-  // averaged over rotations, its own randomisation; frame 0 is the seed's.
-  float turn = 2.0 * PI * fract(float(frameIndex) * 0.6180339887);
-  vec2 randomVector = mat2(cos(turn), sin(turn), -sin(turn), cos(turn)) *
-    texture(randomMap, texCoord * randomTiling).xy;
+  vec2 randomVector = randomVectorAt(outputUV);
   vec2 sampleRadius = projectedLengthUV(radius, depth);
 
   const vec2 square[8] = vec2[8](vec2(1.0, 0.0), vec2(1.0, 1.0), vec2(0.0, 1.0), vec2(-1.0, 1.0),
@@ -96,6 +75,5 @@ void main()
       occlusion += height > bias ? inRange / (1.0 + scale * height) : 0.0;
     }
   }
-  occlusion = intensity * occlusion / 16.0;
-  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
+  return occlusion / 16.0;
 }

@@ -1,6 +1,7 @@
-  // PostFX G-buffer: the volume's surface into the normal and view-depth
-  // targets. Alpha 1 replaces what is there (the mapper blends with
-  // ONE, ONE_MINUS_SRC_ALPHA); alpha 0 leaves the geometry behind untouched.
+  // PostFX G-buffer: the volume's surface into the normal (with the Normals
+  // input) and view-depth targets. Alpha 1 replaces what is there (the mapper
+  // blends with ONE, ONE_MINUS_SRC_ALPHA); alpha 0 leaves the geometry behind
+  // untouched.
   if (postfxVolumeHit)
   {
     // Where between the previous sample and the crossing one the threshold is
@@ -31,6 +32,14 @@
         max(g_fragColor.a - postfxAlphaBefore, 1e-6), 0.0, 1.0);
 #endif
     vec3 postfxHitPosition = mix(postfxPrevious, postfxCrossingSample, postfxReached);
+    // Texture to view space, inverting the mapper's own chain (it maps view
+    // positions to texture coordinates when it terminates rays at opaque
+    // depth).
+    mat4 postfxEyeToTexture =
+      ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0] * in_inverseModelViewMatrix;
+    vec4 postfxEye = inverse(postfxEyeToTexture) * vec4(postfxHitPosition, 1.0);
+    vec3 postfxPosition = postfxEye.xyz / postfxEye.w;
+#if POSTFX_CAPTURE_NORMALS
     // Central differences of the first component, in texture coordinates.
     vec3 postfxStep = in_cellStep[0];
     vec3 postfxGradient = vec3(
@@ -40,14 +49,8 @@
         texture(in_volume[0], postfxHitPosition - vec3(0.0, postfxStep.y, 0.0)).r,
       texture(in_volume[0], postfxHitPosition + vec3(0.0, 0.0, postfxStep.z)).r -
         texture(in_volume[0], postfxHitPosition - vec3(0.0, 0.0, postfxStep.z)).r) / (2.0 * postfxStep);
-    // Texture to view space, inverting the mapper's own chain (it maps view
-    // positions to texture coordinates when it terminates rays at opaque
-    // depth). A gradient is a covector: it maps by the inverse transpose.
-    mat4 postfxEyeToTexture =
-      ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0] * in_inverseModelViewMatrix;
+    // A gradient is a covector: it maps to view space by the inverse transpose.
     vec3 postfxNormal = transpose(mat3(postfxEyeToTexture)) * postfxGradient;
-    vec4 postfxEye = inverse(postfxEyeToTexture) * vec4(postfxHitPosition, 1.0);
-    vec3 postfxPosition = postfxEye.xyz / postfxEye.w;
     // Whichever way the scalar grows, the visible side faces the viewer.
     vec3 postfxToEye = postfxParallel == 1 ? vec3(0.0, 0.0, 1.0) : -postfxPosition;
     if (dot(postfxNormal, postfxToEye) < 0.0)
@@ -57,6 +60,9 @@
     float postfxLength = length(postfxNormal);
     gl_FragData[1] = postfxLength > 1e-20 ? vec4(postfxNormal / postfxLength, 1.0)
                                         : vec4(0.0, 0.0, 0.0, 1.0);
+#else
+    gl_FragData[1] = vec4(0.0); // no normal target (see vtkPostFXGBufferMeshFS.glsl)
+#endif
     gl_FragData[2] = vec4(postfxDepthCode(-postfxPosition.z), 0.0, 0.0, 1.0);
   }
   else

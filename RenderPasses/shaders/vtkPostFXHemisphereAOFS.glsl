@@ -1,34 +1,18 @@
-//VTK::System::Dec
-// Hemisphere ambient occlusion by screen-space ray marching: cosine-weighted
-// directions about the normal (Malley's method on an R2 low-discrepancy
-// sequence, rotated per pixel), each marched to the radius against the depth
-// buffer. A ray is blocked when a step lands behind the visible surface by
-// less than the assumed surface thickness (one radius); deeper differences are
-// unrelated geometry (the range check). The fraction of blocked rays estimates
-// the same quantity as the ray-traced reference.
-in vec2 texCoord;
-//VTK::Output::Dec
-//PostFX::GBufferRead::Dec
-uniform sampler2D gbufferNormal;
-uniform float radius;        // world units
+// AO method Hemisphere (vtkPostFXAOFS.glsl calls occlusionAt): screen-space
+// ray marching of cosine-weighted directions about the normal (Malley's
+// method on an R2 low-discrepancy sequence, rotated per pixel), each marched
+// to the radius against the depth buffer. A ray is blocked when a step lands
+// behind the visible surface by less than the assumed surface thickness (one
+// radius); deeper differences are unrelated geometry (the range check). The
+// fraction of blocked rays estimates the same quantity as the ray-traced
+// reference.
 uniform float bias;          // start offset along the normal, in radii
-uniform float intensity;
 uniform int directionCount;
 uniform int stepCount;
 uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
-uniform int frameIndex;      // progressive mode: frames averaged so far (0 otherwise)
 
-const float PI = 3.14159265;
-
-void main()
+float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
 {
-  vec2 centerUV = occlusionCenterUV(texCoord);
-  vec3 position, normal;
-  if (!surfaceAt(centerUV, gbufferNormal, position, normal) || !(radius > 0.0))
-  {
-    gl_FragData[0] = occlusionOutput(0.0, centerUV);
-    return;
-  }
   // A tangent frame about the normal.
   vec3 helper = abs(normal.z) < 0.9 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
   vec3 tangent = normalize(cross(helper, normal));
@@ -37,10 +21,10 @@ void main()
   // Per-pixel rotation of the direction set and step offset, moved along the
   // R3 sequence (Roberts 2018) from frame to frame: frame 0 is the plain
   // per-pixel noise, and a progressive average covers (rotation, offset) evenly.
-  vec2 pixel = texCoord * viewportPixels;
+  vec2 pixel = outputUV * viewportPixels;
   vec3 noise = fract(vec3(gradientNoise(pixel), gradientNoise(pixel.yx + vec2(13.0, 7.0)),
     gradientNoise(pixel + vec2(29.0, 17.0))) +
-    float(frameIndex) * vec3(0.8191725134, 0.6710436067, 0.5497004779));
+    float(frameIndex) * R3);
   vec2 rotation = noise.xy;
   float jitter = noise.z;
   vec3 origin = position + normal * (bias * radius);
@@ -49,7 +33,7 @@ void main()
   for (int k = 0; k < directionCount; ++k)
   {
     // R2 sequence (Roberts 2018), shifted per pixel: even coverage, no tiling.
-    vec2 u = fract(vec2(0.7548776662, 0.5698402910) * float(k + 1) + rotation);
+    vec2 u = fract(R2 * float(k + 1) + rotation);
     float r = sqrt(u.x);
     float phi = 2.0 * PI * u.y;
     vec3 direction = tangent * (r * cos(phi)) + bitangent * (r * sin(phi)) + normal * sqrt(1.0 - u.x);
@@ -75,6 +59,5 @@ void main()
       }
     }
   }
-  float occlusion = intensity * blocked / float(directionCount);
-  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
+  return blocked / float(directionCount);
 }

@@ -1,5 +1,5 @@
-//VTK::System::Dec
-// Horizon-based ambient occlusion, GTAO-style (Jimenez et al. 2016, "Practical
+// AO method Horizon (vtkPostFXAOFS.glsl calls occlusionAt): horizon-based
+// ambient occlusion, GTAO-style (Jimenez et al. 2016, "Practical
 // Real-Time Strategies for Accurate Indirect Occlusion"). For each screen-space
 // slice through the pixel, the highest horizon on either side is found by
 // marching the depth buffer; the cosine-weighted visibility of the slice is
@@ -8,29 +8,13 @@
 // ray-traced reference (vtkPostFXReferenceAO): the cosine-weighted fraction of
 // the hemisphere seen within the radius. Samples beyond the radius fade toward
 // the tangent plane instead of occluding, so distant geometry leaves no halo.
-in vec2 texCoord;
-//VTK::Output::Dec
-//PostFX::GBufferRead::Dec
-uniform sampler2D gbufferNormal;
-uniform float radius;        // world units
 uniform float falloff;       // fraction of the radius over which samples fade out
-uniform float intensity;
 uniform int sliceCount;
 uniform int stepCount;
 uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
-uniform int frameIndex;      // progressive mode: frames averaged so far (0 otherwise)
 
-const float PI = 3.14159265;
-
-void main()
+float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
 {
-  vec2 centerUV = occlusionCenterUV(texCoord);
-  vec3 position, normal;
-  if (!surfaceAt(centerUV, gbufferNormal, position, normal) || !(radius > 0.0))
-  {
-    gl_FragData[0] = occlusionOutput(0.0, centerUV);
-    return;
-  }
   vec3 toEye = projectionParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-position);
 
   // The radius in pixels at this depth (both axes: the projection is not square).
@@ -40,18 +24,17 @@ void main()
   float radiusPixels = max(radiusUV.x * gbufferPixels.x, radiusUV.y * gbufferPixels.y);
   if (radiusPixels < 1.0)
   {
-    gl_FragData[0] = occlusionOutput(0.0, centerUV); // the radius is under a pixel: nothing to resolve
-    return;
+    return 0.0; // the radius is under a pixel: nothing to resolve
   }
 
   // Per-pixel slice rotation and step offset, moved along the R2 sequence
   // (Roberts 2018) from frame to frame: frame 0 is the plain per-pixel noise,
   // and the first frames of a progressive average cover (rotation, offset)
   // evenly instead of at random.
-  vec2 pixel = texCoord * viewportPixels;
+  vec2 pixel = outputUV * viewportPixels;
   vec2 centerPixel = centerUV * gbufferPixels;
   vec2 noise = fract(vec2(gradientNoise(pixel), gradientNoise(pixel.yx + vec2(11.0, 5.0))) +
-    float(frameIndex) * vec2(0.7548776662, 0.5698402910));
+    float(frameIndex) * R2);
   float sliceNoise = noise.x;
   float stepNoise = noise.y;
   float radius2 = radius * radius;
@@ -154,6 +137,5 @@ void main()
     openVisibility += projectedLength * (cosN + n * sinN); // the same with both horizons open
   }
   visibility = openVisibility > 0.0 ? visibility / openVisibility : 1.0;
-  float occlusion = intensity * (1.0 - visibility);
-  gl_FragData[0] = occlusionOutput(occlusion, centerUV);
+  return 1.0 - visibility;
 }

@@ -34,6 +34,7 @@ set(math_tests
   TestBloomBandCoefficients
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint
+  TestGBufferInputs
   TestMipChainBloomEnergy
   TestMipChainBloomHotPixel
   TestMipChainBloomSameLookAtTwoSizes

@@ -244,7 +244,7 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   for (const char* name :
     { "Method", "Quality", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode",
       "ReuseUnchangedOcclusion", "Progressive", "HalfResolution", "MaximumAccumulatedFrames",
-      "NumberOfAccumulatedFrames", "VolumeOpacityThreshold", "GBuffer", "CaptureGeometry" })
+      "NumberOfAccumulatedFrames", "VolumeOpacityThreshold", "GBuffer", "Inputs" })
   {
     EXPECT_NE(aoText.str().find(name), std::string::npos) << name;
   }
@@ -415,10 +415,18 @@ TEST(PostFXParameters, SwitchesAndPassSetters)
   EXPECT_EQ(ao->GetDelegatePass(), nullptr);
 
   vtkNew<vtkPostFXGBufferPass> gbuffer;
-  EXPECT_TRUE(gbuffer->GetCaptureGeometry());
-  gbuffer->CaptureGeometryOff();
-  EXPECT_FALSE(gbuffer->GetCaptureGeometry());
+  const int color = vtkPostFXGBufferPass::Color, normals = vtkPostFXGBufferPass::Normals,
+            viewDepth = vtkPostFXGBufferPass::ViewDepth;
+  EXPECT_EQ(gbuffer->GetInputs(), color | normals | viewDepth);
+  gbuffer->SetInputs(0);
+  EXPECT_EQ(gbuffer->GetInputs(), color) << "the color is always captured";
+  gbuffer->SetInputs(normals);
+  EXPECT_EQ(gbuffer->GetInputs(), color | normals | viewDepth) << "normals come with the view depth";
+  gbuffer->SetInputs(viewDepth);
+  EXPECT_EQ(gbuffer->GetInputs(), color | viewDepth);
+  EXPECT_STREQ(vtkPostFXGBufferPass::GetInputsAsString(gbuffer->GetInputs()), "Color | ViewDepth");
   EXPECT_EQ(gbuffer->GetNormalTexture(), nullptr);
+  EXPECT_EQ(gbuffer->GetViewDepthTexture(), nullptr) << "nothing is allocated before a Render()";
   vtkNew<vtkRenderStepsPass> steps;
   gbuffer->SetDelegatePass(steps);
   EXPECT_EQ(gbuffer->GetDelegatePass(), steps.Get());

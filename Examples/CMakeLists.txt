@@ -1,6 +1,8 @@
-# The default procedural scene and image output, shared by the examples and tests.
+# The default procedural scene, image output and the sample-data readers (which
+# check files before VTK reads them), shared by the examples and tests.
 add_library(PostFXDemoScene STATIC
-  PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXVolumeScene.cxx)
+  PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXLegacyFile.cxx
+  PostFXMeshReader.cxx PostFXReadSupport.cxx PostFXVolumeReader.cxx PostFXVolumeScene.cxx)
 target_include_directories(PostFXDemoScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The sample data: Testing/Data in the source tree, share/PostFX/data when
 # installed (found from the executable's own folder, see PostFXDataRoot.h).
@@ -15,14 +17,12 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/Testing/Data/"
   PATTERN "Baseline" EXCLUDE)
 target_link_libraries(PostFXDemoScene
   PUBLIC  VTK::RenderingCore VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
-  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::CommonDataModel VTK::IOImage VTK::IOXML
-          VTK::IOLegacy PostFX_OpenImageIO)
+  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeometry VTK::CommonDataModel
+          VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry PostFX_OpenImageIO)
 
 add_executable(postfx-view postfx-view.cxx)
 target_link_libraries(postfx-view PRIVATE
-  PostFXDemoScene PostFX::RenderPasses
-  VTK::IOPLY VTK::IOXML VTK::IOGeometry VTK::IOLegacy VTK::FiltersGeometry
-  VTK::InteractionStyle VTK::RenderingOpenGL2)
+  PostFXDemoScene PostFX::RenderPasses VTK::InteractionStyle VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS postfx-view MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 install(TARGETS postfx-view RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
@@ -44,7 +44,7 @@ target_include_directories(postfx-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "$
 target_link_libraries(postfx-bench PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters
   VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
-  VTK::IOPLY VTK::IOXML VTK::FiltersSources VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
+  VTK::FiltersSources VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS postfx-bench MODULES
   VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2)
 install(TARGETS postfx-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

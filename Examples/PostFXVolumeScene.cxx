@@ -6,11 +6,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
-#include "vtkImageReader.h"
-#include "vtkMetaImageReader.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
-#include "vtkPointData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -18,16 +14,12 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartVolumeMapper.h"
-#include "vtkStructuredPoints.h"
-#include "vtkStructuredPointsReader.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace
@@ -38,136 +30,6 @@ std::string Lower(std::string text)
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
-
-std::string Extension(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  const size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return "";
-  }
-  return Lower(path.substr(dot + 1));
-}
-
-bool Exists(const std::string& path)
-{
-  return std::ifstream(path).good();
-}
-
-// The headsq CT slices (VTK's classic data): "<folder>/quarter.1" .. ".93".
-// Returns the file prefix, or "" when `path` is not such a slice or folder.
-std::string HeadsqPrefix(const std::string& path)
-{
-  std::string folder = path;
-  const size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  if (name.rfind("quarter.", 0) == 0)
-  {
-    folder = slash == std::string::npos ? "." : path.substr(0, slash);
-  }
-  while (folder.size() > 1 && folder.back() == '/')
-  {
-    folder.pop_back();
-  }
-  return Exists(folder + "/quarter.1") && Exists(folder + "/quarter.93") ? folder + "/quarter" : "";
-}
-
-// True when a legacy .vtk file holds structured points (not a mesh): the
-// DATASET line follows the version, title and format lines (blank lines allowed).
-bool IsLegacyStructuredPoints(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  std::string line;
-  for (int i = 0; i < 8 && std::getline(file, line); ++i)
-  {
-    if (line.find("STRUCTURED_POINTS") != std::string::npos)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
-}
-
-//------------------------------------------------------------------------------
-bool PostFXDemo::IsVolumePath(const std::string& path)
-{
-  const std::string ext = Extension(path);
-  return ext == "vti" || ext == "mhd" || ext == "mha" || ext == "nrrd" || ext == "nhdr" ||
-    (ext == "vtk" && IsLegacyStructuredPoints(path)) || !HeadsqPrefix(path).empty();
-}
-
-//------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> PostFXDemo::ReadVolume(const std::string& path, std::string& problem)
-{
-  vtkSmartPointer<vtkImageData> image;
-  const std::string ext = Extension(path);
-  const std::string headsq = HeadsqPrefix(path);
-  if (!headsq.empty())
-  {
-    // 64 x 64 slices of 16-bit CT, 93 of them, 3.2 x 3.2 x 1.5 mm.
-    vtkNew<vtkImageReader> reader;
-    reader->SetFilePrefix(headsq.c_str());
-    reader->SetDataExtent(0, 63, 0, 63, 1, 93);
-    reader->SetDataByteOrderToLittleEndian();
-    reader->SetDataScalarTypeToUnsignedShort();
-    reader->SetDataSpacing(3.2, 3.2, 1.5);
-    reader->SetDataMask(0x7fff);
-    reader->FileLowerLeftOn(); // rows bottom-up: the face looks to -y, as in VTK's Medical examples
-    reader->Update();
-    image = reader->GetOutput();
-  }
-  else if (!Exists(path))
-  {
-    problem = "cannot open '" + path + "'";
-    return nullptr;
-  }
-  else if (ext == "vti")
-  {
-    vtkNew<vtkXMLImageDataReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    image = reader->GetOutput();
-  }
-  else if (ext == "mhd" || ext == "mha")
-  {
-    vtkNew<vtkMetaImageReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    image = reader->GetOutput();
-  }
-  else if (ext == "nrrd" || ext == "nhdr")
-  {
-    vtkNew<vtkNrrdReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    image = reader->GetOutput();
-  }
-  else if (ext == "vtk")
-  {
-    vtkNew<vtkStructuredPointsReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    image = reader->GetOutput();
-  }
-  else
-  {
-    problem = "unsupported volume type '." + ext + "' (vti, mhd, mha, nrrd, nhdr, vtk or headsq slices)";
-    return nullptr;
-  }
-  int dims[3] = { 0, 0, 0 };
-  if (image)
-  {
-    image->GetDimensions(dims);
-  }
-  if (!image || !image->GetPointData()->GetScalars() || dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-  {
-    problem = "'" + path + "' holds no 3D point scalars to show as a volume";
-    return nullptr;
-  }
-  return image;
 }
 
 //------------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 /**
- * Volumes for the PostFX examples and tests: reading the usual image-data
- * formats, transfer-function presets, and a scene that frames a volume (with
- * optional meshes inside it) for the GPU ray caster.
+ * Volumes for the PostFX examples and tests: transfer-function presets and a
+ * scene that frames a volume (with optional meshes inside it) for the GPU ray
+ * caster. Reading them: PostFXVolumeReader.h.
  */
 #ifndef PostFXVolumeScene_h
 #define PostFXVolumeScene_h
@@ -18,16 +18,6 @@ class vtkVolumeProperty;
 
 namespace PostFXDemo
 {
-/**
- * True for files read as volumes: .vti, .mhd/.mha, .nrrd/.nhdr, legacy .vtk
- * holding structured points, and the headsq slices ("quarter.N" or the
- * folder holding them).
- */
-bool IsVolumePath(const std::string& path);
-
-/** Read a volume (see IsVolumePath); nullptr and `problem` on failure. */
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& problem);
-
 /** The transfer-function presets ApplyTransferFunction knows, for help texts. */
 const char* TransferFunctionPresets();
 

@@ -22,6 +22,7 @@
 #include "PostFXDataRoot.h"
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
+#include "PostFXMeshReader.h"
 #include "bench/PostFXCharts.h"
 #include "bench/PostFXFloorPass.h"
 #include "bench/PostFXTimedPass.h"
@@ -32,7 +33,6 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkObjectFactory.h"
@@ -54,7 +54,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
 #include <chrono>
@@ -299,25 +298,6 @@ long CountTriangles(vtkRenderer* renderer)
   return count;
 }
 
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
-{
-  if (!std::filesystem::exists(path))
-  {
-    return nullptr;
-  }
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".ply")
-  {
-    vtkNew<vtkPLYReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    return reader->GetOutput();
-  }
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
-
 std::vector<Scene> Scenes(const Settings& settings)
 {
   std::vector<Scene> scenes;
@@ -341,11 +321,11 @@ std::vector<Scene> Scenes(const Settings& settings)
   for (const MeshScene& m : { MeshScene{ "bunny", "meshes/bunny.ply", 1 },
          MeshScene{ "horse", "meshes/horse.vtp", 2 }, MeshScene{ "human", "meshes/Human.vtp", 2 } })
   {
-    vtkSmartPointer<vtkPolyData> mesh = ReadMesh(settings.Data + "/" + m.File);
-    if (!mesh || mesh->GetNumberOfCells() == 0)
+    std::string problem;
+    vtkSmartPointer<vtkPolyData> mesh = PostFXDemo::ReadMesh(settings.Data + "/" + m.File, problem);
+    if (!mesh)
     {
-      std::cerr << "postfx-bench: skipping " << m.Name << " (" << settings.Data << "/" << m.File
-                << " not readable)\n";
+      std::cerr << "postfx-bench: skipping " << m.Name << " (" << problem << ")\n";
       continue;
     }
     Scene s;

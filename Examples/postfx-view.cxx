@@ -12,19 +12,16 @@
 // AO-only view, q = quit).
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
+#include "PostFXMeshReader.h"
+#include "PostFXVolumeReader.h"
 #include "PostFXVolumeScene.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkDataSet.h"
-#include "vtkDataSetSurfaceFilter.h"
 #include "vtkAppendPolyData.h"
-#include "vtkGenericDataObjectReader.h"
 #include "vtkImageData.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
 #include "vtkOpenGLFXAAPass.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXSSAOPass.h"
@@ -32,17 +29,13 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
-#include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -290,78 +283,6 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
   return true;
 }
 
-std::string Extension(const std::string& path)
-{
-  const size_t dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& problem)
-{
-  if (!std::ifstream(path).good())
-  {
-    problem = "cannot open '" + path + "'";
-    return nullptr;
-  }
-  const std::string ext = Extension(path);
-  vtkSmartPointer<vtkPolyData> mesh;
-  if (ext == "ply")
-  {
-    vtkNew<vtkPLYReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    mesh = reader->GetOutput();
-  }
-  else if (ext == "vtp")
-  {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    mesh = reader->GetOutput();
-  }
-  else if (ext == "stl")
-  {
-    vtkNew<vtkSTLReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    mesh = reader->GetOutput();
-  }
-  else if (ext == "obj")
-  {
-    vtkNew<vtkOBJReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    mesh = reader->GetOutput();
-  }
-  else if (ext == "vtk")
-  {
-    vtkNew<vtkGenericDataObjectReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    if (vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutput()))
-    {
-      vtkNew<vtkDataSetSurfaceFilter> surface;
-      surface->SetInputData(data);
-      surface->Update();
-      mesh = surface->GetOutput();
-    }
-  }
-  else
-  {
-    problem = "unsupported file type '." + ext + "' (ply, vtp, stl, obj or vtk)";
-    return nullptr;
-  }
-  if (!mesh || mesh->GetNumberOfCells() == 0)
-  {
-    problem = "'" + path + "' holds no surface to show";
-    return nullptr;
-  }
-  return mesh;
-}
-
 // The scene from the inputs: the default scene, a mesh on a floor, or a volume
 // (with the meshes and --iso surface inside it). Returns the AO radius it suits.
 bool BuildScene(vtkRenderer* renderer, const Options& o, double& radius, std::string& problem)
@@ -396,7 +317,7 @@ bool BuildScene(vtkRenderer* renderer, const Options& o, double& radius, std::st
     }
     else
     {
-      vtkSmartPointer<vtkPolyData> mesh = ReadMesh(input, problem);
+      vtkSmartPointer<vtkPolyData> mesh = PostFXDemo::ReadMesh(input, problem);
       if (!mesh)
       {
         return false;

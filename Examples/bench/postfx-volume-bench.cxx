@@ -14,6 +14,7 @@
 #include "PostFXCharts.h"
 #include "PostFXFloorPass.h"
 #include "PostFXTimedPass.h"
+#include "PostFXVolumeReader.h"
 #include "PostFXVolumeScene.h"
 
 #include "vtkCamera.h"

@@ -1,6 +1,7 @@
 #include "PostFXTestUtilities.h"
 
-#include "PostFXVolumeScene.h"
+#include "PostFXMeshReader.h"
+#include "PostFXVolumeReader.h"
 
 #include "PostFXDemoScene.h"
 
@@ -21,7 +22,6 @@
 #include "vtkOpenGLState.h"
 #include "vtkOutputWindow.h"
 #include "vtkPostFXImageError.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkPostFXReferenceAO.h"
 #include "vtkTesting.h"
@@ -166,15 +166,13 @@ vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::str
   vtkNew<vtkTesting> testing;
   testing->AddArguments(argc, argv);
   const std::string path = std::string(testing->GetDataRoot()) + "/" + relativePath;
-  vtkNew<vtkPLYReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  if (reader->GetOutput()->GetNumberOfCells() == 0)
+  std::string problem;
+  vtkSmartPointer<vtkPolyData> mesh = PostFXDemo::ReadMesh(path, problem);
+  if (!mesh)
   {
-    std::cerr << "cannot read " << path << "\n";
-    return nullptr;
+    std::cerr << problem << "\n";
   }
-  return reader->GetOutput();
+  return mesh;
 }
 
 vtkSmartPointer<vtkImageData> ReadDataVolume(int argc, char* argv[], const std::string& relativePath)

@@ -72,8 +72,9 @@ protected:
 };
 
 /**
- * Read a mesh from the data root given with -D (../shared/data), e.g.
- * "meshes/bunny.ply"; prints the path and returns nullptr when unreadable.
+ * Read a mesh from the data root given with -D (Testing/Data) with
+ * PostFXDemo::ReadMesh, e.g. "meshes/bunny.ply"; prints the problem and
+ * returns nullptr when unreadable.
  */
 vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath);
 

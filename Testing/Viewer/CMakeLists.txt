@@ -31,7 +31,7 @@ postfx_viewer_test(RejectsUnsupportedType 1 ARGS "--input ${CMAKE_CURRENT_SOURCE
 postfx_viewer_test(RejectsUnwritableOutput 1 ARGS "--size 32x32 --output /nonexistent-dir/x.png"
   OUTPUT "cannot write")
 
-# Volumes: every supported format in ../shared, presets, a mesh inside, bad input.
+# Volumes: every supported format in Testing/Data, presets, a mesh inside, bad input.
 postfx_viewer_test(HeadsqBoneVolume 0 ARGS "--input ${data}/volumes/headsq/quarter.1 --up -z --tf bone --ao horizon --size 160x120 --output ${out}/viewer-headsq.png"
   OUTPUT "wrote" FILE "${out}/viewer-headsq.png")
 postfx_viewer_test(MRHeadMHD 0 ARGS "--input ${data}/volumes/HeadMRVolume.mhd --tf skin --size 160x120 --output ${out}/viewer-mr.png"
@@ -50,3 +50,14 @@ postfx_viewer_test(RejectsBadBlend 2 ARGS "--blend xray" OUTPUT "bad --blend 'xr
 postfx_viewer_test(RejectsIsoWithoutVolume 1 ARGS "--iso 3 --output ${out}/x.png" OUTPUT "--iso needs a volume")
 postfx_viewer_test(RejectsTwoVolumes 1 ARGS "--input ${data}/volumes/hydrogen.vti --input ${data}/volumes/carotid.vtk --output ${out}/x.png"
   OUTPUT "one volume at a time")
+
+# Damaged files of every format get a one-line error naming the file and a
+# non-zero exit, never a crash or a hang (issue #12): the driver makes damaged
+# copies of the samples and runs postfx-view on each (docs/user-guide.md).
+add_executable(postfx-damaged-files TestDamagedFiles.cxx)
+target_link_libraries(postfx-damaged-files PRIVATE
+  VTK::CommonCore VTK::FiltersSources VTK::IOGeometry VTK::IOLegacy VTK::IOPLY)
+add_test(NAME PostFX.Viewer.DamagedFiles
+  COMMAND postfx-damaged-files --viewer "$<TARGET_FILE:postfx-view>" --data "${data}"
+    --work "${out}/damaged-files" --jobs 2 --timeout 20)
+set_tests_properties(PostFX.Viewer.DamagedFiles PROPERTIES LABELS "stress;viewer" TIMEOUT 400)

@@ -1,4 +1,4 @@
-// The volume regression images share one set-up: a volume from ../shared/data
+// The volume regression images share one set-up: a volume from Testing/Data
 // with a transfer-function preset, framed by PostFXDemo::BuildVolumeScene,
 // under Horizon AO (and optionally bloom), compared with its baseline.
 #ifndef PostFXVolumeTest_h

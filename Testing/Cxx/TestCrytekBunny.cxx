@@ -1,4 +1,4 @@
-// Crytek AO on a real scanned mesh: the Stanford bunny from ../shared/data.
+// Crytek AO on a real scanned mesh: the Stanford bunny from Testing/Data.
 #include "PostFXImageTest.h"
 
 int TestCrytekBunny(int argc, char* argv[])

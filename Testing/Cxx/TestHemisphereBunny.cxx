@@ -1,4 +1,4 @@
-// Hemisphere AO (Medium) composited on the Stanford bunny from ../shared/data.
+// Hemisphere AO (Medium) composited on the Stanford bunny from Testing/Data.
 #include "PostFXImageTest.h"
 
 int TestHemisphereBunny(int argc, char* argv[])

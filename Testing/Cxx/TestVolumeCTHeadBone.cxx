@@ -1,4 +1,4 @@
-// Horizon AO on a volume from ../shared/data (volumes/headsq/quarter.1, "bone" preset): the
+// Horizon AO on a volume from Testing/Data (volumes/headsq/quarter.1, "bone" preset): the
 // ray caster's first surface (accumulated opacity 0.5) in the G-buffer.
 #include "PostFXVolumeTest.h"
 

@@ -1,4 +1,4 @@
-// Horizon AO on a volume from ../shared/data (volumes/HeadMRVolume.mhd, "skin" preset): the
+// Horizon AO on a volume from Testing/Data (volumes/HeadMRVolume.mhd, "skin" preset): the
 // ray caster's first surface (accumulated opacity 0.5) in the G-buffer.
 #include "PostFXVolumeTest.h"
 

@@ -1,16 +1,7 @@
 // postfx-view: render the default PostFX scene, a mesh, a volume, or a volume
-// with meshes inside it, with SSAO and bloom.
-//
-//   postfx-view [--ao METHOD|off] [--bloom mipchain|seed|off] [--size WxH]
-//               [--output FILE.png|FILE.exr] [--input MESH|VOLUME]... [--radius R]
-//               [--up [-]x|y|z] [--ao-only] [--fxaa]
-//               [--tf ramp|skin|bone|glow|points:V:O,...] [--blend composite|mip|minip|average]
-//               [--iso VALUE] [--volume-threshold T] [--bloom-threshold T]
-//
-// METHOD: a vtkPostFXSSAOPass method's command-line or class name, any case
-// (--help lists them). With --output it renders once offscreen and writes the
-// image; otherwise it opens a window (keys: a = cycle AO method, b = cycle
-// bloom, o = toggle the AO-only view, q = quit).
+// with meshes inside it, with SSAO, bloom and FXAA (vtkPostFXPass). The flags
+// are in Usage() below, printed by `postfx-view --help`. With --output it
+// renders once offscreen and writes the image; otherwise it opens a window.
 #include "PostFXDemoScene.h"
 #include "PostFXImageWriter.h"
 #include "PostFXMeshReader.h"
@@ -22,11 +13,10 @@
 #include "vtkImageData.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
-#include "vtkOpenGLFXAAPass.h"
 #include "vtkPolyData.h"
 #include "vtkPostFXBloomPass.h"
+#include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
-#include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -52,7 +42,7 @@ struct Options
   bool Bloom = true;
   bool SeedBloom = false; // --bloom seed: the report's kernel instead of the mip chain
   bool AOOnly = false;
-  bool FXAA = false;
+  bool FXAA = true; // the PostFX targets are single-sampled: without it silhouettes are jagged
   int Width = 1024;
   int Height = 768;
   double Radius = -1.0; // < 0: the scene's suggestion
@@ -87,17 +77,28 @@ std::string AOChoices(const char* separator, const char* last)
   return choices + last + "off";
 }
 
+// The usage text, written once: --help prints it (README.md and
+// docs/user-guide.md quote it), a bad command line prints it after the problem.
+void PrintUsage(std::ostream& out)
+{
+  out << "usage: postfx-view [--ao " << AOChoices("|", "|") << "] [--bloom mipchain|seed|off]\n"
+      << "                   [--size WxH] [--output FILE.png|FILE.exr]\n"
+      << "                   [--input MESH.{ply,vtp,stl,obj,vtk} | VOLUME.{vti,mhd,mha,nrrd,nhdr,vtk} | headsq/quarter.1]...\n"
+      << "                   [--radius WORLD_UNITS] [--quality low|medium|high|ultra]\n"
+      << "                   [--up [-]x|y|z] [--ao-only] [--fxaa | --no-fxaa]\n"
+      << "                   [--tf " << PostFXDemo::TransferFunctionPresets() << "]\n"
+      << "                   [--blend composite|mip|minip|average] [--iso VALUE]\n"
+      << "                   [--volume-threshold 0.01..0.99] [--bloom-threshold T]\n"
+      << "Renders the procedural default scene, or the meshes and volume given with --input\n"
+      << "(AO: a vtkPostFXSSAOPass method's command-line or class name, any case). FXAA is on\n"
+      << "unless --no-fxaa. With --output it renders once offscreen and writes the image;\n"
+      << "otherwise a window opens: a = cycle AO, b = cycle bloom, o = AO-only view, q = quit.\n";
+}
+
 int Usage(const std::string& problem)
 {
-  std::cerr << "postfx-view: " << problem << "\n"
-            << "usage: postfx-view [--ao " << AOChoices("|", "|") << "] [--bloom mipchain|seed|off] [--size WxH]\n"
-            << "                   [--output FILE.png|FILE.exr]\n"
-            << "                   [--input MESH.{ply,vtp,stl,obj,vtk} | VOLUME.{vti,mhd,mha,nrrd,nhdr,vtk} | headsq/quarter.1]...\n"
-            << "                   [--radius WORLD_UNITS] [--quality low|medium|high|ultra]\n"
-            << "                   [--up [-]x|y|z] [--ao-only] [--fxaa]\n"
-            << "                   [--tf " << PostFXDemo::TransferFunctionPresets() << "]\n"
-            << "                   [--blend composite|mip|minip|average] [--iso VALUE]\n"
-            << "                   [--volume-threshold 0.01..0.99] [--bloom-threshold T]\n";
+  std::cerr << "postfx-view: " << problem << "\n";
+  PrintUsage(std::cerr);
   return 2;
 }
 
@@ -261,9 +262,9 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     {
       options.AOOnly = true;
     }
-    else if (flag == "--fxaa")
+    else if (flag == "--fxaa" || flag == "--no-fxaa")
     {
-      options.FXAA = true;
+      options.FXAA = flag == "--fxaa";
     }
     else if (flag == "--help" || flag == "-h")
     {
@@ -354,46 +355,27 @@ bool BuildScene(vtkRenderer* renderer, const Options& o, double& radius, std::st
   return true;
 }
 
-// The pass chain, built in one place: [FXAA] <- [bloom] <- [SSAO] <- render steps.
-struct Chain
+// The pass chain from the options: vtkPostFXPass's switches and its passes' settings.
+void ApplyOptions(vtkPostFXPass* postfx, const Options& o)
 {
-  vtkNew<vtkRenderStepsPass> Steps;
-  vtkNew<vtkPostFXSSAOPass> AO;
-  vtkNew<vtkPostFXBloomPass> Bloom;
-  vtkNew<vtkOpenGLFXAAPass> FXAA;
-
-  void Apply(vtkRenderer* renderer, const Options& o)
+  vtkPostFXSSAOPass* ao = postfx->GetSSAOPass();
+  postfx->SetAmbientOcclusion(o.AO != NoAO);
+  if (o.AO != NoAO)
   {
-    vtkRenderPass* top = this->Steps;
-    if (o.AO != NoAO)
-    {
-      this->AO->SetMethod(o.AO);
-      this->AO->SetQuality(o.Quality);
-      this->AO->SetOutputMode(o.AOOnly ? vtkPostFXSSAOPass::OcclusionOnly
-                                       : vtkPostFXSSAOPass::Composite);
-      this->AO->SetDelegatePass(top);
-      top = this->AO;
-    }
-    if (o.Bloom && !o.AOOnly)
-    {
-      this->Bloom->SetMethod(o.SeedBloom ? vtkPostFXBloomPass::Seed : vtkPostFXBloomPass::MipChain);
-      this->Bloom->SetDelegatePass(top);
-      top = this->Bloom;
-    }
-    if (o.FXAA)
-    {
-      this->FXAA->SetDelegatePass(top);
-      top = this->FXAA;
-    }
-    renderer->SetPass(top);
+    ao->SetMethod(o.AO);
   }
-};
+  ao->SetQuality(o.Quality);
+  ao->SetOutputMode(o.AOOnly ? vtkPostFXSSAOPass::OcclusionOnly : vtkPostFXSSAOPass::Composite);
+  postfx->SetBloom(o.Bloom && !o.AOOnly);
+  postfx->GetBloomPass()->SetMethod(
+    o.SeedBloom ? vtkPostFXBloomPass::Seed : vtkPostFXBloomPass::MipChain);
+  postfx->SetAntiAliasing(o.FXAA);
+}
 
 struct Viewer
 {
   Options Settings;
-  Chain Passes;
-  vtkRenderer* Renderer = nullptr;
+  vtkNew<vtkPostFXPass> PostFX;
 };
 
 void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
@@ -435,7 +417,7 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   std::cout << "AO: " << (o.AO == NoAO ? "off" : vtkPostFXSSAOPass::GetMethodCommandLineName(o.AO))
             << ", bloom: " << (!o.Bloom ? "off" : o.SeedBloom ? "seed" : "mipchain") << ", view: " << (o.AOOnly ? "AO only" : "composite")
             << std::endl;
-  viewer->Passes.Apply(viewer->Renderer, o);
+  ApplyOptions(viewer->PostFX, o);
   interactor->Render();
 }
 }
@@ -446,7 +428,12 @@ int main(int argc, char* argv[])
   std::string problem;
   if (!ParseOptions(argc, argv, viewer.Settings, problem))
   {
-    return problem == "help" ? (Usage("render a scene with SSAO and bloom"), 0) : Usage(problem);
+    if (problem == "help")
+    {
+      PrintUsage(std::cout);
+      return 0;
+    }
+    return Usage(problem);
   }
   const Options& o = viewer.Settings;
   const bool offscreen = !o.Output.empty();
@@ -456,20 +443,20 @@ int main(int argc, char* argv[])
   }
 
   vtkNew<vtkRenderer> renderer;
-  viewer.Renderer = renderer;
   double radius = 0.0;
   if (!BuildScene(renderer, o, radius, problem))
   {
     std::cerr << "postfx-view: " << problem << "\n";
     return 1;
   }
-  viewer.Passes.AO->SetRadius(o.Radius > 0.0 ? o.Radius : radius);
-  viewer.Passes.AO->SetVolumeOpacityThreshold(o.VolumeThreshold);
+  viewer.PostFX->GetSSAOPass()->SetRadius(o.Radius > 0.0 ? o.Radius : radius);
+  viewer.PostFX->GetSSAOPass()->SetVolumeOpacityThreshold(o.VolumeThreshold);
   if (o.BloomThreshold >= 0.0)
   {
-    viewer.Passes.Bloom->SetThreshold(o.BloomThreshold);
+    viewer.PostFX->GetBloomPass()->SetThreshold(o.BloomThreshold);
   }
-  viewer.Passes.Apply(renderer, o);
+  ApplyOptions(viewer.PostFX, o);
+  renderer->SetPass(viewer.PostFX);
 
   vtkNew<vtkRenderWindow> window;
   window->SetMultiSamples(0); // the passes render into single-sample targets

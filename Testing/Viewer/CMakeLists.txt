@@ -17,6 +17,14 @@ postfx_viewer_test(DepthOnlyToEXR 0 ARGS "--ao depth --bloom off --size 160x120 
   OUTPUT "wrote" FILE "${out}/viewer-depth.exr")
 postfx_viewer_test(BunnyAOOnly 0 ARGS "--input ${data}/meshes/bunny.ply --ao-only --size 200x150 --output ${out}/viewer-bunny.png"
   FILE "${out}/viewer-bunny.png")
+postfx_viewer_test(HelpPrintsUsage 0 ARGS "--help" OUTPUT "usage: postfx-view .*--no-fxaa")
+add_test(NAME PostFX.Viewer.UsageQuotedInDocs
+  COMMAND "${CMAKE_COMMAND}" "-DVIEWER=$<TARGET_FILE:postfx-view>"
+    "-DDOCS=${PROJECT_SOURCE_DIR}/README.md;${PROJECT_SOURCE_DIR}/docs/user-guide.md"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckUsageQuoted.cmake")
+set_tests_properties(PostFX.Viewer.UsageQuotedInDocs PROPERTIES LABELS "viewer")
+postfx_viewer_test(DefaultSceneWithoutFXAA 0 ARGS "--no-fxaa --size 160x120 --output ${out}/viewer-no-fxaa.png"
+  OUTPUT "wrote" FILE "${out}/viewer-no-fxaa.png")
 postfx_viewer_test(HorseVTPWithFXAA 0 ARGS "--input ${data}/meshes/horse.vtp --up z --fxaa --size 200x150 --output ${out}/viewer-horse.png"
   FILE "${out}/viewer-horse.png")
 postfx_viewer_test(CowOBJ 0 ARGS "--input ${data}/meshes/cow.obj --size 200x150 --output ${out}/viewer-cow.png"

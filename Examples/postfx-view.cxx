@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -59,11 +60,39 @@ struct Options
   double BloomThreshold = -1.0; // < 0: the pass's default
 };
 
-bool ParsePositive(const std::string& text, double low, double high, double& out)
+// A finite number in [low, high]; `problem` names the flag and what it wants.
+bool ParseNumber(const std::string& flag, const std::string& text, double low, double high,
+  const char* wanted, double& out, std::string& problem)
 {
   char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end != text.c_str() && *end == '\0' && out >= low && out <= high;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || value < low || value > high)
+  {
+    problem = "bad " + flag + " '" + text + "' (" + wanted + ")";
+    return false;
+  }
+  out = value;
+  return true;
+}
+
+// One of `names` (their index in `out`); `problem` lists them.
+template <size_t N>
+bool ParseChoice(const std::string& flag, const std::string& text, const char* const (&names)[N],
+  int& out, std::string& problem)
+{
+  const auto found = std::find(std::begin(names), std::end(names), text);
+  if (found == std::end(names))
+  {
+    problem = "bad " + flag + " '" + text + "' (" + names[0];
+    for (size_t i = 1; i < N; ++i)
+    {
+      problem += (i + 1 < N ? ", " : " or ") + std::string(names[i]);
+    }
+    problem += ")";
+    return false;
+  }
+  out = static_cast<int>(found - std::begin(names));
+  return true;
 }
 
 // The --ao choices, from the method table: "crytek|depth|...|off".
@@ -174,75 +203,44 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     }
     else if (flag == "--blend")
     {
-      if (!value(v))
-        return false;
-      const char* names[] = { "composite", "mip", "minip", "average" };
-      const auto found = std::find(std::begin(names), std::end(names), v);
-      if (found == std::end(names))
-      {
-        problem = "bad --blend '" + v + "' (composite, mip, minip or average)";
-        return false;
-      }
       // vtkVolumeMapper's order: COMPOSITE, MAXIMUM_INTENSITY, MINIMUM_INTENSITY, AVERAGE_INTENSITY.
-      options.BlendMode = static_cast<int>(found - std::begin(names));
+      static const char* const names[] = { "composite", "mip", "minip", "average" };
+      if (!value(v) || !ParseChoice(flag, v, names, options.BlendMode, problem))
+        return false;
     }
     else if (flag == "--iso")
     {
-      if (!value(v))
+      if (!value(v) ||
+        !ParseNumber(flag, v, -HUGE_VAL, HUGE_VAL, "a scalar value of the volume", options.IsoValue,
+          problem))
         return false;
-      char* end = nullptr;
-      options.IsoValue = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !std::isfinite(options.IsoValue))
-      {
-        problem = "bad --iso '" + v + "' (a scalar value of the volume)";
-        return false;
-      }
       options.Iso = true;
     }
     else if (flag == "--volume-threshold")
     {
-      if (!value(v))
+      if (!value(v) ||
+        !ParseNumber(flag, v, 0.01, 0.99, "an opacity in [0.01, 0.99]", options.VolumeThreshold,
+          problem))
         return false;
-      if (!ParsePositive(v, 0.01, 0.99, options.VolumeThreshold))
-      {
-        problem = "bad --volume-threshold '" + v + "' (an opacity in [0.01, 0.99])";
-        return false;
-      }
     }
     else if (flag == "--bloom-threshold")
     {
-      if (!value(v))
+      if (!value(v) ||
+        !ParseNumber(flag, v, 0.0, 1e6, "a brightness >= 0", options.BloomThreshold, problem))
         return false;
-      if (!ParsePositive(v, 0.0, 1e6, options.BloomThreshold))
-      {
-        problem = "bad --bloom-threshold '" + v + "' (a brightness >= 0)";
-        return false;
-      }
     }
     else if (flag == "--radius")
     {
-      if (!value(v))
+      if (!value(v) ||
+        !ParseNumber(flag, v, std::numeric_limits<double>::min(), HUGE_VAL,
+          "a positive length in world units", options.Radius, problem))
         return false;
-      char* end = nullptr;
-      options.Radius = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(options.Radius > 0.0))
-      {
-        problem = "bad --radius '" + v + "' (a positive length in world units)";
-        return false;
-      }
     }
     else if (flag == "--quality")
     {
-      if (!value(v))
+      static const char* const names[] = { "low", "medium", "high", "ultra" };
+      if (!value(v) || !ParseChoice(flag, v, names, options.Quality, problem))
         return false;
-      const char* names[] = { "low", "medium", "high", "ultra" };
-      const auto found = std::find(std::begin(names), std::end(names), v);
-      if (found == std::end(names))
-      {
-        problem = "bad --quality '" + v + "' (low, medium, high or ultra)";
-        return false;
-      }
-      options.Quality = static_cast<int>(found - std::begin(names));
     }
     else if (flag == "--up")
     {

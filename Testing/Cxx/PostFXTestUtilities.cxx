@@ -174,32 +174,33 @@ void PatternPass::Render(const vtkRenderState* s)
   this->NumberOfRenderedProps = 1;
 }
 
-vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath)
+namespace
+{
+// Read the file at `relativePath` under the data root given with -D with
+// `read`, printing the reader's problem when it fails.
+template <typename Read>
+auto ReadData(int argc, char* argv[], const std::string& relativePath, Read read)
 {
   vtkNew<vtkTesting> testing;
   testing->AddArguments(argc, argv);
-  const std::string path = std::string(testing->GetDataRoot()) + "/" + relativePath;
   std::string problem;
-  vtkSmartPointer<vtkPolyData> mesh = PostFXDemo::ReadMesh(path, problem);
-  if (!mesh)
+  auto data = read(std::string(testing->GetDataRoot()) + "/" + relativePath, problem);
+  if (!data)
   {
     std::cerr << problem << "\n";
   }
-  return mesh;
+  return data;
+}
+}
+
+vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::string& relativePath)
+{
+  return ReadData(argc, argv, relativePath, PostFXDemo::ReadMesh);
 }
 
 vtkSmartPointer<vtkImageData> ReadDataVolume(int argc, char* argv[], const std::string& relativePath)
 {
-  vtkNew<vtkTesting> testing;
-  testing->AddArguments(argc, argv);
-  const std::string path = std::string(testing->GetDataRoot()) + "/" + relativePath;
-  std::string problem;
-  vtkSmartPointer<vtkImageData> image = PostFXDemo::ReadVolume(path, problem);
-  if (!image)
-  {
-    std::cerr << problem << "\n";
-  }
-  return image;
+  return ReadData(argc, argv, relativePath, PostFXDemo::ReadVolume);
 }
 
 vtkSmartPointer<vtkVolume> MakeBoxVolume(

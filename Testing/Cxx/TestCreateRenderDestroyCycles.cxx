@@ -130,17 +130,28 @@ double ResidentMiB()
   return MiB(resident * static_cast<double>(sysconf(_SC_PAGESIZE)));
 }
 
+// The chain of one cycle: render steps -> Horizon SSAO -> MipChain bloom.
+struct Chain
+{
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkPostFXSSAOPass> AO;
+  vtkNew<vtkPostFXBloomPass> Bloom;
+  explicit Chain(double radius)
+  {
+    this->AO->SetMethodToHorizon();
+    this->AO->SetRadius(radius);
+    this->AO->SetDelegatePass(this->Steps);
+    this->Bloom->SetMethodToMipChain();
+    this->Bloom->SetDelegatePass(this->AO);
+  }
+};
+
 // One cycle; `check` adds the per-frame checks.
 bool Cycle(vtkRenderer* renderer, double radius, bool check)
 {
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetMethodToHorizon();
-  ao->SetRadius(radius);
-  ao->SetDelegatePass(steps);
-  vtkNew<vtkPostFXBloomPass> bloom;
-  bloom->SetMethodToMipChain();
-  bloom->SetDelegatePass(ao);
+  Chain chain(radius);
+  vtkPostFXSSAOPass* ao = chain.AO;
+  vtkPostFXBloomPass* bloom = chain.Bloom;
   renderer->SetPass(bloom);
   vtkRenderWindow* window = renderer->GetRenderWindow();
   window->Render();
@@ -219,15 +230,8 @@ bool HeapCountSeesALeak()
 void ReleasedByTheWindow()
 {
   vtkNew<vtkRenderer> renderer;
-  const double radius = PostFXDemo::BuildDefaultScene(renderer);
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkPostFXSSAOPass> ao;
-  ao->SetMethodToHorizon();
-  ao->SetRadius(radius);
-  ao->SetDelegatePass(steps);
-  vtkNew<vtkPostFXBloomPass> bloom;
-  bloom->SetDelegatePass(ao);
-  renderer->SetPass(bloom);
+  Chain chain(PostFXDemo::BuildDefaultScene(renderer));
+  renderer->SetPass(chain.Bloom);
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Side, Side);
   window->Render();
   window->Finalize(); // releases the renderers' passes; the passes go at the end of the scope

@@ -9,9 +9,7 @@
 int TestMipChainBloomDefaultScene(int argc, char* argv[])
 {
   PostFXTest::DefaultSceneWithAO scene;
-  vtkRenderer* renderer = scene.Renderer;
-  vtkPostFXSSAOPass* ao = scene.AO;
   vtkNew<vtkPostFXBloomPass> bloom;
-  bloom->SetDelegatePass(ao);
-  return PostFXTest::RunImageTest(argc, argv, renderer, bloom);
+  bloom->SetDelegatePass(scene.AO);
+  return PostFXTest::RunImageTest(argc, argv, scene.Renderer, bloom);
 }

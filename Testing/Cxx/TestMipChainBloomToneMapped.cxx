@@ -11,13 +11,11 @@
 int TestMipChainBloomToneMapped(int argc, char* argv[])
 {
   PostFXTest::DefaultSceneWithAO scene;
-  vtkRenderer* renderer = scene.Renderer;
-  vtkPostFXSSAOPass* ao = scene.AO;
   vtkNew<vtkPostFXBloomPass> bloom;
-  bloom->SetDelegatePass(ao);
+  bloom->SetDelegatePass(scene.AO);
   vtkNew<vtkToneMappingPass> toneMapping;
   toneMapping->SetToneMappingType(vtkToneMappingPass::GenericFilmic);
   toneMapping->SetGenericFilmicDefaultPresets();
   toneMapping->SetDelegatePass(bloom);
-  return PostFXTest::RunImageTest(argc, argv, renderer, toneMapping);
+  return PostFXTest::RunImageTest(argc, argv, scene.Renderer, toneMapping);
 }

@@ -540,13 +540,18 @@ void VolumeCases(Generator& g)
   const std::string absoluteMhd =
     Replace(mhd, "ElementDataFile = HeadMRVolume.raw", "ElementDataFile = " + rawPath);
   g.Truncations("head-mr", "mhd", absoluteMhd, absoluteMhd.size(), 3);
-  for (int i = 1; i <= 2; ++i)
-  {
-    const size_t cut = raw.size() * (4 * i - 3) / 8;
-    const std::string name = "head-mr-raw-cut-" + std::to_string(cut);
-    Write(g.Path(name + ".raw"), raw.substr(0, cut));
-    g.File(name + ".mhd", Replace(mhd, "HeadMRVolume.raw", name + ".raw"));
-  }
+  // A detached data file cut at 1/8 and 5/8 of its size, named by an intact header.
+  const auto dataFileCuts = [&](const std::string& prefix, const std::string& header,
+                              const std::string& dataName, const std::string& data,
+                              const std::string& extension) {
+    for (const size_t cut : { data.size() / 8, data.size() * 5 / 8 })
+    {
+      const std::string name = prefix + "-raw-cut-" + std::to_string(cut);
+      Write(g.Path(name + ".raw"), data.substr(0, cut));
+      g.File(name + extension, Replace(header, dataName, name + ".raw"));
+    }
+  };
+  dataFileCuts("head-mr", mhd, "HeadMRVolume.raw", raw, ".mhd");
   g.Flips("head-mr", "mhd", absoluteMhd, absoluteMhd.size());
   g.File("mhd-missing-data-file.mhd", Replace(mhd, "HeadMRVolume.raw", "missing.raw"));
   g.File("mhd-dimsize-huge.mhd",
@@ -575,13 +580,7 @@ void VolumeCases(Generator& g)
   g.Add("headsq-quarter.nhdr", data + "/volumes/headsq/quarter.nhdr", Expect::Rendered);
   g.Truncations("small", "nrrd", nrrd, std::strlen(SmallNrrdHeader) + 1, 3);
   g.Truncations("small", "nhdr", nhdr, nhdr.size(), 3);
-  for (int i = 1; i <= 2; ++i)
-  {
-    const size_t cut = volume.size() * (4 * i - 3) / 8;
-    const std::string name = "small-nhdr-raw-cut-" + std::to_string(cut);
-    Write(g.Path(name + ".raw"), volume.substr(0, cut));
-    g.File(name + ".nhdr", Replace(nhdr, "small-nhdr.raw", name + ".raw"));
-  }
+  dataFileCuts("small-nhdr", nhdr, "small-nhdr.raw", volume, ".nhdr");
   g.Flips("small", "nrrd", nrrd, std::strlen(SmallNrrdHeader) + 1);
   g.File("nrrd-sizes-huge.nrrd", Replace(nrrd, "sizes: 24 20 16", "sizes: 100000 100000 100000"));
   g.File("nrrd-two-sizes.nrrd", Replace(nrrd, "sizes: 24 20 16", "sizes: 24 20"));

@@ -136,6 +136,14 @@ vtkSmartPointer<vtkImageData> ReadWindow(vtkRenderWindow* window)
   return image;
 }
 
+vtkSmartPointer<vtkImageData> RenderWith(
+  vtkRenderer* renderer, vtkRenderWindow* window, vtkRenderPass* pass)
+{
+  renderer->SetPass(pass);
+  window->Render();
+  return ReadWindow(window);
+}
+
 vtkStandardNewMacro(PatternPass);
 
 void PatternPass::Render(const vtkRenderState* s)

@@ -54,6 +54,10 @@ Statistics Measure(vtkImageData* image, int x0, int y0, int x1, int y1);
 /** The window's RGBA pixels as floats in [0, 1] (what the user sees). */
 vtkSmartPointer<vtkImageData> ReadWindow(vtkRenderWindow* window);
 
+/** Set `pass` on the renderer, render one frame and read the window back. */
+vtkSmartPointer<vtkImageData> RenderWith(
+  vtkRenderer* renderer, vtkRenderWindow* window, vtkRenderPass* pass);
+
 /**
  * A delegate pass for bloom tests: clears its target to `Background`, fills an
  * optional rectangle with `RectValue` and sets one pixel (`PixelX`, `PixelY`;

@@ -27,12 +27,8 @@ std::vector<double> AddedLight(int width, int height)
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetDelegatePass(steps);
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, width, height);
-  renderer->SetPass(steps);
-  window->Render();
-  vtkSmartPointer<vtkImageData> plain = PostFXTest::ReadWindow(window);
-  renderer->SetPass(bloom);
-  window->Render();
-  vtkSmartPointer<vtkImageData> bloomed = PostFXTest::ReadWindow(window);
+  vtkSmartPointer<vtkImageData> plain = PostFXTest::RenderWith(renderer, window, steps);
+  vtkSmartPointer<vtkImageData> bloomed = PostFXTest::RenderWith(renderer, window, bloom);
   std::vector<double> added(static_cast<size_t>(width) * height);
   for (size_t i = 0; i < added.size(); ++i)
   {

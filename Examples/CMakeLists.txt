@@ -1,7 +1,7 @@
 # The default procedural scene, image output and the sample-data readers (which
 # check files before VTK reads them), shared by the examples and tests.
 add_library(PostFXDemoScene STATIC
-  PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXLegacyFile.cxx
+  PostFXBounds.cxx PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXLegacyFile.cxx
   PostFXMeshReader.cxx PostFXReadSupport.cxx PostFXVolumeReader.cxx PostFXVolumeScene.cxx)
 target_include_directories(PostFXDemoScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The sample data: Testing/Data in the source tree, share/PostFX/data when
@@ -35,12 +35,22 @@ vtk_encode_string(
   HEADER_OUTPUT bench_floor_header
   SOURCE_OUTPUT bench_floor_source)
 add_executable(postfx-bench
-  postfx-bench.cxx
+  bench/postfx-bench.cxx
+  bench/PostFXBenchAccuracy.cxx
+  bench/PostFXBenchConfigurations.cxx
+  bench/PostFXBenchEffects.cxx
+  bench/PostFXBenchPresetSearch.cxx
+  bench/PostFXBenchProgressive.cxx
+  bench/PostFXBenchReport.cxx
+  bench/PostFXBenchScenes.cxx
+  bench/PostFXBenchSweep.cxx
+  bench/PostFXBenchTiming.cxx
   bench/PostFXCharts.cxx
   bench/PostFXFloorPass.cxx
   bench/PostFXTimedPass.cxx
   "${bench_floor_source}")
-target_include_directories(postfx-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+target_include_directories(postfx-bench PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(postfx-bench PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters
   VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

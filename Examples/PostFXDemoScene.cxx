@@ -1,5 +1,7 @@
 #include "PostFXDemoScene.h"
 
+#include "PostFXBounds.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkContourFilter.h"
@@ -183,10 +185,9 @@ double PostFXDemo::BuildMeshScene(vtkRenderer* renderer, vtkPolyData* mesh, int 
   renderer->SetBackground(0.10, 0.11, 0.14);
   double bounds[6];
   mesh->GetBounds(bounds);
-  const double size = std::max(
-    { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-30 });
-  const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
+  const double size = PostFXDemo::BoundsSize(bounds);
+  double center[3];
+  PostFXDemo::BoundsCenter(bounds, center);
 
   vtkNew<vtkPolyDataNormals> normals;
   normals->SetInputData(mesh);

@@ -1,5 +1,6 @@
 #include "PostFXVolumeScene.h"
 
+#include "PostFXBounds.h"
 #include "PostFXDemoScene.h"
 
 #include "vtkCamera.h"
@@ -183,10 +184,9 @@ double PostFXDemo::BuildVolumeScene(
   }
   double bounds[6];
   volume->GetBounds(bounds);
-  const double size = std::max(
-    { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-30 });
-  const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
+  const double size = PostFXDemo::BoundsSize(bounds);
+  double center[3];
+  PostFXDemo::BoundsCenter(bounds, center);
 
   // From the front (-y, or -x when y is up), a little to the side and above.
   const int depth = up == 1 ? 0 : 1;

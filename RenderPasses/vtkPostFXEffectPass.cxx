@@ -108,7 +108,7 @@ void vtkPostFXEffectPass::IgnoreNotANumber(const char* setter, double kept)
 //------------------------------------------------------------------------------
 int vtkPostFXEffectPass::GetInputs() const
 {
-  return vtkPostFXGBufferPass::Color | (this->NeedsGeometry() ? vtkPostFXGBufferPass::Geometry : 0);
+  return vtkPostFXGBufferPass::Color;
 }
 
 //------------------------------------------------------------------------------

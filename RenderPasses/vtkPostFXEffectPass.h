@@ -97,7 +97,7 @@ public:
   /**
    * What the effect reads of the scene: a mask of
    * vtkPostFXGBufferPass::InputBits (Color is always among them).
-   * Default: Color, with Normals | ViewDepth where NeedsGeometry() says so.
+   * Default: Color only; effects that read the geometry override it.
    */
   virtual int GetInputs() const;
 
@@ -120,12 +120,6 @@ public:
 protected:
   vtkPostFXEffectPass();
   ~vtkPostFXEffectPass() override;
-
-  /**
-   * Effects written before GetInputs() say here whether they read the
-   * geometry targets (normal and view depth). Default: false.
-   */
-  virtual bool NeedsGeometry() const { return false; }
 
   /** The volume opacity threshold the effect wants the geometry captured at. */
   virtual double GetCaptureVolumeOpacityThreshold() const { return 0.5; }

@@ -9,6 +9,7 @@
 #define PostFXFloorPass_h
 
 #include "vtkPostFXEffectPass.h"
+#include "vtkPostFXGBufferPass.h"
 
 #include <memory>
 
@@ -21,10 +22,15 @@ public:
   vtkTypeMacro(PostFXFloorPass, vtkPostFXEffectPass);
   bool ReadNormals = true;
 
+  /** Color, with Normals | ViewDepth unless ReadNormals is off. */
+  int GetInputs() const override
+  {
+    return vtkPostFXGBufferPass::Color | (this->ReadNormals ? vtkPostFXGBufferPass::Geometry : 0);
+  }
+
 protected:
   PostFXFloorPass();
   ~PostFXFloorPass() override;
-  bool NeedsGeometry() const override { return this->ReadNormals; }
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   void ReleaseEffectResources(vtkWindow* w) override;
 

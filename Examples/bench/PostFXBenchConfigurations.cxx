@@ -1,0 +1,156 @@
+#include "PostFXBenchConfigurations.h"
+
+#include "PostFXFloorPass.h"
+
+#include "vtkNew.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkSSAOPass.h"
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPostFXSSAOPass> PostFXBench::MakeAO(
+  const AOConfiguration& c, vtkRenderPass* delegate, double radius)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  if (c.Method >= 0)
+  {
+    ao->SetMethod(c.Method);
+  }
+  if (c.Quality >= 0)
+  {
+    ao->SetQuality(c.Quality);
+  }
+  if (c.Directions > 0)
+  {
+    ao->SetCustomSampleCounts(c.Directions, c.Steps);
+  }
+  if (c.Blur >= 0)
+  {
+    ao->SetBlur(c.Blur != 0);
+  }
+  if (c.HalfResolution)
+  {
+    ao->SetHalfResolution(true);
+  }
+  ao->SetRadius(radius);
+  if (c.ProgressiveFrames > 0)
+  {
+    ao->ProgressiveOn();
+    ao->SetMaximumAccumulatedFrames(c.ProgressiveFrames);
+  }
+  if (c.ComputeEveryFrame)
+  {
+    ao->ReuseUnchangedOcclusionOff();
+  }
+  ao->SetDelegatePass(delegate);
+  return ao.Get();
+}
+
+//------------------------------------------------------------------------------
+std::function<vtkSmartPointer<vtkRenderPass>(vtkRenderPass*, double)> PostFXBench::AOMaker(
+  const AOConfiguration& c)
+{
+  return [c](vtkRenderPass* steps, double radius) {
+    return vtkSmartPointer<vtkRenderPass>(MakeAO(c, steps, radius).Get());
+  };
+}
+
+//------------------------------------------------------------------------------
+std::string PostFXBench::CountName(int method)
+{
+  return method == vtkPostFXSSAOPass::Horizon ? "slices" : "directions";
+}
+
+//------------------------------------------------------------------------------
+std::vector<PostFXBench::Method> PostFXBench::Methods()
+{
+  std::vector<Method> methods;
+  // Every method of the table: those without presets (the seed's) with their
+  // own parameters, blur on and off; the others at every preset.
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
+  {
+    const bool presets = vtkPostFXSSAOPass::GetMethodUsesQuality(method);
+    const std::vector<std::pair<int, bool>> configurations = presets // (quality, blur)
+      ? std::vector<std::pair<int, bool>>{ { vtkPostFXSSAOPass::Low, true },
+          { vtkPostFXSSAOPass::Medium, true }, { vtkPostFXSSAOPass::High, true },
+          { vtkPostFXSSAOPass::Ultra, true } }
+      : std::vector<std::pair<int, bool>>{ { vtkPostFXSSAOPass::High, true },
+          { vtkPostFXSSAOPass::High, false } };
+    for (const auto& configuration : configurations)
+    {
+      const int quality = configuration.first;
+      const bool blur = configuration.second;
+      static const char* const names[] = { "Low", "Medium", "High", "Ultra" };
+      vtkNew<vtkPostFXSSAOPass> probe;
+      probe->SetMethod(method);
+      probe->SetQuality(quality);
+      int directions = 0, steps = 0;
+      probe->GetSampleCounts(directions, steps);
+      Method m;
+      m.Name = vtkPostFXSSAOPass::GetMethodName(method);
+      m.Preset = presets ? names[quality] : "seed";
+      m.Params = presets ? CountName(method) + "=" + std::to_string(directions) +
+          ";steps=" + std::to_string(steps)
+                         : "samples=" + std::to_string(directions * steps);
+      m.Params += std::string(";blur=") + (blur ? "1" : "0");
+      AOConfiguration c;
+      c.Method = method;
+      c.Quality = quality;
+      c.Blur = blur ? 1 : 0;
+      m.Make = AOMaker(c);
+      methods.push_back(m);
+    }
+  }
+  // Half resolution: High for each method with presets, and Horizon Low (the
+  // fastest candidate).
+  std::vector<std::pair<int, int>> halves; // (method, quality)
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
+  {
+    if (vtkPostFXSSAOPass::GetMethodUsesQuality(method))
+    {
+      halves.emplace_back(method, vtkPostFXSSAOPass::High);
+    }
+  }
+  halves.emplace_back(vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low);
+  for (const auto& half : halves)
+  {
+    const int method = half.first, quality = half.second;
+    Method m;
+    m.Name = vtkPostFXSSAOPass::GetMethodName(method);
+    m.Preset = quality == vtkPostFXSSAOPass::Low ? "Low-half" : "High-half";
+    m.Params = "half resolution;blur=1";
+    AOConfiguration c;
+    c.Method = method;
+    c.Quality = quality;
+    c.HalfResolution = true;
+    m.Make = AOMaker(c);
+    methods.push_back(m);
+  }
+  for (int kernel : { 32, 64, 128, 256 })
+  {
+    Method m;
+    m.Name = "vtkSSAOPass";
+    m.Preset = "k" + std::to_string(kernel);
+    m.Params = "kernel=" + std::to_string(kernel) + ";blur=1;bias=0.01";
+    m.Make = [kernel](vtkRenderPass* steps, double radius) {
+      vtkNew<vtkSSAOPass> ao;
+      ao->SetKernelSize(kernel);
+      ao->SetBlur(true);
+      ao->SetRadius(radius);
+      ao->SetDelegatePass(steps);
+      return vtkSmartPointer<vtkRenderPass>(ao.Get());
+    };
+    methods.push_back(m);
+  }
+  Method floor;
+  floor.Name = "GBufferReadFloor";
+  floor.Preset = "-";
+  floor.Params = "reads color+depth+normal once";
+  floor.HasOcclusion = false;
+  floor.Make = [](vtkRenderPass* steps, double) {
+    vtkNew<PostFXFloorPass> pass;
+    pass->SetDelegatePass(steps);
+    return vtkSmartPointer<vtkRenderPass>(pass.Get());
+  };
+  methods.push_back(floor);
+  return methods;
+}

@@ -1,0 +1,45 @@
+/**
+ * postfx-bench: what a run measures (sizes, frame counts, the mode), set from
+ * the command line by main (postfx-bench.cxx) and read by every mode.
+ */
+#ifndef PostFXBenchSettings_h
+#define PostFXBenchSettings_h
+
+#include "PostFXDataRoot.h"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace PostFXBench
+{
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Settings
+{
+  bool Quick = false;
+  std::string Output;
+  std::string Data = PostFXDemo::DefaultDataRoot();
+  // Timing
+  std::vector<int> Resolutions = { 512, 1024, 2048 };
+  int WarmUp = 3;
+  int Repetitions = 9;
+  // Error
+  int ErrorWidth = 512;
+  int ErrorHeight = 384;
+  int ReferenceRays = 256;
+  std::vector<long> TriangleCounts = { 10000, 100000, 1000000, 10000000 };
+  bool Images = false;      // also write the AO images compared (PNG, white = open)
+  bool EffectsOnly = false; // only the effects and skipping measurements
+  bool PresetSearch = false; // a grid of Horizon/Hemisphere sample counts at the error size
+  // Progressive mode: error against frames averaged (--progressive-only)
+  bool ProgressiveOnly = false;
+  // --methods: only these configurations ("Method Preset", comma-separated),
+  // no triangle sweep and no effects: a quick look at a few methods.
+  std::vector<std::string> OnlyMethods;
+  int ProgressiveFrames = 32;
+  int ProgressiveReferenceRays = 1024; // its own noise floor must sit below the curves
+};
+}
+
+#endif

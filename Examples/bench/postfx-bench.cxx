@@ -1,0 +1,152 @@
+// postfx-bench: time against error for every AO method, against a ray-traced
+// reference, with VTK's own vtkSSAOPass as the yardstick, all in one process.
+//
+//   postfx-bench [--quick] [--images] [--effects-only | --progressive-only |
+//                --methods 'Method Preset,...'] --output DIR [--data DIR]
+//   postfx-bench --list-methods
+//
+// Writes DIR/results.csv and PNG charts: pareto-<scene>.png (AO time against
+// RMSE, Pareto front dashed), scaling-pixels.png and scaling-triangles.png;
+// and DIR/effects.csv: bloom methods (time and spread), the cost of enabled
+// effects with nothing to do, unchanged frames, and the price of capturing.
+// --progressive-only writes DIR/progressive.csv and progressive-<scene>.png,
+// progressive-noise-<scene>.png instead: the progressive mode's error against
+// the reference, and its noise, against the number of frames averaged.
+// --list-methods prints the PostFX AO methods' names (the rows they get), one a line.
+//
+// AO time is the glFinish-fenced time of a frame with the AO pass minus that of
+// the same frame without it: the median of the paired differences (each AO
+// frame against the plain frame just before it) and the difference of the
+// minima, over repetitions interleaved with the plain frames. The GL_TIME_ELAPSED times are written too (gpu_ms_*),
+// but on Mesa's llvmpipe they miss rendering that is still binned when the
+// query ends (a plain frame reads 0.01 ms there), so the fenced time leads. Errors are measured on occlusion (not composited color) over pixels the
+// reference covers and the plain render lights.
+//
+// The work is split by job under Examples/bench/: PostFXBenchConfigurations
+// (the AO configurations and their one factory), PostFXBenchScenes,
+// PostFXBenchTiming, PostFXBenchAccuracy, PostFXBenchReport (CSV and charts),
+// and one file per mode: PostFXBenchSweep, PostFXBenchPresetSearch,
+// PostFXBenchProgressive, PostFXBenchEffects. This file parses and dispatches.
+#include "PostFXBenchConfigurations.h"
+#include "PostFXBenchEffects.h"
+#include "PostFXBenchPresetSearch.h"
+#include "PostFXBenchProgressive.h"
+#include "PostFXBenchSettings.h"
+#include "PostFXBenchSweep.h"
+
+#include "vtkNew.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderWindow.h"
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+namespace
+{
+int Usage(const std::string& problem)
+{
+  std::cerr << "postfx-bench: " << problem << "\n"
+            << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
+               "                    --preset-search | --methods 'Method Preset,...'] --output DIR [--data DIR]\n"
+               "       postfx-bench --list-methods\n";
+  return 2;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  PostFXBench::Settings settings;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    if (flag == "--list-methods")
+    {
+      for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
+      {
+        std::cout << vtkPostFXSSAOPass::GetMethodName(method) << "\n";
+      }
+      return 0;
+    }
+    else if (flag == "--quick")
+    {
+      settings.Quick = true;
+    }
+    else if (flag == "--images")
+    {
+      settings.Images = true;
+    }
+    else if (flag == "--effects-only")
+    {
+      settings.EffectsOnly = true;
+    }
+    else if (flag == "--progressive-only")
+    {
+      settings.ProgressiveOnly = true;
+    }
+    else if (flag == "--preset-search")
+    {
+      settings.PresetSearch = true;
+    }
+    else if (flag == "--methods" && i + 1 < argc)
+    {
+      std::stringstream list(argv[++i]);
+      for (std::string name; std::getline(list, name, ',');)
+      {
+        settings.OnlyMethods.push_back(name);
+      }
+    }
+    else if ((flag == "--output" || flag == "--data") && i + 1 < argc)
+    {
+      (flag == "--output" ? settings.Output : settings.Data) = argv[++i];
+    }
+    else
+    {
+      return Usage("bad argument '" + flag + "'");
+    }
+  }
+  if (settings.Output.empty())
+  {
+    return Usage("--output DIR is required");
+  }
+  if (settings.Quick)
+  {
+    // A smoke test for CI: one scene, small images, few frames.
+    settings.Resolutions = { 128, 256 };
+    settings.WarmUp = 1;
+    settings.Repetitions = 3;
+    settings.ErrorWidth = 128;
+    settings.ErrorHeight = 96;
+    settings.ReferenceRays = 32;
+    settings.TriangleCounts = { 1000, 10000 };
+    settings.ProgressiveFrames = 4;
+    settings.ProgressiveReferenceRays = 32;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(settings.Output, ec);
+  if (ec)
+  {
+    return Usage("cannot create '" + settings.Output + "': " + ec.message());
+  }
+
+  // One window for every measurement: VTK 9.1 under Xvfb runs out of X
+  // connections when many offscreen windows are created in one process.
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  if (settings.ProgressiveOnly)
+  {
+    return PostFXBench::RunProgressive(window, settings);
+  }
+  if (settings.EffectsOnly)
+  {
+    return PostFXBench::RunEffects(window, settings);
+  }
+  if (settings.PresetSearch)
+  {
+    return PostFXBench::RunPresetSearch(window, settings);
+  }
+  return PostFXBench::RunSweep(window, settings, PostFXBench::Methods());
+}

@@ -1,8 +1,13 @@
 # The default procedural scene, image output and the sample-data readers (which
 # check files before VTK reads them), shared by the examples and tests.
 add_library(PostFXDemoScene STATIC
-  PostFXBounds.cxx PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXLegacyFile.cxx
-  PostFXMeshReader.cxx PostFXReadSupport.cxx PostFXVolumeReader.cxx PostFXVolumeScene.cxx)
+  PostFXBounds.cxx PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx
+  PostFXVolumeScene.cxx
+  # The readers, and the checks of each format before VTK's readers see a file.
+  PostFXReadSupport.cxx PostFXReadText.cxx
+  PostFXMeshReader.cxx PostFXMeshCheck.cxx PostFXPlyHeader.cxx PostFXPlyCheck.cxx
+  PostFXStlCheck.cxx PostFXObjCheck.cxx PostFXLegacyFile.cxx PostFXLegacyScanner.cxx
+  PostFXVolumeReader.cxx PostFXDataFileCheck.cxx PostFXMetaImageCheck.cxx PostFXNrrdCheck.cxx)
 target_include_directories(PostFXDemoScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The sample data: Testing/Data in the source tree, share/PostFX/data when
 # installed (found from the executable's own folder, see PostFXDataRoot.h).

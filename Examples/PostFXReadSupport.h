@@ -7,6 +7,9 @@
 #ifndef PostFXReadSupport_h
 #define PostFXReadSupport_h
 
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
 #include <cstdint>
 #include <initializer_list>
 #include <string>
@@ -51,6 +54,28 @@ bool CheckXMLDeclaredSize(const std::string& path, std::string& problem);
  * memory (std::bad_alloc is caught).
  */
 bool UpdateReader(vtkAlgorithm* reader, const std::string& path, std::string& problem);
+
+/**
+ * Read `path` with a new `Reader` (through UpdateReader) and return its
+ * output as a `Data`: null, with `problem` set, when the reader fails or its
+ * output is not one ("it holds no <what>").
+ */
+template <typename Reader, typename Data>
+vtkSmartPointer<Data> ReadWith(const std::string& path, const char* what, std::string& problem)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  if (!UpdateReader(reader, path, problem))
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<Data> data = Data::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!data)
+  {
+    problem = CannotRead(path, std::string("it holds no ") + what);
+  }
+  return data;
+}
 }
 
 #endif

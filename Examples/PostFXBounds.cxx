@@ -6,8 +6,7 @@
 //------------------------------------------------------------------------------
 double PostFXDemo::BoundsSize(const double bounds[6])
 {
-  return std::max(
-    { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-30 });
+  return std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-30 });
 }
 
 //------------------------------------------------------------------------------

@@ -34,7 +34,8 @@ vtkSmartPointer<vtkImageData> PostFXBench::ScalarImage(int width, int height, vt
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkFloatArray> PostFXBench::OcclusionFromRatio(vtkFloatArray* composite, vtkFloatArray* plain)
+vtkSmartPointer<vtkFloatArray> PostFXBench::OcclusionFromRatio(
+  vtkFloatArray* composite, vtkFloatArray* plain)
 {
   vtkNew<vtkFloatArray> occlusion;
   const vtkIdType n = plain->GetNumberOfTuples();
@@ -52,14 +53,15 @@ vtkSmartPointer<vtkFloatArray> PostFXBench::OcclusionFromRatio(vtkFloatArray* co
         ++channels;
       }
     }
-    occlusion->SetValue(i, channels ? static_cast<float>(1.0 - std::min(1.0, ratio / channels)) : 0.f);
+    occlusion->SetValue(
+      i, channels ? static_cast<float>(1.0 - std::min(1.0, ratio / channels)) : 0.f);
   }
   return occlusion;
 }
 
 //------------------------------------------------------------------------------
-PostFXBench::Comparison PostFXBench::Compare(vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps,
-  const Settings& settings, int rays)
+PostFXBench::Comparison PostFXBench::Compare(
+  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, const Settings& settings, int rays)
 {
   const int w = settings.ErrorWidth, h = settings.ErrorHeight;
   scene.Renderer->SetPass(steps);
@@ -105,7 +107,8 @@ PostFXBench::Comparison PostFXBench::Compare(vtkRenderWindow* window, Scene& sce
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPostFXImageError> PostFXBench::ErrorOf(vtkImageData* occlusion, const Comparison& c)
+vtkSmartPointer<vtkPostFXImageError> PostFXBench::ErrorOf(
+  vtkImageData* occlusion, const Comparison& c)
 {
   vtkNew<vtkPostFXImageError> error;
   error->SetInputData(occlusion);

@@ -42,8 +42,8 @@ struct Comparison
  * scene's renderer, at the error size) and traces the reference with `rays`
  * rays per pixel.
  */
-Comparison Compare(vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps,
-  const Settings& settings, int rays);
+Comparison Compare(
+  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, const Settings& settings, int rays);
 
 /** RMSE and SSIM of `occlusion` against the comparison's reference. */
 vtkSmartPointer<vtkPostFXImageError> ErrorOf(vtkImageData* occlusion, const Comparison& c);

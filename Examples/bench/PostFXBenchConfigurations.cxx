@@ -55,6 +55,18 @@ std::function<vtkSmartPointer<vtkRenderPass>(vtkRenderPass*, double)> PostFXBenc
 }
 
 //------------------------------------------------------------------------------
+PostFXBench::Method PostFXBench::AOMethod(
+  const std::string& preset, const std::string& params, const AOConfiguration& c)
+{
+  Method m;
+  m.Name = vtkPostFXSSAOPass::GetMethodName(c.Method);
+  m.Preset = preset;
+  m.Params = params;
+  m.Make = AOMaker(c);
+  return m;
+}
+
+//------------------------------------------------------------------------------
 std::string PostFXBench::CountName(int method)
 {
   return method == vtkPostFXSSAOPass::Horizon ? "slices" : "directions";
@@ -85,19 +97,15 @@ std::vector<PostFXBench::Method> PostFXBench::Methods()
       probe->SetQuality(quality);
       int directions = 0, steps = 0;
       probe->GetSampleCounts(directions, steps);
-      Method m;
-      m.Name = vtkPostFXSSAOPass::GetMethodName(method);
-      m.Preset = presets ? names[quality] : "seed";
-      m.Params = presets ? CountName(method) + "=" + std::to_string(directions) +
-          ";steps=" + std::to_string(steps)
-                         : "samples=" + std::to_string(directions * steps);
-      m.Params += std::string(";blur=") + (blur ? "1" : "0");
+      const std::string params = (presets ? CountName(method) + "=" + std::to_string(directions) +
+                                       ";steps=" + std::to_string(steps)
+                                          : "samples=" + std::to_string(directions * steps)) +
+        ";blur=" + (blur ? "1" : "0");
       AOConfiguration c;
       c.Method = method;
       c.Quality = quality;
       c.Blur = blur ? 1 : 0;
-      m.Make = AOMaker(c);
-      methods.push_back(m);
+      methods.push_back(AOMethod(presets ? names[quality] : "seed", params, c));
     }
   }
   // Half resolution: High for each method with presets, and Horizon Low (the
@@ -114,16 +122,12 @@ std::vector<PostFXBench::Method> PostFXBench::Methods()
   for (const auto& half : halves)
   {
     const int method = half.first, quality = half.second;
-    Method m;
-    m.Name = vtkPostFXSSAOPass::GetMethodName(method);
-    m.Preset = quality == vtkPostFXSSAOPass::Low ? "Low-half" : "High-half";
-    m.Params = "half resolution;blur=1";
     AOConfiguration c;
     c.Method = method;
     c.Quality = quality;
     c.HalfResolution = true;
-    m.Make = AOMaker(c);
-    methods.push_back(m);
+    methods.push_back(AOMethod(
+      quality == vtkPostFXSSAOPass::Low ? "Low-half" : "High-half", "half resolution;blur=1", c));
   }
   for (int kernel : { 32, 64, 128, 256 })
   {

@@ -41,7 +41,7 @@ struct AOConfiguration
 {
   int Method = -1;
   int Quality = -1;
-  int Blur = -1; // -1: default, 0: off, 1: on
+  int Blur = -1;                 // -1: default, 0: off, 1: on
   int Directions = 0, Steps = 0; // custom sample counts when Directions > 0
   bool HalfResolution = false;
   bool ComputeEveryFrame = true;
@@ -55,6 +55,9 @@ vtkSmartPointer<vtkPostFXSSAOPass> MakeAO(
 /** A Method's Make for configuration `c` (MakeAO, as a vtkRenderPass). */
 std::function<vtkSmartPointer<vtkRenderPass>(vtkRenderPass*, double)> AOMaker(
   const AOConfiguration& c);
+
+/** A vtkPostFXSSAOPass row: named after c.Method, built by AOMaker(c). */
+Method AOMethod(const std::string& preset, const std::string& params, const AOConfiguration& c);
 
 /** What the first sample count of a method with presets counts (the params column). */
 std::string CountName(int method);

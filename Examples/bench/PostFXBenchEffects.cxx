@@ -36,8 +36,8 @@ using namespace PostFXBench;
 // block of HDR light that holds 90% of the light the bloom adds. (A width at a
 // fraction of the peak would say little: an energy-conserving chain puts its
 // widest levels at a low amplitude.) The block's own pixels are left out.
-double SpreadWidth(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* bloom,
-  vtkRenderPass* plain)
+double SpreadWidth(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* bloom, vtkRenderPass* plain)
 {
   const int* size = window->GetSize();
   renderer->SetPass(plain);
@@ -110,10 +110,23 @@ public:
   }
 };
 vtkStandardNewMacro(BlockPass);
+
+// A bloom pass over `delegate`: the seed's method, or the default (MipChain).
+vtkSmartPointer<vtkPostFXBloomPass> Bloom(bool seedMethod, vtkRenderPass* delegate)
+{
+  vtkNew<vtkPostFXBloomPass> bloom;
+  if (seedMethod)
+  {
+    bloom->SetMethodToSeed();
+  }
+  bloom->SetDelegatePass(delegate);
+  return bloom.Get();
+}
 }
 
 //------------------------------------------------------------------------------
-std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(vtkRenderWindow* window, const Settings& settings)
+std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(
+  vtkRenderWindow* window, const Settings& settings)
 {
   std::vector<EffectRow> rows;
   const int w = settings.Quick ? 320 : 1920, h = settings.Quick ? 180 : 1080;
@@ -123,7 +136,8 @@ std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(vtkRenderWindow*
   auto add = [&](const std::string& measure, const std::string& config, const std::string& baseline,
                std::pair<double, double> t, double baselineMedian, double extra = NaN,
                const std::string& extraName = "") {
-    EffectRow r{ measure, config, baseline, w, h, t.first, t.second, baselineMedian, extra, extraName };
+    EffectRow r{ measure, config, baseline, w, h, t.first, t.second, baselineMedian, extra,
+      extraName };
     std::cout << "  " << std::left << std::setw(26) << measure << std::setw(34) << config
               << std::fixed << std::setprecision(2) << t.first << " ms vs " << baselineMedian
               << " ms (" << baseline << "), ratio " << std::setprecision(3)
@@ -148,7 +162,8 @@ std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(vtkRenderWindow*
     const auto capture = FrameTime(window, timed, captureOnly, settings);
     const auto withNormals = FrameTime(window, timed, captureNormals, settings);
     const double triangles = CountTriangles(renderer);
-    add(measure, "capture + copy", "straight to window", capture, plain.first, triangles, "triangles");
+    add(measure, "capture + copy", "straight to window", capture, plain.first, triangles,
+      "triangles");
     add(measure, "capture with normals + copy", "straight to window", withNormals, plain.first,
       triangles, "triangles");
     captureOnly->ReleaseGraphicsResources(window);
@@ -162,25 +177,22 @@ std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(vtkRenderWindow*
     window->AddRenderer(renderer);
     renderer->SetPass(timed);
     vtkNew<vtkRenderStepsPass> steps;
-    vtkNew<vtkPostFXBloomPass> seed, mip;
-    seed->SetMethodToSeed();
-    seed->SetDelegatePass(steps);
-    mip->SetDelegatePass(steps);
+    vtkSmartPointer<vtkPostFXBloomPass> seed = Bloom(true, steps), mip = Bloom(false, steps);
     const auto plain = FrameTime(window, timed, steps, settings);
     const auto seedTime = FrameTime(window, timed, seed, settings);
     const auto mipTime = FrameTime(window, timed, mip, settings);
     renderer->SetPass(nullptr);
     vtkNew<BlockPass> block;
-    vtkNew<vtkPostFXBloomPass> seedOnBlock, mipOnBlock;
-    seedOnBlock->SetMethodToSeed();
-    seedOnBlock->SetDelegatePass(block);
-    mipOnBlock->SetDelegatePass(block);
+    vtkSmartPointer<vtkPostFXBloomPass> seedOnBlock = Bloom(true, block),
+                                        mipOnBlock = Bloom(false, block);
     const double seedSpread = SpreadWidth(window, renderer, seedOnBlock, block);
     const double mipSpread = SpreadWidth(window, renderer, mipOnBlock, block);
-    add("bloom cost (added)", "Seed", "plain", { seedTime.first - plain.first, seedTime.second - plain.second },
-      plain.first, seedSpread, "spread_px");
-    add("bloom cost (added)", "MipChain", "plain", { mipTime.first - plain.first, mipTime.second - plain.second },
-      plain.first, mipSpread, "spread_px");
+    add("bloom cost (added)", "Seed", "plain",
+      { seedTime.first - plain.first, seedTime.second - plain.second }, plain.first, seedSpread,
+      "spread_px");
+    add("bloom cost (added)", "MipChain", "plain",
+      { mipTime.first - plain.first, mipTime.second - plain.second }, plain.first, mipSpread,
+      "spread_px");
     add("MipChain vs Seed", "MipChain bloom cost", "Seed bloom cost",
       { mipTime.first - plain.first, mipTime.second - plain.second }, seedTime.first - plain.first,
       mipSpread / std::max(seedSpread, 1.0), "spread_ratio");
@@ -216,8 +228,8 @@ std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(vtkRenderWindow*
     const auto aoOnly = FrameTime(window, timed, ao, settings);
     const auto aoBloom = FrameTime(window, timed, bloom, settings);
     bloom->CollectStatistics();
-    add("bloom on, nothing bright", "AO+MipChain (chain skipped " +
-        std::to_string(bloom->GetNumberOfSkippedChains()) + "/" +
+    add("bloom on, nothing bright",
+      "AO+MipChain (chain skipped " + std::to_string(bloom->GetNumberOfSkippedChains()) + "/" +
         std::to_string(bloom->GetNumberOfCountedChains()) + ")",
       "AO only", aoBloom, aoOnly.first);
 
@@ -244,8 +256,9 @@ std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(vtkRenderWindow*
     vtkSmartPointer<vtkPostFXSSAOPass> ao = MakeAO(AOConfiguration(), steps, radius);
     const auto plain = FrameTime(window, timed, steps, settings);
     const auto withAO = FrameTime(window, timed, ao, settings);
-    add("AO on, nothing opaque", "AO (skipped " + std::to_string(ao->GetNumberOfSkippedOcclusions()) +
-        " frames)", "no AO", withAO, plain.first);
+    add("AO on, nothing opaque",
+      "AO (skipped " + std::to_string(ao->GetNumberOfSkippedOcclusions()) + " frames)", "no AO",
+      withAO, plain.first);
     ao->ReleaseGraphicsResources(window);
     renderer->SetPass(nullptr);
     window->RemoveRenderer(renderer);

@@ -11,25 +11,21 @@ std::vector<PostFXBench::Method> PostFXBench::SearchMethods()
   for (int method : { vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Hemisphere })
   {
     const bool horizon = method == vtkPostFXSSAOPass::Horizon;
-    const std::vector<int> directions = horizon ? std::vector<int>{ 1, 2, 3, 4, 6 }
-                                                : std::vector<int>{ 4, 8, 12, 16, 24, 32 };
-    const std::vector<int> steps = horizon ? std::vector<int>{ 2, 4, 6, 8, 12, 16 }
-                                           : std::vector<int>{ 2, 3, 4, 6, 8 };
+    const std::vector<int> directions =
+      horizon ? std::vector<int>{ 1, 2, 3, 4, 6 } : std::vector<int>{ 4, 8, 12, 16, 24, 32 };
+    const std::vector<int> steps =
+      horizon ? std::vector<int>{ 2, 4, 6, 8, 12, 16 } : std::vector<int>{ 2, 3, 4, 6, 8 };
     for (int d : directions)
     {
       for (int st : steps)
       {
-        Method m;
-        m.Name = vtkPostFXSSAOPass::GetMethodName(method);
-        m.Preset = std::to_string(d) + "x" + std::to_string(st);
-        m.Params = CountName(method) + "=" + std::to_string(d) +
-          ";steps=" + std::to_string(st) + ";blur=1";
         AOConfiguration c;
         c.Method = method;
         c.Directions = d;
         c.Steps = st;
-        m.Make = AOMaker(c);
-        methods.push_back(m);
+        methods.push_back(AOMethod(std::to_string(d) + "x" + std::to_string(st),
+          CountName(method) + "=" + std::to_string(d) + ";steps=" + std::to_string(st) + ";blur=1",
+          c));
       }
     }
   }

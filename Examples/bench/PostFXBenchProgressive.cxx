@@ -14,8 +14,8 @@
 #include <iostream>
 
 //------------------------------------------------------------------------------
-void PostFXBench::MeasureProgressive(vtkRenderWindow* window, Scene& scene, const Settings& settings,
-  std::vector<ProgressiveRow>& rows)
+void PostFXBench::MeasureProgressive(vtkRenderWindow* window, Scene& scene,
+  const Settings& settings, std::vector<ProgressiveRow>& rows)
 {
   const int w = settings.ErrorWidth, h = settings.ErrorHeight;
   window->SetSize(w, h);
@@ -69,10 +69,10 @@ void PostFXBench::MeasureProgressive(vtkRenderWindow* window, Scene& scene, cons
       }
       const ProgressiveRow& first = rows[rows.size() - settings.ProgressiveFrames];
       const ProgressiveRow& last = rows.back();
-      std::cout << "  " << std::left << std::setw(11) << r.Method << (blur ? "blur    " : "no blur ")
-                << "rmse " << std::setprecision(4) << first.RMSE << " (1 frame) -> " << last.RMSE
-                << " (" << last.Accumulated << " frames); noise " << first.Noise << " -> "
-                << last.Noise << "\n";
+      std::cout << "  " << std::left << std::setw(11) << r.Method
+                << (blur ? "blur    " : "no blur ") << "rmse " << std::setprecision(4) << first.RMSE
+                << " (1 frame) -> " << last.RMSE << " (" << last.Accumulated << " frames); noise "
+                << first.Noise << " -> " << last.Noise << "\n";
       scene.Renderer->SetPass(nullptr);
       ao->ReleaseGraphicsResources(window);
     }

@@ -82,7 +82,8 @@ void PostFXBench::WriteCSV(const std::string& path, const std::vector<Row>& rows
 }
 
 //------------------------------------------------------------------------------
-void PostFXBench::WriteProgressiveCSV(const std::string& path, const std::vector<ProgressiveRow>& rows)
+void PostFXBench::WriteProgressiveCSV(
+  const std::string& path, const std::vector<ProgressiveRow>& rows)
 {
   std::ofstream csv(path);
   csv << "scene,method,preset,blur,frame,accumulated,rmse,ssim,noise\n";
@@ -98,11 +99,12 @@ void PostFXBench::WriteProgressiveCSV(const std::string& path, const std::vector
 void PostFXBench::WriteEffectsCSV(const std::string& path, const std::vector<EffectRow>& rows)
 {
   std::ofstream csv(path);
-  csv << "measure,config,baseline,width,height,ms_median,ms_min,baseline_ms_median,ratio,extra,extra_name\n";
+  csv << "measure,config,baseline,width,height,ms_median,ms_min,baseline_ms_median,ratio,extra,"
+         "extra_name\n";
   for (const EffectRow& r : rows)
   {
-    csv << '"' << r.Measure << "\",\"" << r.Config << "\",\"" << r.Baseline << "\"," << r.Width << ','
-        << r.Height << ',' << Number(r.Median) << ',' << Number(r.Min) << ','
+    csv << '"' << r.Measure << "\",\"" << r.Config << "\",\"" << r.Baseline << "\"," << r.Width
+        << ',' << r.Height << ',' << Number(r.Median) << ',' << Number(r.Min) << ','
         << Number(r.BaselineMedian) << ',' << Number(r.Median / r.BaselineMedian) << ','
         << Number(r.Extra) << ',' << r.ExtraName << '\n';
   }
@@ -111,12 +113,13 @@ void PostFXBench::WriteEffectsCSV(const std::string& path, const std::vector<Eff
 //------------------------------------------------------------------------------
 std::string PostFXBench::Label(const Row& r)
 {
-  return r.Method + " " + r.Preset + (r.Params.find("blur=0") != std::string::npos ? " no blur" : "");
+  return r.Method + " " + r.Preset +
+    (r.Params.find("blur=0") != std::string::npos ? " no blur" : "");
 }
 
 //------------------------------------------------------------------------------
-void PostFXBench::ParetoChart(const std::string& dir, const std::string& scene, const std::vector<Row>& rows,
-  const Settings& settings)
+void PostFXBench::ParetoChart(const std::string& dir, const std::string& scene,
+  const std::vector<Row>& rows, const Settings& settings)
 {
   std::vector<const Row*> points;
   for (const Row& r : rows)
@@ -168,9 +171,10 @@ void PostFXBench::ParetoChart(const std::string& dir, const std::string& scene, 
 }
 
 //------------------------------------------------------------------------------
-void PostFXBench::ScalingChart(const std::string& path, const std::string& title, const std::string& xLabel,
-  const std::vector<Row>& rows, const std::function<bool(const Row&)>& select,
-  const std::function<double(const Row&)>& x, bool logX)
+void PostFXBench::ScalingChart(const std::string& path, const std::string& title,
+  const std::string& xLabel, const std::vector<Row>& rows,
+  const std::function<bool(const Row&)>& select, const std::function<double(const Row&)>& x,
+  bool logX)
 {
   std::map<std::string, PostFXBench::Series> byMethod;
   for (const Row& r : rows)
@@ -211,8 +215,7 @@ void PostFXBench::ProgressiveCharts(const std::string& dir, const std::string& s
     std::to_string(settings.ErrorWidth) + "x" + std::to_string(settings.ErrorHeight);
   ProgressiveChart(dir + "/progressive-" + scene + ".png", scene, rows,
     "Progressive AO: error vs frames averaged, scene '" + scene + "', " + size,
-    "RMSE vs ray-traced reference (" + std::to_string(settings.ProgressiveReferenceRays) +
-      " rays)",
+    "RMSE vs ray-traced reference (" + std::to_string(settings.ProgressiveReferenceRays) + " rays)",
     [](const ProgressiveRow& r) { return r.RMSE; });
   ProgressiveChart(dir + "/progressive-noise-" + scene + ".png", scene, rows,
     "Progressive AO: noise left vs frames averaged, scene '" + scene + "', " + size,

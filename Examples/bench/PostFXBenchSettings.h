@@ -29,8 +29,8 @@ struct Settings
   int ErrorHeight = 384;
   int ReferenceRays = 256;
   std::vector<long> TriangleCounts = { 10000, 100000, 1000000, 10000000 };
-  bool Images = false;      // also write the AO images compared (PNG, white = open)
-  bool EffectsOnly = false; // only the effects and skipping measurements
+  bool Images = false;       // also write the AO images compared (PNG, white = open)
+  bool EffectsOnly = false;  // only the effects and skipping measurements
   bool PresetSearch = false; // a grid of Horizon/Hemisphere sample counts at the error size
   // Progressive mode: error against frames averaged (--progressive-only)
   bool ProgressiveOnly = false;

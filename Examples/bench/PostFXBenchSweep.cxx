@@ -20,8 +20,8 @@
 #include <iostream>
 
 //------------------------------------------------------------------------------
-void PostFXBench::MeasureErrors(vtkRenderWindow* window, Scene& scene, const std::vector<Method>& methods,
-  const Settings& settings, std::map<std::string, Row>& errors)
+void PostFXBench::MeasureErrors(vtkRenderWindow* window, Scene& scene,
+  const std::vector<Method>& methods, const Settings& settings, std::map<std::string, Row>& errors)
 {
   const int w = settings.ErrorWidth, h = settings.ErrorHeight;
   window->SetSize(w, h);
@@ -78,8 +78,8 @@ void PostFXBench::MeasureErrors(vtkRenderWindow* window, Scene& scene, const std
 }
 
 //------------------------------------------------------------------------------
-void PostFXBench::MeasureTimes(vtkRenderWindow* window, Scene& scene, const std::vector<Method>& methods,
-  const Settings& settings, const std::vector<int>& resolutions,
+void PostFXBench::MeasureTimes(vtkRenderWindow* window, Scene& scene,
+  const std::vector<Method>& methods, const Settings& settings, const std::vector<int>& resolutions,
   const std::map<std::string, Row>& errors, std::vector<Row>& rows)
 {
   window->AddRenderer(scene.Renderer);
@@ -126,8 +126,8 @@ void PostFXBench::MeasureTimes(vtkRenderWindow* window, Scene& scene, const std:
       r.T = Time(window, timed, steps, chain, settings);
       std::cout << "  " << scene.Name << " " << w << "x" << h << " " << std::left << std::setw(17)
                 << method.Name << std::setw(6) << method.Preset << " AO " << std::fixed
-                << std::setprecision(2) << r.T.CPUMedian << " ms (fenced median), "
-                << r.T.GPUMedian << " ms (GL timer)\n";
+                << std::setprecision(2) << r.T.CPUMedian << " ms (fenced median), " << r.T.GPUMedian
+                << " ms (GL timer)\n";
       rows.push_back(r);
       timed->SetDelegatePass(nullptr);
       chain->ReleaseGraphicsResources(window);
@@ -165,7 +165,8 @@ int PostFXBench::RunSweep(vtkRenderWindow* window, Settings settings, std::vecto
     if (scene.Name == "default")
     {
       resolutions = settings.Resolutions;
-      if (std::find(resolutions.begin(), resolutions.end(), settings.ErrorWidth) == resolutions.end())
+      if (std::find(resolutions.begin(), resolutions.end(), settings.ErrorWidth) ==
+        resolutions.end())
       {
         resolutions.insert(resolutions.begin(), settings.ErrorWidth);
       }
@@ -199,11 +200,12 @@ int PostFXBench::RunSweep(vtkRenderWindow* window, Settings settings, std::vecto
   {
     ParetoChart(settings.Output, scene.Name, rows, settings);
   }
-  ScalingChart(settings.Output + "/scaling-pixels.png",
-    "AO time vs pixel count (scene 'default')", "megapixels", rows,
-    [](const Row& r) { return r.Scene == "default"; },
+  ScalingChart(
+    settings.Output + "/scaling-pixels.png", "AO time vs pixel count (scene 'default')",
+    "megapixels", rows, [](const Row& r) { return r.Scene == "default"; },
     [](const Row& r) { return r.Width * r.Height * 1e-6; }, true);
-  ScalingChart(settings.Output + "/scaling-triangles.png",
+  ScalingChart(
+    settings.Output + "/scaling-triangles.png",
     "AO time vs triangle count (" + std::to_string(settings.ErrorWidth) + "x" +
       std::to_string(settings.ErrorHeight) + ")",
     "triangles", rows, [](const Row& r) { return r.Scene.rfind("sphere-", 0) == 0; },

@@ -24,8 +24,8 @@ double PostFXBench::Min(const std::vector<double>& v)
 }
 
 //------------------------------------------------------------------------------
-PostFXBench::Timing PostFXBench::Time(vtkRenderWindow* window, PostFXTimedPass* timed, vtkRenderPass* plain,
-  vtkRenderPass* withAO, const Settings& settings)
+PostFXBench::Timing PostFXBench::Time(vtkRenderWindow* window, PostFXTimedPass* timed,
+  vtkRenderPass* plain, vtkRenderPass* withAO, const Settings& settings)
 {
   std::vector<double> gpuPlain, gpuAO, cpuPlain, cpuAO;
   for (int i = 0; i < settings.WarmUp + settings.Repetitions; ++i)

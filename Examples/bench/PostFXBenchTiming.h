@@ -38,7 +38,8 @@ Timing Time(vtkRenderWindow* window, PostFXTimedPass* timed, vtkRenderPass* plai
 
 /** Fenced frame times (median, min) of `pass`, warmed up. */
 std::pair<double, double> FrameTime(vtkRenderWindow* window, PostFXTimedPass* timed,
-  vtkRenderPass* pass, const Settings& settings, const std::function<void()>& beforeFrame = nullptr);
+  vtkRenderPass* pass, const Settings& settings,
+  const std::function<void()>& beforeFrame = nullptr);
 }
 
 #endif

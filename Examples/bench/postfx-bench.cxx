@@ -17,10 +17,10 @@
 // AO time is the glFinish-fenced time of a frame with the AO pass minus that of
 // the same frame without it: the median of the paired differences (each AO
 // frame against the plain frame just before it) and the difference of the
-// minima, over repetitions interleaved with the plain frames. The GL_TIME_ELAPSED times are written too (gpu_ms_*),
-// but on Mesa's llvmpipe they miss rendering that is still binned when the
-// query ends (a plain frame reads 0.01 ms there), so the fenced time leads. Errors are measured on occlusion (not composited color) over pixels the
-// reference covers and the plain render lights.
+// minima, over repetitions interleaved with the plain frames. The GL_TIME_ELAPSED times are written
+// too (gpu_ms_*), but on Mesa's llvmpipe they miss rendering that is still binned when the query
+// ends (a plain frame reads 0.01 ms there), so the fenced time leads. Errors are measured on
+// occlusion (not composited color) over pixels the reference covers and the plain render lights.
 //
 // The work is split by job under Examples/bench/: PostFXBenchConfigurations
 // (the AO configurations and their one factory), PostFXBenchScenes,
@@ -50,7 +50,8 @@ int Usage(const std::string& problem)
 {
   std::cerr << "postfx-bench: " << problem << "\n"
             << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
-               "                    --preset-search | --methods 'Method Preset,...'] --output DIR [--data DIR]\n"
+               "                    --preset-search | --methods 'Method Preset,...'] --output DIR "
+               "[--data DIR]\n"
                "       postfx-bench --list-methods\n";
   return 2;
 }

@@ -1,12 +1,13 @@
 # CPU-side unit tests (GoogleTest): no OpenGL context needed.
 find_package(GTest REQUIRED)
 add_executable(PostFXUnitTests
+  TestPostFXBounds.cxx
   TestPostFXImageError.cxx
   TestPostFXMath.cxx
   TestPostFXParameters.cxx
   TestPostFXReferenceAO.cxx)
 target_link_libraries(PostFXUnitTests PRIVATE
-  PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel
+  PostFXDemoScene PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel
   VTK::RenderingOpenGL2 glm::glm GTest::gtest GTest::gtest_main)
 vtk_module_autoinit(TARGETS PostFXUnitTests MODULES VTK::RenderingOpenGL2)
 include(GoogleTest)

@@ -1,8 +1,13 @@
 # The default procedural scene, image output and the sample-data readers (which
 # check files before VTK reads them), shared by the examples and tests.
 add_library(PostFXDemoScene STATIC
-  PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx PostFXLegacyFile.cxx
-  PostFXMeshReader.cxx PostFXReadSupport.cxx PostFXVolumeReader.cxx PostFXVolumeScene.cxx)
+  PostFXBounds.cxx PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx
+  PostFXVolumeScene.cxx
+  # The readers, and the checks of each format before VTK's readers see a file.
+  PostFXReadSupport.cxx PostFXReadText.cxx
+  PostFXMeshReader.cxx PostFXMeshCheck.cxx PostFXPlyHeader.cxx PostFXPlyCheck.cxx
+  PostFXStlCheck.cxx PostFXObjCheck.cxx PostFXLegacyFile.cxx PostFXLegacyScanner.cxx
+  PostFXVolumeReader.cxx PostFXDataFileCheck.cxx PostFXMetaImageCheck.cxx PostFXNrrdCheck.cxx)
 target_include_directories(PostFXDemoScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The sample data: Testing/Data in the source tree, share/PostFX/data when
 # installed (found from the executable's own folder, see PostFXDataRoot.h).
@@ -35,12 +40,22 @@ vtk_encode_string(
   HEADER_OUTPUT bench_floor_header
   SOURCE_OUTPUT bench_floor_source)
 add_executable(postfx-bench
-  postfx-bench.cxx
+  bench/postfx-bench.cxx
+  bench/PostFXBenchAccuracy.cxx
+  bench/PostFXBenchConfigurations.cxx
+  bench/PostFXBenchEffects.cxx
+  bench/PostFXBenchPresetSearch.cxx
+  bench/PostFXBenchProgressive.cxx
+  bench/PostFXBenchReport.cxx
+  bench/PostFXBenchScenes.cxx
+  bench/PostFXBenchSweep.cxx
+  bench/PostFXBenchTiming.cxx
   bench/PostFXCharts.cxx
   bench/PostFXFloorPass.cxx
   bench/PostFXTimedPass.cxx
   "${bench_floor_source}")
-target_include_directories(postfx-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+target_include_directories(postfx-bench PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(postfx-bench PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters
   VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2

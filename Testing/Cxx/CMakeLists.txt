@@ -74,6 +74,7 @@ foreach (test IN LISTS all_tests)
 endforeach ()
 create_test_sourcelist(driver_sources PostFXCxxTests.cxx ${test_files})
 add_executable(PostFXCxxTests ${driver_sources} PostFXTestUtilities.cxx)
+target_include_directories(PostFXCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
 target_link_libraries(PostFXCxxTests PRIVATE
   PostFX::RenderPasses PostFX::Filters PostFXDemoScene
   VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2

@@ -3,8 +3,10 @@
 // delegate (warned), a zero or negative radius (clamped to 0, warned) and a
 // mesh with NaN points.
 #include "PostFXTestUtilities.h"
+#include "PostFXWarningCounter.h"
 
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -16,26 +18,13 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
-#include "vtkCallbackCommand.h"
 
 #include <cmath>
 #include <limits>
 
 namespace
 {
-// Counts the warnings an object emits (and keeps them off the test log).
-struct WarningCounter
-{
-  int Count = 0;
-  vtkNew<vtkCallbackCommand> Command;
-  explicit WarningCounter(vtkObject* watched)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long, void* self, void*) { ++static_cast<WarningCounter*>(self)->Count; });
-    watched->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-};
+using PostFXTest::WarningCounter;
 
 struct Chain
 {
@@ -92,8 +81,10 @@ int TestPassesBadInput(int, char*[])
       ok &= PostFXTest::Check(chain.AO->ReadOcclusion(occlusion), "occlusion after resize");
       int dims[3];
       occlusion->GetDimensions(dims);
-      std::cout << "window " << size[0] << "x" << size[1] << ", AO " << dims[0] << "x" << dims[1] << "\n";
-      ok &= PostFXTest::Check(dims[0] == size[0] && dims[1] == size[1], "AO buffer follows the window");
+      std::cout << "window " << size[0] << "x" << size[1] << ", AO " << dims[0] << "x" << dims[1]
+                << "\n";
+      ok &=
+        PostFXTest::Check(dims[0] == size[0] && dims[1] == size[1], "AO buffer follows the window");
       ok &= PostFXTest::CountGLErrors(window, "after a resize") == 0;
     }
     renderer->SetPass(nullptr);

@@ -6,6 +6,7 @@ add_executable(PostFXUnitTests
   TestPostFXMath.cxx
   TestPostFXParameters.cxx
   TestPostFXReferenceAO.cxx)
+target_include_directories(PostFXUnitTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
 target_link_libraries(PostFXUnitTests PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel
   VTK::RenderingOpenGL2 glm::glm GTest::gtest GTest::gtest_main)

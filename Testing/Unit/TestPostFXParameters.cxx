@@ -1,6 +1,7 @@
 // Setters clamp to their documented ranges (negative, zero, huge and infinite
 // arguments included), ignore NaN with one warning per pass, and PrintSelf
 // lists every setting. The AO method table's names round-trip.
+#include "PostFXWarningCounter.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
@@ -123,8 +124,8 @@ TEST(PostFXParameters, UnknownMethodsAreRejected)
   }
   EXPECT_EQ(vtkPostFXSSAOPass::GetMethodFromName(nullptr), -1);
   const int count = vtkPostFXSSAOPass::GetNumberOfMethods();
-  for (int method : { -1, count, count + 1, std::numeric_limits<int>::min(),
-         std::numeric_limits<int>::max() })
+  for (int method :
+    { -1, count, count + 1, std::numeric_limits<int>::min(), std::numeric_limits<int>::max() })
   {
     EXPECT_EQ(vtkPostFXSSAOPass::GetMethodName(method), nullptr) << method;
     EXPECT_EQ(vtkPostFXSSAOPass::GetMethodCommandLineName(method), nullptr) << method;
@@ -275,8 +276,9 @@ struct Setting
 #define POSTFX_SETTING(pass, name, min, max)                                                       \
   Setting                                                                                          \
   {                                                                                                \
-    #name, min, max, [pass](double v) { pass->Set##name(v); }, [pass] { return pass->Get##name(); }, \
-      [pass] { return pass->Get##name##MinValue(); }, [pass] { return pass->Get##name##MaxValue(); } \
+#name, min, max, [pass](double v) { pass->Set##name(v); },                                     \
+      [pass] { return pass->Get##name(); }, [pass] { return pass->Get##name##MinValue(); },        \
+        [pass] { return pass->Get##name##MaxValue(); }                                             \
   }
 
 std::vector<Setting> SSAOSettings(vtkPostFXSSAOPass* ao)
@@ -292,20 +294,7 @@ std::vector<Setting> BloomSettings(vtkPostFXBloomPass* bloom)
     POSTFX_SETTING(bloom, SeedTapSpacing, 0.0, 0.05) };
 }
 
-// Counts the warnings an object emits (and keeps them off the test log).
-struct WarningCounter
-{
-  int Count = 0;
-  vtkNew<vtkCallbackCommand> Command;
-  explicit WarningCounter(vtkObject* watched)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-      ++static_cast<WarningCounter*>(self)->Count;
-    });
-    watched->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-};
+using PostFXTest::WarningCounter;
 
 const double Inf = std::numeric_limits<double>::infinity();
 const double NaN = std::numeric_limits<double>::quiet_NaN();
@@ -318,8 +307,8 @@ void ExpectClampsAsDocumented(const std::vector<Setting>& settings)
     EXPECT_EQ(s.GetMin(), s.Min);
     EXPECT_EQ(s.GetMax(), s.Max);
     const std::pair<double, double> cases[] = { { -Inf, s.Min }, { -1e300, s.Min }, { -1.0, s.Min },
-      { -0.0, std::max(s.Min, 0.0) }, { 0.0, std::max(s.Min, 0.0) }, { 1e300, s.Max }, { Inf, s.Max },
-      { 0.5 * (s.Min + s.Max), 0.5 * (s.Min + s.Max) } };
+      { -0.0, std::max(s.Min, 0.0) }, { 0.0, std::max(s.Min, 0.0) }, { 1e300, s.Max },
+      { Inf, s.Max }, { 0.5 * (s.Min + s.Max), 0.5 * (s.Min + s.Max) } };
     for (const auto& c : cases)
     {
       s.Set(c.first);
@@ -421,7 +410,8 @@ TEST(PostFXParameters, SwitchesAndPassSetters)
   gbuffer->SetInputs(0);
   EXPECT_EQ(gbuffer->GetInputs(), color) << "the color is always captured";
   gbuffer->SetInputs(normals);
-  EXPECT_EQ(gbuffer->GetInputs(), color | normals | viewDepth) << "normals come with the view depth";
+  EXPECT_EQ(gbuffer->GetInputs(), color | normals | viewDepth)
+    << "normals come with the view depth";
   gbuffer->SetInputs(viewDepth);
   EXPECT_EQ(gbuffer->GetInputs(), color | viewDepth);
   EXPECT_STREQ(vtkPostFXGBufferPass::GetInputsAsString(gbuffer->GetInputs()), "Color | ViewDepth");

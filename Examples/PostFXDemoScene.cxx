@@ -24,7 +24,8 @@
 
 namespace
 {
-vtkActor* AddActor(vtkRenderer* renderer, vtkAlgorithmOutput* geometry, double r, double g, double b)
+vtkActor* AddActor(
+  vtkRenderer* renderer, vtkAlgorithmOutput* geometry, double r, double g, double b)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(geometry);
@@ -40,7 +41,8 @@ vtkActor* AddActor(vtkRenderer* renderer, vtkAlgorithmOutput* geometry, double r
 
 // A square floor of half-size `halfSize` centred under `center`, perpendicular
 // to axis `up` at coordinate `height`.
-void AddFloor(vtkRenderer* renderer, const double center[3], double halfSize, double height, int up = 1)
+void AddFloor(
+  vtkRenderer* renderer, const double center[3], double halfSize, double height, int up = 1)
 {
   const int side = (up + 2) % 3, depth = (up + 1) % 3;
   double origin[3], point1[3], point2[3];
@@ -71,7 +73,8 @@ void AddDefaultLights(vtkRenderer* renderer)
 }
 
 //------------------------------------------------------------------------------
-void PostFXDemo::AddLights(vtkRenderer* renderer, const double keyPosition[3], const double focalPoint[3])
+void PostFXDemo::AddLights(
+  vtkRenderer* renderer, const double keyPosition[3], const double focalPoint[3])
 {
   vtkNew<vtkLight> key;
   key->SetLightTypeToSceneLight();
@@ -139,8 +142,8 @@ double PostFXDemo::BuildDefaultScene(vtkRenderer* renderer)
         double f = 0.0;
         for (const auto& c : centers)
         {
-          const double d2 =
-            (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]);
+          const double d2 = (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) +
+            (p[2] - c[2]) * (p[2] - c[2]);
           f += c[3] * c[3] / std::max(d2, 1e-9);
         }
         values->SetValue(field->ComputePointId(const_cast<int*>(ijk)), static_cast<float>(f));

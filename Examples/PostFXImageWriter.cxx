@@ -10,7 +10,8 @@
 #include <cctype>
 #include <vector>
 
-bool PostFXDemo::WriteWindowImage(vtkRenderWindow* window, const std::string& path, std::string& error)
+bool PostFXDemo::WriteWindowImage(
+  vtkRenderWindow* window, const std::string& path, std::string& error)
 {
   const int* size = window->GetSize();
   const int width = size[0], height = size[1];
@@ -20,8 +21,8 @@ bool PostFXDemo::WriteWindowImage(vtkRenderWindow* window, const std::string& pa
   std::string extension = path.substr(path.find_last_of('.') + 1);
   std::transform(extension.begin(), extension.end(), extension.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const bool floatFormat = extension == "exr" || extension == "hdr" || extension == "tif" ||
-    extension == "tiff";
+  const bool floatFormat =
+    extension == "exr" || extension == "hdr" || extension == "tif" || extension == "tiff";
 
   // OpenGL rows go bottom-up; image files top-down.
   std::vector<float> rgb(static_cast<size_t>(width) * height * 3);
@@ -43,8 +44,10 @@ bool PostFXDemo::WriteWindowImage(vtkRenderWindow* window, const std::string& pa
     error = "cannot write '" + path + "': " + OIIO::geterror();
     return false;
   }
-  OIIO::ImageSpec spec(width, height, 3, floatFormat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) || !out->close())
+  OIIO::ImageSpec spec(
+    width, height, 3, floatFormat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) ||
+    !out->close())
   {
     error = "cannot write '" + path + "': " + out->geterror();
     return false;
@@ -71,7 +74,8 @@ bool PostFXDemo::WriteGrayImage(const float* values, int width, int height, bool
     return false;
   }
   OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::UINT8);
-  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, gray.data()) || !out->close())
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, gray.data()) ||
+    !out->close())
   {
     error = "cannot write '" + path + "': " + out->geterror();
     return false;

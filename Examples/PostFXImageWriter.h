@@ -18,8 +18,8 @@ bool WriteWindowImage(vtkRenderWindow* window, const std::string& path, std::str
  * Write the first component of `values` (width x height, row 0 at the bottom)
  * as a gray image: `1 - value` when `invert` (so occlusion shows white = open).
  */
-bool WriteGrayImage(const float* values, int width, int height, bool invert, const std::string& path,
-  std::string& error);
+bool WriteGrayImage(const float* values, int width, int height, bool invert,
+  const std::string& path, std::string& error);
 }
 
 #endif

@@ -333,8 +333,7 @@ bool PostFXDemo::CheckXMLDeclaredSize(const std::string& path, std::string& prob
   // an image point one value; a value needs at least a byte in the file
   // (uncompressed) and its type's size in memory (float points, 32-bit ids).
   std::uint64_t values = 0, bytes = 0;
-  auto add = [](std::uint64_t& sum, std::uint64_t more)
-  {
+  auto add = [](std::uint64_t& sum, std::uint64_t more) {
     if (__builtin_add_overflow(sum, more, &sum))
     {
       sum = std::numeric_limits<std::uint64_t>::max();

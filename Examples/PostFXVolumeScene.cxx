@@ -3,6 +3,7 @@
 #include "PostFXBounds.h"
 #include "PostFXDemoScene.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkFlyingEdges3D.h"
@@ -11,7 +12,6 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkActor.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartVolumeMapper.h"
@@ -40,8 +40,8 @@ const char* PostFXDemo::TransferFunctionPresets()
 }
 
 //------------------------------------------------------------------------------
-bool PostFXDemo::ApplyTransferFunction(
-  vtkVolumeProperty* property, const std::string& preset, const double range[2], std::string& problem)
+bool PostFXDemo::ApplyTransferFunction(vtkVolumeProperty* property, const std::string& preset,
+  const double range[2], std::string& problem)
 {
   const double low = range[0], span = std::max(range[1] - range[0], 1e-30);
   auto at = [&](double fraction) { return low + fraction * span; };
@@ -197,8 +197,8 @@ double PostFXDemo::BuildVolumeScene(
   toCamera[up] = 0.6 * upSign;
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + size * toCamera[0], center[1] + size * toCamera[1],
-    center[2] + size * toCamera[2]);
+  camera->SetPosition(
+    center[0] + size * toCamera[0], center[1] + size * toCamera[1], center[2] + size * toCamera[2]);
   double viewUp[3] = { 0, 0, 0 };
   viewUp[up] = upSign;
   camera->SetViewUp(viewUp);

@@ -35,8 +35,8 @@ const char* TransferFunctionPresets();
  * - points:V:O,V:O,...: opacity O at scalar V (data units), gray
  * Returns false with `problem` for an unknown preset or bad point list.
  */
-bool ApplyTransferFunction(
-  vtkVolumeProperty* property, const std::string& preset, const double range[2], std::string& problem);
+bool ApplyTransferFunction(vtkVolumeProperty* property, const std::string& preset,
+  const double range[2], std::string& problem);
 
 /**
  * A volume of `image` with vtkSmartVolumeMapper (GPU ray casting), linear

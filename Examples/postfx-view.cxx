@@ -8,8 +8,8 @@
 #include "PostFXVolumeReader.h"
 #include "PostFXVolumeScene.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkAppendPolyData.h"
+#include "vtkCallbackCommand.h"
 #include "vtkImageData.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
@@ -112,7 +112,8 @@ void PrintUsage(std::ostream& out)
 {
   out << "usage: postfx-view [--ao " << AOChoices("|", "|") << "] [--bloom mipchain|seed|off]\n"
       << "                   [--size WxH] [--output FILE.png|FILE.exr]\n"
-      << "                   [--input MESH.{ply,vtp,stl,obj,vtk} | VOLUME.{vti,mhd,mha,nrrd,nhdr,vtk} | headsq/quarter.1]...\n"
+      << "                   [--input MESH.{ply,vtp,stl,obj,vtk} | "
+         "VOLUME.{vti,mhd,mha,nrrd,nhdr,vtk} | headsq/quarter.1]...\n"
       << "                   [--radius WORLD_UNITS] [--quality low|medium|high|ultra]\n"
       << "                   [--up [-]x|y|z] [--ao-only] [--fxaa | --no-fxaa]\n"
       << "                   [--tf " << PostFXDemo::TransferFunctionPresets() << "]\n"
@@ -203,7 +204,8 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     }
     else if (flag == "--blend")
     {
-      // vtkVolumeMapper's order: COMPOSITE, MAXIMUM_INTENSITY, MINIMUM_INTENSITY, AVERAGE_INTENSITY.
+      // vtkVolumeMapper's order: COMPOSITE, MAXIMUM_INTENSITY, MINIMUM_INTENSITY,
+      // AVERAGE_INTENSITY.
       static const char* const names[] = { "composite", "mip", "minip", "average" };
       if (!value(v) || !ParseChoice(flag, v, names, options.BlendMode, problem))
         return false;
@@ -211,16 +213,16 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     else if (flag == "--iso")
     {
       if (!value(v) ||
-        !ParseNumber(flag, v, -HUGE_VAL, HUGE_VAL, "a scalar value of the volume", options.IsoValue,
-          problem))
+        !ParseNumber(
+          flag, v, -HUGE_VAL, HUGE_VAL, "a scalar value of the volume", options.IsoValue, problem))
         return false;
       options.Iso = true;
     }
     else if (flag == "--volume-threshold")
     {
       if (!value(v) ||
-        !ParseNumber(flag, v, 0.01, 0.99, "an opacity in [0.01, 0.99]", options.VolumeThreshold,
-          problem))
+        !ParseNumber(
+          flag, v, 0.01, 0.99, "an opacity in [0.01, 0.99]", options.VolumeThreshold, problem))
         return false;
     }
     else if (flag == "--bloom-threshold")
@@ -413,8 +415,11 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
     return;
   }
   std::cout << "AO: " << (o.AO == NoAO ? "off" : vtkPostFXSSAOPass::GetMethodCommandLineName(o.AO))
-            << ", bloom: " << (!o.Bloom ? "off" : o.SeedBloom ? "seed" : "mipchain") << ", view: " << (o.AOOnly ? "AO only" : "composite")
-            << std::endl;
+            << ", bloom: "
+            << (!o.Bloom         ? "off"
+                   : o.SeedBloom ? "seed"
+                                 : "mipchain")
+            << ", view: " << (o.AOOnly ? "AO only" : "composite") << std::endl;
   ApplyOptions(viewer->PostFX, o);
   interactor->Render();
 }

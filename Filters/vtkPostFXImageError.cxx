@@ -68,8 +68,9 @@ int vtkPostFXImageError::RequestData(
 {
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkImageData* reference = vtkImageData::GetData(inputVector[1]);
-  vtkImageData* maskImage =
-    inputVector[2]->GetNumberOfInformationObjects() ? vtkImageData::GetData(inputVector[2]) : nullptr;
+  vtkImageData* maskImage = inputVector[2]->GetNumberOfInformationObjects()
+    ? vtkImageData::GetData(inputVector[2])
+    : nullptr;
   vtkImageData* output = vtkImageData::GetData(outputVector);
 
   Plane a, b, m;
@@ -166,7 +167,8 @@ int vtkPostFXImageError::RequestData(
       const double ma = sa / n, mb = sb / n;
       const double va = std::max(0.0, saa / n - ma * ma), vb = std::max(0.0, sbb / n - mb * mb);
       const double cov = sab / n - ma * mb;
-      ssimSum += ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
+      ssimSum +=
+        ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
       ++windows;
     }
   }

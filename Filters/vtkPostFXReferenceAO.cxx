@@ -61,8 +61,7 @@ class SplitMix64
 public:
   explicit SplitMix64(std::uint64_t state)
     : State(state)
-  {
-  }
+  {}
 
   static std::uint64_t Mix(std::uint64_t z)
   {
@@ -236,8 +235,8 @@ public:
     // GLM's vectors are packed (no SIMD alignment is requested), so the mesh's
     // arrays are Embree's buffers as they are.
     static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::uvec3) == 12, "unpadded GLM vectors");
-    void* vertices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-      RTC_FORMAT_FLOAT3, sizeof(glm::vec3), mesh.Points.size());
+    void* vertices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+      sizeof(glm::vec3), mesh.Points.size());
     void* indices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
       sizeof(glm::uvec3), mesh.Triangles.size());
     if (vertices && indices)

@@ -52,8 +52,7 @@ vtkPostFXBloomPass::vtkPostFXBloomPass()
   , DownsampleQuad(new vtkPostFXQuad)
   , UpsampleQuad(new vtkPostFXQuad)
   , CompositeQuad(new vtkPostFXQuad)
-{
-}
+{}
 
 //------------------------------------------------------------------------------
 vtkPostFXBloomPass::~vtkPostFXBloomPass()
@@ -141,7 +140,8 @@ void vtkPostFXBloomPass::RenderSeed(const vtkRenderState* s, vtkOpenGLRenderWind
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXBloomPass::AllocateChain(vtkOpenGLRenderWindow* renWin, int width, int height, int levels)
+void vtkPostFXBloomPass::AllocateChain(
+  vtkOpenGLRenderWindow* renWin, int width, int height, int levels)
 {
   if (!this->ChainFrameBuffer)
   {
@@ -292,7 +292,8 @@ void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRender
 
   // 2. and 3. Down and up the chain, only if the GPU found bright pixels.
   glBeginConditionalRender(this->BrightQuery, GL_QUERY_WAIT);
-  if (vtkShaderProgram* program = this->DownsampleQuad->Use(renWin, vtkPostFXBloomDownsampleFS, this))
+  if (vtkShaderProgram* program =
+        this->DownsampleQuad->Use(renWin, vtkPostFXBloomDownsampleFS, this))
   {
     for (int i = 1; i < levels; ++i)
     {

@@ -9,8 +9,7 @@
 //------------------------------------------------------------------------------
 vtkPostFXEffectPass::vtkPostFXEffectPass()
   : GBuffer(vtkPostFXGBufferPass::New())
-{
-}
+{}
 
 //------------------------------------------------------------------------------
 vtkPostFXEffectPass::~vtkPostFXEffectPass()

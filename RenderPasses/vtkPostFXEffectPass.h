@@ -73,8 +73,14 @@
       this->Modified();                                                                            \
     }                                                                                              \
   }                                                                                                \
-  virtual type Get##name##MinValue() { return min; }                                               \
-  virtual type Get##name##MaxValue() { return max; }
+  virtual type Get##name##MinValue()                                                               \
+  {                                                                                                \
+    return min;                                                                                    \
+  }                                                                                                \
+  virtual type Get##name##MaxValue()                                                               \
+  {                                                                                                \
+    return max;                                                                                    \
+  }
 
 class vtkOpenGLRenderWindow;
 class vtkPostFXGBufferPass;
@@ -156,7 +162,7 @@ private:
     int Inputs = 0; // geometry bits asked for by the effect over this one
     double VolumeOpacityThreshold = 0.5;
   };
-  SceneRequest OuterRequest;                     // for the next Render() only
+  SceneRequest OuterRequest;                         // for the next Render() only
   vtkWeakPointer<vtkPostFXGBufferPass> SceneGBuffer; // owned by an inner effect, or GBuffer
 
   vtkPostFXEffectPass(const vtkPostFXEffectPass&) = delete;

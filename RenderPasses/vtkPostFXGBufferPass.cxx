@@ -1,26 +1,26 @@
 #include "vtkPostFXGBufferPass.h"
 
+#include "vtkCamera.h"
 #include "vtkDualDepthPeelingPass.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
-#include "vtkProp.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
+#include "vtkPointData.h"
+#include "vtkProp.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
-#include "vtkSmartPointer.h"
 #include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtkCamera.h"
 #include "vtk_glew.h"
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
@@ -108,7 +108,8 @@ vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
 void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DelegatePass: " << (this->DelegatePass ? this->DelegatePass->GetClassName() : "(none)")
+  os << indent
+     << "DelegatePass: " << (this->DelegatePass ? this->DelegatePass->GetClassName() : "(none)")
      << "\n";
   os << indent << "Inputs: " << GetInputsAsString(this->Inputs) << "\n";
   os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
@@ -176,8 +177,8 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   // draw vanishes): VTK 9.1's vtkOpenGLGPUVolumeRayCastMapper copies into
   // DEPTH_COMPONENT32 (which also resolves window depth near 1 256 times finer
   // than float), vtkDualDepthPeelingPass into DEPTH_COMPONENT32F.
-  const int depthFormat = this->DelegateUsesDualDepthPeeling() ? vtkTextureObject::Float32
-                                                               : vtkTextureObject::Fixed32;
+  const int depthFormat =
+    this->DelegateUsesDualDepthPeeling() ? vtkTextureObject::Float32 : vtkTextureObject::Fixed32;
   if (this->DepthTexture && depthFormat != this->DepthFormat)
   {
     this->FrameBuffer->RemoveDepthAttachment();
@@ -272,7 +273,10 @@ public:
     this->Delegate->Render(s);
     this->NumberOfRenderedProps = this->Delegate->GetNumberOfRenderedProps();
   }
-  void ReleaseGraphicsResources(vtkWindow* w) override { this->Delegate->ReleaseGraphicsResources(w); }
+  void ReleaseGraphicsResources(vtkWindow* w) override
+  {
+    this->Delegate->ReleaseGraphicsResources(w);
+  }
 };
 vtkStandardNewMacro(CloseGeometryTargetsPass);
 }
@@ -387,7 +391,8 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
 void vtkPostFXGBufferPass::AttachTargets()
 {
   // Attachment i holds target i of the table in the header, or nothing.
-  vtkTextureObject* targets[3] = { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture };
+  vtkTextureObject* targets[3] = { this->ColorTexture, this->NormalTexture,
+    this->ViewDepthTexture };
   for (unsigned int i = 0; i < 3; ++i)
   {
     if (targets[i])
@@ -469,8 +474,8 @@ void vtkPostFXGBufferPass::ClearTargets(int width, int height)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::PreReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
+bool vtkPostFXGBufferPass::PreReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (!this->CapturesGeometry() || SharedWithOtherPasses(prop))
   {
@@ -491,7 +496,8 @@ bool vtkPostFXGBufferPass::PreReplaceShaderValues(std::string&, std::string&,
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper)
+bool vtkPostFXGBufferPass::InjectVolumeCapture(
+  std::string& fragmentShader, vtkAbstractMapper* mapper)
 {
   // Only blend modes that composite along the ray have a "first surface".
   const int blendMode = vtkVolumeMapper::SafeDownCast(mapper)->GetBlendMode();
@@ -523,8 +529,8 @@ bool vtkPostFXGBufferPass::InjectVolumeCapture(std::string& fragmentShader, vtkA
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+bool vtkPostFXGBufferPass::PostReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
   if (!this->CapturesGeometry())
   {
@@ -556,7 +562,8 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(std::string&, std::string&,
     const bool singleComponent =
       fragmentShader.find("float computeOpacity(vec4 scalar)") != std::string::npos &&
       fragmentShader.find("scalar = vec4(scalar.r);") != std::string::npos;
-    vtkShaderProgram::Substitute(fragmentShader, "POSTFX_BISECT_SURFACE", singleComponent ? "1" : "0");
+    vtkShaderProgram::Substitute(
+      fragmentShader, "POSTFX_BISECT_SURFACE", singleComponent ? "1" : "0");
     vtkShaderProgram::Substitute(fragmentShader, "POSTFX_CAPTURE_NORMALS", normals);
     return true;
   }
@@ -616,8 +623,8 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
   // their surface.
   unsigned char depthWrites = 1;
   this->FrameBuffer->GetContext()->GetState()->vtkglGetBooleanv(GL_DEPTH_WRITEMASK, &depthWrites);
-  const bool writesGeometry = program->IsUniformUsed("postfxParallel") &&
-    (depthWrites != 0 || IsVolumeMapper(mapper));
+  const bool writesGeometry =
+    program->IsUniformUsed("postfxParallel") && (depthWrites != 0 || IsVolumeMapper(mapper));
   this->ActivateTargets(writesGeometry);
   if (writesGeometry)
   {
@@ -625,7 +632,8 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
     program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
     if (IsVolumeMapper(mapper))
     {
-      program->SetUniformf("postfxOpacityThreshold", static_cast<float>(this->VolumeOpacityThreshold));
+      program->SetUniformf(
+        "postfxOpacityThreshold", static_cast<float>(this->VolumeOpacityThreshold));
     }
   }
   return true;

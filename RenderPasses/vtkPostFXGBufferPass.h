@@ -11,7 +11,8 @@
  * | color 0    | RGBA16F           | the lit scene, HDR (values above 1 kept)      | Color     |
  * | color 1    | RGBA16F           | view-space unit normal; (0,0,0) if unknown    | Normals   |
  * | color 2    | R32F              | view depth code: 1/d (perspective), d (parallel) | ViewDepth |
- * | depth      | DEPTH_COMPONENT32 | window depth, for depth tests (32F under dual depth peeling) | Color |
+ * | depth      | DEPTH_COMPONENT32 | window depth, for depth tests (32F under dual depth peeling) |
+ * Color |
  *
  * Only the targets of the requested inputs (SetInputs) are allocated and
  * written: bloom asks for Color alone and gets no geometry target and no
@@ -84,7 +85,8 @@ public:
   vtkGetMacro(Inputs, int);
   ///@}
 
-  /** "Color", "Color | ViewDepth" or "Color | Normals | ViewDepth", as SetInputs() would store `inputs`. */
+  /** "Color", "Color | ViewDepth" or "Color | Normals | ViewDepth", as SetInputs() would store
+   * `inputs`. */
   static const char* GetInputsAsString(int inputs);
 
   ///@{
@@ -202,9 +204,9 @@ protected:
   vtkTimeStamp ShaderStageTime; // modified when the geometry inputs change
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
-  int DepthFormat = 0; // a vtkTextureObject depth format, chosen in AllocateTargets
-  bool CurrentParallel = false;     // camera projection of the frame being captured
-  float CurrentDepthTerms[2] = {};  // its vtkPostFXMath::Projection DepthA, DepthB
+  int DepthFormat = 0;             // a vtkTextureObject depth format, chosen in AllocateTargets
+  bool CurrentParallel = false;    // camera projection of the frame being captured
+  float CurrentDepthTerms[2] = {}; // its vtkPostFXMath::Projection DepthA, DepthB
   bool WarnedMultiVolume = false;
   int NumberOfTargetCreations = 0;
   int NumberOfCaptures = 0;

@@ -61,8 +61,8 @@ public:
    * View-space position of the point seen at texture coordinate (u, v) in
    * [0, 1]^2 of the viewport with the given window-space depth.
    */
-  static void ViewPosition(const Projection& p, double u, double v, double windowDepth,
-    double position[3]);
+  static void ViewPosition(
+    const Projection& p, double u, double v, double windowDepth, double position[3]);
 
   /** The same for a point at a known distance in front of the camera. */
   static void ViewPositionAtDistance(

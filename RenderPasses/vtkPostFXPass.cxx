@@ -14,8 +14,7 @@ vtkPostFXPass::vtkPostFXPass()
   , SSAO(vtkPostFXSSAOPass::New())
   , BloomPass(vtkPostFXBloomPass::New())
   , FXAAPass(vtkOpenGLFXAAPass::New())
-{
-}
+{}
 
 //------------------------------------------------------------------------------
 vtkPostFXPass::~vtkPostFXPass()

@@ -7,11 +7,11 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
-#include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
 #include "vtkPostFXAOHalfResolutionReadFS.h"
@@ -184,8 +184,8 @@ vtkTextureObject* vtkPostFXQuad::NewFloat32Target(
   vtkOpenGLRenderWindow* renWin, int width, int height, int components)
 {
   const bool pair = components == 2;
-  return NewFilteredTarget(
-    renWin, width, height, pair ? GL_RG32F : GL_R32F, pair ? GL_RG : GL_RED, GL_FLOAT, pair ? 2 : 1);
+  return NewFilteredTarget(renWin, width, height, pair ? GL_RG32F : GL_R32F, pair ? GL_RG : GL_RED,
+    GL_FLOAT, pair ? 2 : 1);
 }
 
 //------------------------------------------------------------------------------

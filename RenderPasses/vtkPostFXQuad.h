@@ -42,7 +42,8 @@ public:
    * `//PostFX::AOHalfResolutionRead::Dec` (the half-resolution AO upsample),
    * `//PostFX::AORandomMap::Dec` (the seed's random vectors).
    */
-  vtkShaderProgram* Use(vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner);
+  vtkShaderProgram* Use(
+    vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner);
 
   /** Draw the full-screen quad with the current program. */
   void Draw();
@@ -95,7 +96,8 @@ public:
     vtkOpenGLRenderWindow* renWin, int width, int height, int components);
 
   /** A single-channel 32-bit float render target (NewFloat32Target with 1 component). */
-  static vtkTextureObject* NewFloat32ScalarTarget(vtkOpenGLRenderWindow* renWin, int width, int height)
+  static vtkTextureObject* NewFloat32ScalarTarget(
+    vtkOpenGLRenderWindow* renWin, int width, int height)
   {
     return NewFloat32Target(renWin, width, height, 1);
   }
@@ -116,9 +118,8 @@ public:
   }
 
 private:
-  static vtkTextureObject* NewFilteredTarget(vtkOpenGLRenderWindow* renWin, int width,
-    int height, unsigned int internalFormat, unsigned int format, unsigned int type,
-    int components);
+  static vtkTextureObject* NewFilteredTarget(vtkOpenGLRenderWindow* renWin, int width, int height,
+    unsigned int internalFormat, unsigned int format, unsigned int type, int components);
 
   std::unique_ptr<vtkOpenGLQuadHelper> Helper;
   std::string Source;

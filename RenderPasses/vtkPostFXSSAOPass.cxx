@@ -5,20 +5,20 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkVolume.h"
-#include "vtkVolumeMapper.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
-#include "vtkProp.h"
 #include "vtkPointData.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXQuad.h"
+#include "vtkProp.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -58,8 +58,7 @@ constexpr AOMethod Methods[] = {
   { vtkPostFXSSAOPass::DepthOnly, "DepthOnly", "depth", &vtkPostFXDepthOnlyAOFS, false, false,
     // The seed's 16 neighbours at every quality (docs/algorithms.md, the seed).
     { { 16, 1 }, { 16, 1 }, { 16, 1 }, { 16, 1 } } },
-  { vtkPostFXSSAOPass::Hemisphere, "Hemisphere", "hemisphere", &vtkPostFXHemisphereAOFS, true,
-    true,
+  { vtkPostFXSSAOPass::Hemisphere, "Hemisphere", "hemisphere", &vtkPostFXHemisphereAOFS, true, true,
     { { 4, 2 },     // Low: preset search 2026-12-13 (0.85x k32), docs/algorithms.md
       { 4, 3 },     // Medium: preset search 2026-12-13 (0.9x k32), docs/algorithms.md
       { 4, 6 },     // High: preset search 2026-12-13 (0.95x k32), docs/algorithms.md
@@ -119,8 +118,7 @@ vtkPostFXSSAOPass::vtkPostFXSSAOPass()
   , CompositeQuad(new vtkPostFXQuad)
   , AccumulateQuad(new vtkPostFXQuad)
   , UpsampleQuad(new vtkPostFXQuad)
-{
-}
+{}
 
 //------------------------------------------------------------------------------
 vtkPostFXSSAOPass::~vtkPostFXSSAOPass()
@@ -321,8 +319,8 @@ void vtkPostFXSSAOPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width
     this->RandomMap->SetWrapT(vtkTextureObject::Repeat);
     this->RandomMap->SetMinificationFilter(vtkTextureObject::Nearest);
     this->RandomMap->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->RandomMap->Create2DFromRaw(RandomMapSize, RandomMapSize, 2, VTK_FLOAT,
-      const_cast<float*>(vectors.data()));
+    this->RandomMap->Create2DFromRaw(
+      RandomMapSize, RandomMapSize, 2, VTK_FLOAT, const_cast<float*>(vectors.data()));
   }
   // Occlusion with the depth code of its pixel beside it (occlusionOutput in
   // vtkPostFXGBufferReadFS.glsl): the blur, average and upsample read both at once.
@@ -676,7 +674,8 @@ bool vtkPostFXSSAOPass::ReadOcclusion(vtkImageData* image)
     image->SetDimensions(this->SkippedFrameSize[0], this->SkippedFrameSize[1], 1);
     vtkNew<vtkFloatArray> none;
     none->SetName("Occlusion");
-    none->SetNumberOfTuples(static_cast<vtkIdType>(this->SkippedFrameSize[0]) * this->SkippedFrameSize[1]);
+    none->SetNumberOfTuples(
+      static_cast<vtkIdType>(this->SkippedFrameSize[0]) * this->SkippedFrameSize[1]);
     none->Fill(0.0);
     image->GetPointData()->SetScalars(none);
     return true;

@@ -388,7 +388,7 @@ protected:
   int NumberOfReusedOcclusions = 0;
   int NumberOfSkippedOcclusions = 0;
   Signature LastSignature;
-  bool OcclusionValid = false; // the textures hold the occlusion of LastSignature
+  bool OcclusionValid = false;        // the textures hold the occlusion of LastSignature
   int SkippedFrameSize[2] = { 0, 0 }; // > 0: the last frame had no opaque geometry
 
   vtkOpenGLFramebufferObject* EffectFrameBuffer = nullptr;

@@ -19,8 +19,8 @@
 
 #include <cmath>
 
-bool PostFXBench::WriteChart(
-  const std::string& path, const ChartSpec& spec, const std::vector<Series>& series, std::string& error)
+bool PostFXBench::WriteChart(const std::string& path, const ChartSpec& spec,
+  const std::vector<Series>& series, std::string& error)
 {
   // A qualitative palette that stays readable in print.
   static const unsigned char palette[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },

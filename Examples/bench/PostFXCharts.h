@@ -15,8 +15,8 @@ struct Series
   std::string Name;
   std::vector<double> X;
   std::vector<double> Y;
-  bool Line = false;       // connect the points (in the given order)
-  bool Highlight = false;  // thicker, darker: e.g. a Pareto front
+  bool Line = false;      // connect the points (in the given order)
+  bool Highlight = false; // thicker, darker: e.g. a Pareto front
 };
 
 struct ChartSpec

@@ -12,8 +12,7 @@ vtkStandardNewMacro(PostFXFloorPass);
 
 PostFXFloorPass::PostFXFloorPass()
   : Quad(new vtkPostFXQuad)
-{
-}
+{}
 
 PostFXFloorPass::~PostFXFloorPass() = default;
 
@@ -25,7 +24,8 @@ void PostFXFloorPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindo
   // without, the window depth stands in for both (the shader reads them anyway).
   vtkTextureObject* depth = this->ReadNormals ? this->GetSceneGBuffer()->GetViewDepthTexture()
                                               : this->GBuffer->GetDepthTexture();
-  vtkTextureObject* normal = this->ReadNormals ? this->GetSceneGBuffer()->GetNormalTexture() : depth;
+  vtkTextureObject* normal =
+    this->ReadNormals ? this->GetSceneGBuffer()->GetNormalTexture() : depth;
   if (!program || !normal || !depth)
   {
     return;

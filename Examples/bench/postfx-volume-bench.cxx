@@ -10,8 +10,8 @@
 // each time (nothing may be reused), each timed between glFinish() calls
 // around the renderer's pass. Writes volume.csv (one row per configuration and
 // run: median and min frame ms, ratio to (a)) and volume.png (a chart).
-#include "PostFXDataRoot.h"
 #include "PostFXCharts.h"
+#include "PostFXDataRoot.h"
 #include "PostFXFloorPass.h"
 #include "PostFXTimedPass.h"
 #include "PostFXVolumeReader.h"
@@ -54,13 +54,16 @@ struct Settings
 double Median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+  return v.empty()
+    ? 0.0
+    : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-volume-bench: " << problem << "\n"
-            << "usage: postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] [--runs N]\n";
+            << "usage: postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] "
+               "[--runs N]\n";
   return 2;
 }
 }
@@ -80,7 +83,8 @@ int main(int argc, char* argv[])
     {
       char x = 0;
       std::istringstream in(argv[++i]);
-      if (!(in >> settings.Width >> x >> settings.Height) || settings.Width < 1 || settings.Height < 1)
+      if (!(in >> settings.Width >> x >> settings.Height) || settings.Width < 1 ||
+        settings.Height < 1)
         return Usage("bad --size");
     }
     else if (flag == "--frames" && hasValue)
@@ -98,21 +102,23 @@ int main(int argc, char* argv[])
   std::filesystem::create_directories(settings.Output, error);
   if (error)
   {
-    std::cerr << "postfx-volume-bench: cannot create '" << settings.Output << "': " << error.message()
-              << "\n";
+    std::cerr << "postfx-volume-bench: cannot create '" << settings.Output
+              << "': " << error.message() << "\n";
     return 1;
   }
 
   if (settings.Data.empty())
   {
-    return Usage("no sample data found beside the executable or in the source tree: give --data DIR");
+    return Usage(
+      "no sample data found beside the executable or in the source tree: give --data DIR");
   }
   std::cout << "postfx-volume-bench: data from " << settings.Data << "\n";
   std::string problem;
   vtkSmartPointer<vtkImageData> image =
     PostFXDemo::ReadVolume(settings.Data + "/volumes/headsq/quarter.1", problem);
-  vtkSmartPointer<vtkVolume> volume =
-    image ? PostFXDemo::MakeVolume(image, "bone", vtkVolumeMapper::COMPOSITE_BLEND, problem) : nullptr;
+  vtkSmartPointer<vtkVolume> volume = image
+    ? PostFXDemo::MakeVolume(image, "bone", vtkVolumeMapper::COMPOSITE_BLEND, problem)
+    : nullptr;
   if (!volume)
   {
     std::cerr << "postfx-volume-bench: " << problem << "\n";

@@ -8,17 +8,17 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkPointData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
-#include <functional>
-#include <vector>
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include <functional>
+#include <vector>
 
 namespace PostFXTest
 {
@@ -48,7 +48,8 @@ inline vtkSmartPointer<vtkImageData> BloomPattern(
  * captures and passes its input through unchanged).
  */
 inline std::vector<float> BloomPatternHDR(PatternPass* pattern, int size,
-  const std::function<void(vtkPostFXBloomPass*)>& setup, int& glErrors, vtkPostFXBloomPass* keep = nullptr)
+  const std::function<void(vtkPostFXBloomPass*)>& setup, int& glErrors,
+  vtkPostFXBloomPass* keep = nullptr)
 {
   vtkNew<vtkRenderer> renderer;
   vtkSmartPointer<vtkRenderWindow> window = MakeWindow(renderer, size, size);
@@ -83,7 +84,8 @@ inline double Pixel(vtkImageData* image, int x, int y, int c)
 {
   int dims[3];
   image->GetDimensions(dims);
-  return image->GetPointData()->GetScalars()->GetComponent(static_cast<vtkIdType>(y) * dims[0] + x, c);
+  return image->GetPointData()->GetScalars()->GetComponent(
+    static_cast<vtkIdType>(y) * dims[0] + x, c);
 }
 }
 

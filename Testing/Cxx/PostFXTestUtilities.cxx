@@ -21,18 +21,18 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkOutputWindow.h"
-#include "vtkPostFXImageError.h"
-#include "vtkPolyData.h"
-#include "vtkPostFXReferenceAO.h"
-#include "vtkTesting.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkPostFXImageError.h"
+#include "vtkPostFXReferenceAO.h"
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTesting.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -206,7 +206,8 @@ vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::str
   return ReadData(argc, argv, relativePath, PostFXDemo::ReadMesh);
 }
 
-vtkSmartPointer<vtkImageData> ReadDataVolume(int argc, char* argv[], const std::string& relativePath)
+vtkSmartPointer<vtkImageData> ReadDataVolume(
+  int argc, char* argv[], const std::string& relativePath)
 {
   return ReadData(argc, argv, relativePath, PostFXDemo::ReadVolume);
 }
@@ -472,8 +473,8 @@ DefaultSceneReference::DefaultSceneReference(int width, int height, int raysPerP
   this->Reference = ComputeReferenceAO(this->Renderer, width, height, this->Radius, raysPerPixel);
 }
 
-void PixelRay(vtkRenderer* renderer, int width, int height, int i, int j, double origin[3],
-  double direction[3])
+void PixelRay(
+  vtkRenderer* renderer, int width, int height, int i, int j, double origin[3], double direction[3])
 {
   vtkNew<vtkMatrix4x4> clipToWorld;
   clipToWorld->DeepCopy(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(

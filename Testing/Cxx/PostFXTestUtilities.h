@@ -94,7 +94,8 @@ vtkSmartPointer<vtkPolyData> ReadDataMesh(int argc, char* argv[], const std::str
  * Read a volume from the data root (-D) with PostFXDemo::ReadVolume, e.g.
  * "volumes/headsq/quarter.1"; prints the problem and returns nullptr on failure.
  */
-vtkSmartPointer<vtkImageData> ReadDataVolume(int argc, char* argv[], const std::string& relativePath);
+vtkSmartPointer<vtkImageData> ReadDataVolume(
+  int argc, char* argv[], const std::string& relativePath);
 
 /**
  * The default procedural scene with the first link of the usual chain:

@@ -20,11 +20,11 @@ namespace PostFXTest
 {
 struct VolumeImageTest
 {
-  std::string Data;                 // relative to the data root
-  std::string Preset = "bone";      // PostFXDemo::ApplyTransferFunction
+  std::string Data;            // relative to the data root
+  std::string Preset = "bone"; // PostFXDemo::ApplyTransferFunction
   int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
-  int Up = 2, UpSign = 1;           // PostFXDemo::BuildVolumeScene
-  bool Iso = false;                 // add the isosurface at IsoValue as a mesh
+  int Up = 2, UpSign = 1; // PostFXDemo::BuildVolumeScene
+  bool Iso = false;       // add the isosurface at IsoValue as a mesh
   double IsoValue = 0.0;
   bool Bloom = false;
 

@@ -35,7 +35,8 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
   bool ok = true;
   for (int method : PostFXTest::AOMethods())
   {
-    vtkSmartPointer<vtkImageData> occlusion = PostFXTest::RenderOcclusion(window, ao, { method, false });
+    vtkSmartPointer<vtkImageData> occlusion =
+      PostFXTest::RenderOcclusion(window, ao, { method, false });
     if (!occlusion)
     {
       return 1;
@@ -45,15 +46,15 @@ int TestAOCreaseDarkerThanOpenFloor(int, char*[])
       PostFXTest::Measure(occlusion, 60, creaseRow - 8, 140, creaseRow - 2);
     PostFXTest::Statistics openFloor = PostFXTest::Measure(occlusion, 60, 5, 140, 25);
     PostFXTest::Statistics all = PostFXTest::Measure(occlusion, 0, 0, size - 1, size - 1);
-    std::cout << vtkPostFXSSAOPass::GetMethodName(method)
-              << ": crease row " << creaseRow << ", near crease " << nearCrease.Mean
-              << ", open floor " << openFloor.Mean << ", range [" << all.Min << ", " << all.Max
-              << "]\n";
+    std::cout << vtkPostFXSSAOPass::GetMethodName(method) << ": crease row " << creaseRow
+              << ", near crease " << nearCrease.Mean << ", open floor " << openFloor.Mean
+              << ", range [" << all.Min << ", " << all.Max << "]\n";
     ok &= PostFXTest::Check(all.NonFinite == 0, "all occlusion values finite");
     ok &= PostFXTest::Check(all.Min >= 0.0 && all.Max <= 1.0, "occlusion in [0, 1]");
     ok &= PostFXTest::Check(openFloor.Mean < 0.01, "open floor nearly unoccluded");
     ok &= PostFXTest::Check(nearCrease.Mean > 0.05, "crease clearly occluded");
-    ok &= PostFXTest::Check(nearCrease.Mean > 5.0 * openFloor.Mean + 0.02, "crease darker than floor");
+    ok &=
+      PostFXTest::Check(nearCrease.Mean > 5.0 * openFloor.Mean + 0.02, "crease darker than floor");
   }
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);

@@ -43,7 +43,6 @@ const int Width = 200, Height = 150;
 const double HalfSize = 50.0; // the plane is [-50, 50]^2 at y = 0
 const double AORadius = 0.5;
 
-
 std::vector<vtkIdType> PlanePixels(vtkRenderer* renderer)
 {
   std::vector<vtkIdType> pixels;
@@ -102,13 +101,14 @@ int TestAOGrazingPlaneUnoccluded(int, char*[])
       }
       const double mean = sum / plane.size();
       std::cout << degrees << " deg, " << vtkPostFXSSAOPass::GetMethodName(c.Method)
-                << (c.HalfResolution ? " half resolution" : "") << ": mean " << mean
-                << ", max " << max << " over " << plane.size() << " plane pixels\n";
+                << (c.HalfResolution ? " half resolution" : "") << ": mean " << mean << ", max "
+                << max << " over " << plane.size() << " plane pixels\n";
       planeOk &= PostFXTest::Check(std::isfinite(mean), "finite occlusion");
       if (c.Method == vtkPostFXSSAOPass::Hemisphere && c.HalfResolution)
       {
         // Known: misses the target at half resolution (see above); against regressions.
-        planeOk &= PostFXTest::Check(mean < 0.05, "grazing plane, Hemisphere half resolution: < 0.05");
+        planeOk &=
+          PostFXTest::Check(mean < 0.05, "grazing plane, Hemisphere half resolution: < 0.05");
       }
       else if (c.Method == vtkPostFXSSAOPass::Hemisphere || c.Method == vtkPostFXSSAOPass::Horizon)
       {

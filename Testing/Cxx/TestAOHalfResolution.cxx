@@ -200,8 +200,8 @@ int TestAOHalfResolution(int, char*[])
   PostFXTest::DefaultSceneReference scene(Width, Height, 256);
   scene.AO->ReuseUnchangedOcclusionOff(); // every timed frame computes
 
-  vtkSmartPointer<vtkImageData> silhouettes = SilhouetteMask(
-    scene.Window, scene.Renderer, scene.Reference.Covered->GetPointData()->GetScalars(), scene.Radius);
+  vtkSmartPointer<vtkImageData> silhouettes = SilhouetteMask(scene.Window, scene.Renderer,
+    scene.Reference.Covered->GetPointData()->GetScalars(), scene.Radius);
   std::cout << "silhouette pixels: "
             << PostFXTest::Measure(silhouettes, 0, 0, Width - 1, Height - 1).Mean * Width * Height
             << "\n";
@@ -211,15 +211,18 @@ int TestAOHalfResolution(int, char*[])
   {
     scene.AO->SetMethod(method);
     scene.AO->HalfResolutionOff();
-    const Result full = Measure(scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, silhouettes);
+    const Result full = Measure(
+      scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, silhouettes);
     scene.AO->HalfResolutionOn();
-    const Result half = Measure(scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, silhouettes);
+    const Result half = Measure(
+      scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, silhouettes);
     std::cout << std::fixed << std::setprecision(4) << vtkPostFXSSAOPass::GetMethodName(method)
               << ": RMSE full " << full.RMSE << ", half " << half.RMSE << " ("
-              << std::setprecision(2) << half.RMSE / full.RMSE << "x); at silhouettes " << std::setprecision(4)
-              << full.SilhouetteRMSE << ", " << half.SilhouetteRMSE << " (" << std::setprecision(2)
-              << half.SilhouetteRMSE / full.SilhouetteRMSE << "x); frame " << std::setprecision(1)
-              << full.Milliseconds << " -> " << half.Milliseconds << " ms\n";
+              << std::setprecision(2) << half.RMSE / full.RMSE << "x); at silhouettes "
+              << std::setprecision(4) << full.SilhouetteRMSE << ", " << half.SilhouetteRMSE << " ("
+              << std::setprecision(2) << half.SilhouetteRMSE / full.SilhouetteRMSE << "x); frame "
+              << std::setprecision(1) << full.Milliseconds << " -> " << half.Milliseconds
+              << " ms\n";
     ok &= full.Valid && half.Valid;
     if (method == vtkPostFXSSAOPass::Hemisphere || method == vtkPostFXSSAOPass::Horizon)
     {
@@ -243,12 +246,14 @@ int TestAOHalfResolution(int, char*[])
     double largest = 0.0;
     for (vtkIdType i = 0; i < Width * Height; ++i)
     {
-      largest = std::max(largest, std::abs(1.0 - read->GetComponent(i, 0) - shown->GetComponent(i, 0)));
+      largest =
+        std::max(largest, std::abs(1.0 - read->GetComponent(i, 0) - shown->GetComponent(i, 0)));
     }
     std::cout << vtkPostFXSSAOPass::GetMethodName(method)
               << " half resolution: shown vs read, largest difference " << std::setprecision(4)
               << largest << "\n";
-    ok &= PostFXTest::Check(largest <= 1.0 / 255.0, "the composite shows the occlusion ReadOcclusion returns");
+    ok &= PostFXTest::Check(
+      largest <= 1.0 / 255.0, "the composite shows the occlusion ReadOcclusion returns");
   }
   scene.AO->SetOutputModeToComposite();
 
@@ -262,11 +267,13 @@ int TestAOHalfResolution(int, char*[])
     scene.Window->Render();
     vtkNew<vtkImageData> occlusion;
     scene.AO->ReadOcclusion(occlusion);
-    progressive.push_back(PostFXTest::MaskedRMSE(occlusion, scene.Reference.Occlusion, scene.Reference.Covered));
+    progressive.push_back(
+      PostFXTest::MaskedRMSE(occlusion, scene.Reference.Occlusion, scene.Reference.Covered));
   }
   std::cout << "Horizon half resolution, progressive: RMSE " << std::setprecision(4)
             << progressive.front() << " (1 frame) -> " << progressive.back() << " (8 frames)\n";
-  ok &= PostFXTest::Check(scene.AO->GetNumberOfAccumulatedFrames() == 8, "half resolution accumulates");
+  ok &=
+    PostFXTest::Check(scene.AO->GetNumberOfAccumulatedFrames() == 8, "half resolution accumulates");
   ok &= PostFXTest::Check(
     progressive.back() <= progressive.front() + 0.001, "and does not get worse with frames");
   scene.AO->ProgressiveOff();
@@ -275,8 +282,9 @@ int TestAOHalfResolution(int, char*[])
   {
     const double full = BleedOntoFloatingSphere(method, false);
     const double half = BleedOntoFloatingSphere(method, true);
-    std::cout << vtkPostFXSSAOPass::GetMethodName(method) << ": floating sphere before the crease, max AO "
-              << std::setprecision(4) << full << " full, " << half << " half resolution\n";
+    std::cout << vtkPostFXSSAOPass::GetMethodName(method)
+              << ": floating sphere before the crease, max AO " << std::setprecision(4) << full
+              << " full, " << half << " half resolution\n";
     ok &= PostFXTest::Check(half < 0.05, "half resolution: no occlusion across the silhouette");
   }
   ok &= PostFXTest::CountGLErrors(scene.Window, "after rendering") == 0;

@@ -100,7 +100,8 @@ WallPixels ClassifyWall(vtkRenderer* renderer, double wallZ, double wallHalfSize
       {
         continue;
       }
-      const double distanceToSphere = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - SphereRadius;
+      const double distanceToSphere =
+        std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - SphereRadius;
       if (!(distanceToSphere > AORadius))
       {
         continue;
@@ -155,10 +156,9 @@ Bound Measure(vtkImageData* occlusion, const std::vector<vtkIdType>& pixels)
   return b;
 }
 
-
 // The bounds stated at the top of the file, per method.
-bool CheckBounds(
-  const PostFXTest::AOConfiguration& c, const Bound& interior, const Bound& band, const Bound& border)
+bool CheckBounds(const PostFXTest::AOConfiguration& c, const Bound& interior, const Bound& band,
+  const Bound& border)
 {
   switch (c.Method)
   {
@@ -220,8 +220,8 @@ int TestAONoHaloOnDistantWall(int, char*[])
       const Bound band = Measure(occlusion, wall.Band);
       const Bound border = Measure(occlusion, wall.Border);
       std::cout << "gap " << gapInRadii << " R, " << vtkPostFXSSAOPass::GetMethodName(c.Method)
-                << (c.HalfResolution ? " half resolution" : "") << ": interior "
-                << all << ", band " << band << ", border " << border << "\n";
+                << (c.HalfResolution ? " half resolution" : "") << ": interior " << all << ", band "
+                << band << ", border " << border << "\n";
       return PostFXTest::Check(CheckBounds(c, all, band, border), "halo bounds");
     };
     ok &= PostFXTest::ForEachConfiguration(window, ao, PostFXTest::AOConfigurations(), checkHalo);

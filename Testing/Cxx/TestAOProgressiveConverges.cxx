@@ -121,8 +121,8 @@ bool CheckCurves(const Curves& c)
   {
     for (int n = 0; n < Frames; ++n)
     {
-      std::cout << std::setprecision(5) << "  frame " << n + 1 << ": vs reference " << c.Reference[n] << ", noise "
-                << c.Noise[n] << "\n";
+      std::cout << std::setprecision(5) << "  frame " << n + 1 << ": vs reference "
+                << c.Reference[n] << ", noise " << c.Noise[n] << "\n";
     }
   }
   ok &= PostFXTest::Check(
@@ -191,7 +191,8 @@ int TestAOProgressiveConverges(int, char*[])
         continue;
       }
       scene.AO->SetBlur(blur);
-      const Curves c = Converge(scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, ok);
+      const Curves c =
+        Converge(scene.Window, scene.AO, scene.Reference.Occlusion, scene.Reference.Covered, ok);
       std::cout << std::fixed << std::setprecision(4) << vtkPostFXSSAOPass::GetMethodName(method)
                 << (blur ? " blur:   " : " no blur:") << " vs reference " << c.Reference[0]
                 << " -> " << c.Reference[3] << " (4) -> " << c.Reference[Frames - 1] << " (16), "

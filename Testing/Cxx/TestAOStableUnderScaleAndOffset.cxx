@@ -47,7 +47,7 @@ struct Placement
   double FarOverNear = 0.0; // > 0: clipping range [near, ratio * near], near = 0.5 (deep scene)
   bool Parallel = false;
   bool Asserted = true; // false: measured and printed only (a known limit, docs/stability.md)
-  bool Volume = false;   // add a solid box volume on the floor (compared with the volume reference)
+  bool Volume = false;  // add a solid box volume on the floor (compared with the volume reference)
 };
 
 long NonFiniteViewDepths = 0; // over every render of the test
@@ -147,16 +147,17 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
   const std::vector<Placement> placements = { { "scale 1e-6", 1e-6, 0 }, { "scale 1e-3", 1e-3, 0 },
     { "scale 1e3", 1e3, 0 }, { "scale 1e6", 1e6, 0 }, { "offset 1e4", 1, 1e4 },
     { "offset 1e6", 1, 1e6 }, { "offset 1e7", 1, 1e7 }, { "near/far 1e-3", 1, 0, 1e-3 },
-    { "near/far 1e-5", 1, 0, 1e-5 }, { "deep 1e7", 1, 0, 0.0, 1e7 }, { "deep 1e7 x1e6", 1e6, 0, 0.0, 1e7 },
-    { "par. x1e3", 1e3, 0, 0.0, 0.0, true }, { "par. +1e6", 1, 1e6, 0.0, 0.0, true },
-    { "par. deep 1e7", 1, 0, 0.0, 1e7, true },
+    { "near/far 1e-5", 1, 0, 1e-5 }, { "deep 1e7", 1, 0, 0.0, 1e7 },
+    { "deep 1e7 x1e6", 1e6, 0, 0.0, 1e7 }, { "par. x1e3", 1e3, 0, 0.0, 0.0, true },
+    { "par. +1e6", 1, 1e6, 0.0, 0.0, true }, { "par. deep 1e7", 1, 0, 0.0, 1e7, true },
     // Known limit of the rasterizer, not of PostFX: with the near plane at
     // 3e-6 the 32-bit depth test itself resolves depth to about one unit at
     // the scene, so surfaces near each other z-fight and the visible surfaces
     // differ from the reference (docs/stability.md).
     { "near/far 1e-7", 1, 0, 1e-7, 0.0, false, false },
     // The same with a box volume on the floor, against the volume scene at scale 1.
-    { "vol. x1e-3", 1e-3, 0, 0.0, 0.0, false, true, true }, { "vol. x1e3", 1e3, 0, 0.0, 0.0, false, true, true },
+    { "vol. x1e-3", 1e-3, 0, 0.0, 0.0, false, true, true },
+    { "vol. x1e3", 1e3, 0, 0.0, 0.0, false, true, true },
     { "vol. +1e4", 1, 1e4, 0.0, 0.0, false, true, true },
     { "vol. n/f 1e-5", 1, 0, 1e-5, 0.0, false, true, true },
     // Known limit of VTK 9.1's ray caster, not of PostFX: it marches in float
@@ -194,8 +195,8 @@ int TestAOStableUnderScaleAndOffset(int, char*[])
       vtkNew<vtkPostFXImageError> error;
       error->SetInputData(occlusion);
       error->SetReferenceData(p.Volume ? volumeReference[method]
-          : p.Parallel               ? parallelReference[method]
-                                     : reference[method]);
+          : p.Parallel                 ? parallelReference[method]
+                                       : reference[method]);
       error->Update();
       std::printf("%12.1f", std::min(error->GetPSNR(), 999.0));
       ok &= PostFXTest::Check(s.NonFinite == 0, p.Name + ": finite occlusion");

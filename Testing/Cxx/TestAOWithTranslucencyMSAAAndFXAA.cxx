@@ -61,7 +61,8 @@ enum class Peeling
   RendererFlag,    // renderer->SetUseDepthPeeling(1)
   DualDepthPeeling // a vtkDualDepthPeelingPass as the translucent step
 };
-const char* const PeelingNames[] = { "no peeling", "SetUseDepthPeeling(1)", "vtkDualDepthPeelingPass" };
+const char* const PeelingNames[] = { "no peeling", "SetUseDepthPeeling(1)",
+  "vtkDualDepthPeelingPass" };
 
 struct Setup
 {
@@ -155,8 +156,8 @@ void PixelDifference(vtkImageData* a, vtkImageData* b, double& max, double& mean
     {
       for (int c = 0; c < 3; ++c)
       {
-        const double d = std::abs(a->GetScalarComponentAsDouble(x, y, 0, c) -
-          b->GetScalarComponentAsDouble(x, y, 0, c));
+        const double d = std::abs(
+          a->GetScalarComponentAsDouble(x, y, 0, c) - b->GetScalarComponentAsDouble(x, y, 0, c));
         max = std::max(max, d);
         mean += d;
       }
@@ -180,8 +181,8 @@ double DarkenedDifference(const Frame& frame)
         const double plain = frame.PlainPixels->GetScalarComponentAsDouble(x, y, 0, c);
         if (plain < 254.5 / 255.0)
         {
-          worst = std::max(
-            worst, std::abs(frame.Pixels->GetScalarComponentAsDouble(x, y, 0, c) - plain * accessibility));
+          worst = std::max(worst,
+            std::abs(frame.Pixels->GetScalarComponentAsDouble(x, y, 0, c) - plain * accessibility));
         }
       }
     }
@@ -195,13 +196,14 @@ bool Asserted(int, Peeling, bool)
   return true;
 }
 
-bool MatchesReference(const Frame& frame, const Frame& reference, const std::string& label, bool asserted = true)
+bool MatchesReference(
+  const Frame& frame, const Frame& reference, const std::string& label, bool asserted = true)
 {
   const double occlusion = PostFXTest::MaxAbsDifference(frame.Occlusion, reference.Occlusion);
   double max = 0.0, mean = 0.0;
   PixelDifference(frame.Pixels, reference.Pixels, max, mean);
-  std::printf("%-46s occlusion max |diff| %-9g pixels max |diff| %g%s\n", label.c_str(), occlusion, max,
-    asserted ? "" : "   (known limit: measured, not asserted)");
+  std::printf("%-46s occlusion max |diff| %-9g pixels max |diff| %g%s\n", label.c_str(), occlusion,
+    max, asserted ? "" : "   (known limit: measured, not asserted)");
   bool ok = PostFXTest::Check(frame.GLErrors == 0, label + ": no GL error");
   if (asserted)
   {
@@ -223,8 +225,9 @@ bool PeelingWithoutTranslucency(const Frame& reference, const Frame& depthOnlyRe
       setup.Method = method;
       const std::string label = std::string(PeelingNames[static_cast<int>(peel)]) + ", " +
         vtkPostFXSSAOPass::GetMethodName(method) + ", opaque";
-      ok &= MatchesReference(Render(setup), method == vtkPostFXSSAOPass::DepthOnly ? depthOnlyReference : reference,
-        label, Asserted(method, peel, false));
+      ok &= MatchesReference(Render(setup),
+        method == vtkPostFXSSAOPass::DepthOnly ? depthOnlyReference : reference, label,
+        Asserted(method, peel, false));
     }
   }
   return ok;
@@ -249,19 +252,22 @@ bool TranslucentInFront()
       double max = 0.0, mean = 0.0;
       PixelDifference(frame.Pixels, opaqueOnly.Pixels, max, mean);
       const bool asserted = Asserted(method, peel, true);
-      const std::string label =
-        std::string("plane, ") + PeelingNames[static_cast<int>(peel)] + ", " +
-        vtkPostFXSSAOPass::GetMethodName(method);
-      const PostFXTest::Statistics s = PostFXTest::Measure(frame.Occlusion, 0, 0, Width - 1, Height - 1);
-      std::printf("%-46s occlusion vs opaque %-9g |PostFX - VTK x (1-AO)| %-7.4f plane changes %.3f", label.c_str(),
-        occlusion, darkened, max);
+      const std::string label = std::string("plane, ") + PeelingNames[static_cast<int>(peel)] +
+        ", " + vtkPostFXSSAOPass::GetMethodName(method);
+      const PostFXTest::Statistics s =
+        PostFXTest::Measure(frame.Occlusion, 0, 0, Width - 1, Height - 1);
+      std::printf(
+        "%-46s occlusion vs opaque %-9g |PostFX - VTK x (1-AO)| %-7.4f plane changes %.3f",
+        label.c_str(), occlusion, darkened, max);
       std::printf(asserted ? "\n" : "   (known limit: not asserted; %ld NaN)\n", s.NonFinite);
       ok &= PostFXTest::Check(frame.GLErrors == 0, label + ": no GL error");
       if (asserted)
       {
-        ok &= PostFXTest::Check(s.NonFinite == 0 && s.Min >= 0.0 && s.Max <= 1.0, label + ": finite occlusion");
+        ok &= PostFXTest::Check(
+          s.NonFinite == 0 && s.Min >= 0.0 && s.Max <= 1.0, label + ": finite occlusion");
         ok &= PostFXTest::Check(occlusion <= OcclusionBound, label + ": AO of the opaque geometry");
-        ok &= PostFXTest::Check(darkened <= DarkenedBound, label + ": VTK's picture darkened by it");
+        ok &=
+          PostFXTest::Check(darkened <= DarkenedBound, label + ": VTK's picture darkened by it");
         ok &= PostFXTest::Check(max > 0.1, label + ": the plane is visible");
       }
     }
@@ -295,7 +301,8 @@ bool FXAA(const Frame& reference)
   const Frame frame = Render(fxaa);
   double max = 0.0, mean = 0.0;
   PixelDifference(frame.Pixels, reference.Pixels, max, mean);
-  std::printf("%-46s red mean %.3f, mean |diff| to the reference %.4f\n", "FXAA over SSAO", Red(frame), mean);
+  std::printf(
+    "%-46s red mean %.3f, mean |diff| to the reference %.4f\n", "FXAA over SSAO", Red(frame), mean);
   bool ok = PostFXTest::Check(Red(frame) > 0.05, "FXAA over SSAO: not black");
   ok &= PostFXTest::Check(mean <= 0.01, "FXAA over SSAO: only edges change");
   ok &= PostFXTest::Check(frame.GLErrors == 0, "FXAA over SSAO: no GL error");
@@ -306,7 +313,8 @@ bool FXAA(const Frame& reference)
   const Frame withMSAA = Render(fxaa);
   fxaa.FXAAOverAO = false;
   const Frame vtkAlone = Render(fxaa);
-  std::printf("%-46s red mean %.3f; FXAA without PostFX, MSAA 8: %.3f   (VTK limit: not asserted)\n",
+  std::printf(
+    "%-46s red mean %.3f; FXAA without PostFX, MSAA 8: %.3f   (VTK limit: not asserted)\n",
     "FXAA over SSAO, MSAA 8", Red(withMSAA), Red(vtkAlone));
   ok &= PostFXTest::Check(withMSAA.GLErrors == 0, "FXAA with MSAA: no GL error");
   return ok;

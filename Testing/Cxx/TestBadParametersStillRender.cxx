@@ -68,10 +68,11 @@ bool CheckFrame(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkPostFXBloomPa
     PostFXTest::Measure(PostFXTest::Occlusion(ao), 0, 0, Width - 1, Height - 1);
   const long badColor = capture ? NonFiniteColor(capture) : 0;
   const double brightness = PostFXTest::MeanBrightness(window);
-  std::printf("%-34s occlusion [%g, %g], %ld + %ld non-finite, brightness %.3f\n", label.c_str(), s.Min,
-    s.Max, s.NonFinite, badColor, brightness);
+  std::printf("%-34s occlusion [%g, %g], %ld + %ld non-finite, brightness %.3f\n", label.c_str(),
+    s.Min, s.Max, s.NonFinite, badColor, brightness);
   bool ok = PostFXTest::CountGLErrors(window, label) == 0;
-  ok &= PostFXTest::Check(s.NonFinite == 0 && s.Min >= 0.0 && s.Max <= 1.0, label + ": finite occlusion");
+  ok &= PostFXTest::Check(
+    s.NonFinite == 0 && s.Min >= 0.0 && s.Max <= 1.0, label + ": finite occlusion");
   ok &= PostFXTest::Check(badColor == 0, label + ": finite HDR picture");
   ok &= PostFXTest::Check(brightness > MinimumBrightness, label + ": not black");
   return ok;
@@ -107,8 +108,8 @@ bool EffectPasses()
         bloom->SetMethod(bloomMethod);
         SetEverything(scene.AO, bloom, value.second);
         window->Render();
-        ok &= CheckFrame(window, scene.AO, capture, "all settings " + value.first + ", " +
-            vtkPostFXSSAOPass::GetMethodName(method) +
+        ok &= CheckFrame(window, scene.AO, capture,
+          "all settings " + value.first + ", " + vtkPostFXSSAOPass::GetMethodName(method) +
             (bloomMethod == vtkPostFXBloomPass::Seed ? ", seed" : ", mip chain"));
       }
     }
@@ -139,7 +140,8 @@ bool Facade()
   const double plain = PostFXTest::MeanBrightness(window);
   std::printf("facade: brightness %.3f with both effects, %.3f with none\n", withEffects, plain);
   bool ok = PostFXTest::CountGLErrors(window, "facade") == 0;
-  ok &= PostFXTest::Check(postfx->GetScenePass() != nullptr, "a null scene pass restores the default");
+  ok &=
+    PostFXTest::Check(postfx->GetScenePass() != nullptr, "a null scene pass restores the default");
   ok &= PostFXTest::Check(plain > MinimumBrightness, "both effects off: the plain scene");
   ok &= PostFXTest::Check(postfx->GetNumberOfRenderedProps() > 0, "both effects off: props drawn");
   scene.Renderer->SetPass(nullptr);

@@ -21,7 +21,8 @@ int TestBloomBandCoefficients(int, char*[])
     const double sum = 12.0 * band.Gray;
     const double expected = band.Gray + band.Coefficient * sum * sum;
     const double measured = PostFXTest::Pixel(pixels, 16, 16, 0);
-    std::cout << "gray " << band.Gray << ": expected " << expected << ", measured " << measured << "\n";
+    std::cout << "gray " << band.Gray << ": expected " << expected << ", measured " << measured
+              << "\n";
     // 8-bit window: half a step of quantisation plus one of rounding.
     ok &= PostFXTest::Check(std::abs(measured - expected) <= 1.5 / 255, "band coefficient");
     ok &= PostFXTest::Check(errors == 0, "no GL error");

@@ -40,10 +40,10 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <string>
-#include <vector>
 #include <malloc.h>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 #if defined(__SANITIZE_ADDRESS__)
 // AddressSanitizer's public allocator interface (<sanitizer/allocator_interface.h>,
@@ -198,7 +198,8 @@ bool CountSeesALeak(vtkRenderWindow* window, const LiveObjects& before)
   glBindTexture(GL_TEXTURE_2D, 0);
   const LiveObjects after = CountLiveObjects(window);
   glDeleteTextures(8, leaked);
-  std::printf("after leaking 8 textures on purpose: %d live (was %d)\n", after.Textures, before.Textures);
+  std::printf(
+    "after leaking 8 textures on purpose: %d live (was %d)\n", after.Textures, before.Textures);
   return PostFXTest::Check(after.Textures == before.Textures + 8, "the count sees leaked textures");
 }
 
@@ -262,7 +263,8 @@ int TestCreateRenderDestroyCycles(int, char*[])
       resident.push_back(ResidentMiB());
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const LiveObjects last = CountLiveObjects(window);
   PrintLive("after cycle 100:", early);
   PrintLive("after the last cycle:", last);
@@ -275,14 +277,16 @@ int TestCreateRenderDestroyCycles(int, char*[])
   }
   const double medianKiB = Median(perCycleKiB);
   std::printf("%d cycles in %.1f s (%.1f ms each)\n", Cycles, seconds, 1000.0 * seconds / Cycles);
-  std::printf("heap in use %.2f MiB at cycle 100, %.2f MiB at cycle %d (%+.2f MiB, %d windows of %d "
-              "cycles grew by more than 0.5 MiB); median growth %+.3f KiB a cycle (bound %.1f)\n",
+  std::printf(
+    "heap in use %.2f MiB at cycle 100, %.2f MiB at cycle %d (%+.2f MiB, %d windows of %d "
+    "cycles grew by more than 0.5 MiB); median growth %+.3f KiB a cycle (bound %.1f)\n",
     heap.front(), heap.back(), Cycles, heap.back() - heap.front(), steps, SampleEvery, medianKiB,
     GrowthPerCycleBoundKiB);
   std::printf("resident set %.2f MiB, then %.2f MiB (%+.2f MiB; printed, not asserted)\n",
     resident.front(), resident.back(), resident.back() - resident.front());
   ok &= PostFXTest::Check(NoGrowth(last, early, ObjectSlack), "no growth in live GL objects");
-  ok &= PostFXTest::Check(medianKiB <= GrowthPerCycleBoundKiB, "no steady growth of the heap in use");
+  ok &=
+    PostFXTest::Check(medianKiB <= GrowthPerCycleBoundKiB, "no steady growth of the heap in use");
   ok &= CountSeesALeak(window, last);
   ok &= HeapCountSeesALeak();
 

@@ -34,7 +34,8 @@ namespace
 // Which targets a G-buffer holds after a frame, as InputBits.
 int Targets(vtkPostFXGBufferPass* gbuffer)
 {
-  return (gbuffer->GetColorTexture() && gbuffer->GetDepthTexture() ? vtkPostFXGBufferPass::Color : 0) |
+  return (gbuffer->GetColorTexture() && gbuffer->GetDepthTexture() ? vtkPostFXGBufferPass::Color
+                                                                   : 0) |
     (gbuffer->GetNormalTexture() ? vtkPostFXGBufferPass::Normals : 0) |
     (gbuffer->GetViewDepthTexture() ? vtkPostFXGBufferPass::ViewDepth : 0);
 }
@@ -43,19 +44,20 @@ bool HasTargets(vtkPostFXGBufferPass* gbuffer, int expected, const std::string& 
 {
   const int targets = Targets(gbuffer);
   std::cout << what << ": " << vtkPostFXGBufferPass::GetInputsAsString(targets) << "\n";
-  return PostFXTest::Check(targets == expected,
-    what + " holds " + vtkPostFXGBufferPass::GetInputsAsString(expected));
+  return PostFXTest::Check(
+    targets == expected, what + " holds " + vtkPostFXGBufferPass::GetInputsAsString(expected));
 }
 
 // `outer` reads the scene from `inner`'s G-buffer, which holds `sceneTargets`;
 // the outer one, over another effect, holds the color alone.
-bool ReadsSceneOf(vtkPostFXEffectPass* outer, vtkPostFXEffectPass* inner, int sceneTargets,
-  const std::string& what)
+bool ReadsSceneOf(
+  vtkPostFXEffectPass* outer, vtkPostFXEffectPass* inner, int sceneTargets, const std::string& what)
 {
   bool ok = PostFXTest::Check(
     outer->GetSceneGBuffer() == inner->GetGBuffer(), what + ": one scene G-buffer, the inner one");
   ok &= HasTargets(inner->GetGBuffer(), sceneTargets, what + ", the inner G-buffer");
-  return ok && HasTargets(outer->GetGBuffer(), vtkPostFXGBufferPass::Color, what + ", the outer G-buffer");
+  return ok &&
+    HasTargets(outer->GetGBuffer(), vtkPostFXGBufferPass::Color, what + ", the outer G-buffer");
 }
 }
 
@@ -107,8 +109,8 @@ int TestGBufferInputs(int, char*[])
   fxaa->SetDelegatePass(ao);
   bloom->SetDelegatePass(fxaa);
   window->Render();
-  ok &= PostFXTest::Check(bloom->GetSceneGBuffer() == bloom->GetGBuffer(),
-    "over a VTK pass, bloom captures for itself");
+  ok &= PostFXTest::Check(
+    bloom->GetSceneGBuffer() == bloom->GetGBuffer(), "over a VTK pass, bloom captures for itself");
   ok &= HasTargets(bloom->GetGBuffer(), color, "bloom's G-buffer over FXAA");
   ok &= HasTargets(ao->GetGBuffer(), all, "Horizon's G-buffer under FXAA");
 
@@ -136,9 +138,10 @@ int TestGBufferInputs(int, char*[])
     largest = std::max(largest, a->GetTuple1(i));
     difference = std::max(difference, std::abs(a->GetTuple1(i) - b->GetTuple1(i)));
   }
-  std::cout << "Crytek again: largest occlusion " << largest << ", largest change " << difference << "\n";
-  ok &= PostFXTest::Check(a && b && largest > 0.1 && difference == 0.0,
-    "back to Crytek, the normals are captured again");
+  std::cout << "Crytek again: largest occlusion " << largest << ", largest change " << difference
+            << "\n";
+  ok &= PostFXTest::Check(
+    a && b && largest > 0.1 && difference == 0.0, "back to Crytek, the normals are captured again");
 
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);

@@ -20,7 +20,8 @@ int TestMipChainBloomEnergy(int, char*[])
   for (double strength : { 1.0, 0.25 })
   {
     int errors = 0;
-    std::vector<float> hdr = PostFXTest::BloomPatternHDR(pattern, size,
+    std::vector<float> hdr = PostFXTest::BloomPatternHDR(
+      pattern, size,
       [strength](vtkPostFXBloomPass* bloom) {
         bloom->SetThreshold(1.0);
         bloom->SetKnee(0.0);

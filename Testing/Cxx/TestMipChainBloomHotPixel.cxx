@@ -17,8 +17,8 @@ int TestMipChainBloomHotPixel(int, char*[])
     pattern->PixelX = hx;
     pattern->PixelY = hy;
     pattern->PixelValue = 1000.f;
-    std::vector<float> hdr =
-      PostFXTest::BloomPatternHDR(pattern, size, [](vtkPostFXBloomPass*) {}, errors);
+    std::vector<float> hdr = PostFXTest::BloomPatternHDR(
+      pattern, size, [](vtkPostFXBloomPass*) {}, errors);
     double halo = 0.0;
     for (int y = 0; y < size; ++y)
     {
@@ -36,18 +36,18 @@ int TestMipChainBloomHotPixel(int, char*[])
   }
   {
     vtkNew<PostFXTest::PatternPass> black;
-    std::vector<float> hdr =
-      PostFXTest::BloomPatternHDR(black, size, [](vtkPostFXBloomPass*) {}, errors);
-    const float brightest = *std::max_element(hdr.begin(), hdr.end(), [](float a, float b) {
-      return a < b;
-    });
+    std::vector<float> hdr = PostFXTest::BloomPatternHDR(
+      black, size, [](vtkPostFXBloomPass*) {}, errors);
+    const float brightest =
+      *std::max_element(hdr.begin(), hdr.end(), [](float a, float b) { return a < b; });
     // Alpha is 1; look at color only.
     double maxColor = 0.0;
     for (size_t i = 0; i < hdr.size(); i += 4)
     {
       maxColor = std::max({ maxColor, double(hdr[i]), double(hdr[i + 1]), double(hdr[i + 2]) });
     }
-    std::cout << "black image: brightest color " << maxColor << " (alpha max " << brightest << ")\n";
+    std::cout << "black image: brightest color " << maxColor << " (alpha max " << brightest
+              << ")\n";
     ok &= PostFXTest::Check(maxColor == 0.0, "black stays black");
     ok &= PostFXTest::Check(errors == 0, "no GL error");
   }

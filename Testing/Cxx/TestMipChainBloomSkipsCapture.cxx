@@ -47,20 +47,21 @@ int TestMipChainBloomSkipsCapture(int, char*[])
   window->Render(); // frame 3
   bloom->CollectStatistics();
   std::cout << "captures after frames 1, 3: " << afterFirst << ", " << captures() << "; chains "
-            << bloom->GetNumberOfSkippedChains() << " skipped of " << bloom->GetNumberOfCountedChains()
-            << "\n";
+            << bloom->GetNumberOfSkippedChains() << " skipped of "
+            << bloom->GetNumberOfCountedChains() << "\n";
   ok &= PostFXTest::Check(afterFirst == 1, "the first frame captures");
   ok &= PostFXTest::Check(captures() == 1, "dark frames after it are not captured");
-  ok &= PostFXTest::Check(bloom->GetNumberOfSkippedChains() == bloom->GetNumberOfCountedChains(),
-    "and nothing bloomed");
+  ok &= PostFXTest::Check(
+    bloom->GetNumberOfSkippedChains() == bloom->GetNumberOfCountedChains(), "and nothing bloomed");
   vtkSmartPointer<vtkImageData> skipped = PostFXTest::ReadWindow(window);
   double worst = 0.0;
   for (vtkIdType i = 0; i < 160 * 120; ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
-      worst = std::max(worst, std::abs(skipped->GetPointData()->GetScalars()->GetComponent(i, c) -
-                                aoOnly->GetPointData()->GetScalars()->GetComponent(i, c)));
+      worst = std::max(worst,
+        std::abs(skipped->GetPointData()->GetScalars()->GetComponent(i, c) -
+          aoOnly->GetPointData()->GetScalars()->GetComponent(i, c)));
     }
   }
   ok &= PostFXTest::Check(worst == 0.0, "a skipped frame is the AO-only picture");
@@ -68,11 +69,11 @@ int TestMipChainBloomSkipsCapture(int, char*[])
   bloom->SetThreshold(1.0); // now the lamp is bright
   window->Render();         // this frame still skips, and finds bright light
   bloom->CollectStatistics();
-  window->Render();         // so this one captures and blooms
+  window->Render(); // so this one captures and blooms
   bloom->CollectStatistics();
   std::cout << "after the lamp turned bright: captures " << captures() << ", chains "
-            << bloom->GetNumberOfSkippedChains() << " skipped of " << bloom->GetNumberOfCountedChains()
-            << "\n";
+            << bloom->GetNumberOfSkippedChains() << " skipped of "
+            << bloom->GetNumberOfCountedChains() << "\n";
   ok &= PostFXTest::Check(captures() == 2, "bright light is captured again the next frame");
   ok &= PostFXTest::Check(
     bloom->GetNumberOfCountedChains() - bloom->GetNumberOfSkippedChains() >= 1, "and blooms");

@@ -18,7 +18,8 @@ int TestMipChainBloomSkipsDarkScenes(int, char*[])
               << bloom->GetNumberOfCountedChains() << " chains skipped, pixel " << hdr[1] << "\n";
     ok &= PostFXTest::Check(bloom->GetNumberOfCountedChains() == 1, "one frame counted");
     ok &= PostFXTest::Check(bloom->GetNumberOfSkippedChains() == 1, "dim frame skipped the chain");
-    ok &= PostFXTest::Check(std::abs(hdr[1] - 0.8f) < 1e-3, "skipped frame shows the scene unchanged");
+    ok &=
+      PostFXTest::Check(std::abs(hdr[1] - 0.8f) < 1e-3, "skipped frame shows the scene unchanged");
   }
   {
     vtkNew<PostFXTest::PatternPass> bright;
@@ -26,7 +27,8 @@ int TestMipChainBloomSkipsDarkScenes(int, char*[])
     bright->PixelY = 10;
     bright->PixelValue = 5.f;
     vtkNew<vtkPostFXBloomPass> bloom;
-    PostFXTest::BloomPatternHDR(bright, size, [](vtkPostFXBloomPass*) {}, errors, bloom);
+    PostFXTest::BloomPatternHDR(
+      bright, size, [](vtkPostFXBloomPass*) {}, errors, bloom);
     std::cout << "bright pixel: " << bloom->GetNumberOfSkippedChains() << " of "
               << bloom->GetNumberOfCountedChains() << " chains skipped\n";
     ok &= PostFXTest::Check(bloom->GetNumberOfSkippedChains() == 0, "bright frame ran the chain");

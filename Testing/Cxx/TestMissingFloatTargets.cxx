@@ -80,7 +80,8 @@ double MaxPixelDifference(vtkImageData* a, vtkImageData* b)
       for (int c = 0; c < 3; ++c)
       {
         worst = std::max(worst,
-          std::abs(a->GetScalarComponentAsDouble(x, y, 0, c) - b->GetScalarComponentAsDouble(x, y, 0, c)));
+          std::abs(
+            a->GetScalarComponentAsDouble(x, y, 0, c) - b->GetScalarComponentAsDouble(x, y, 0, c)));
       }
     }
   }
@@ -114,16 +115,19 @@ int TestMissingFloatTargets(int, char*[])
     const int gbufferErrors = Count(text, "vtkPostFXGBufferPass (");
     const double difference = MaxPixelDifference(PostFXTest::ReadWindow(window), plain);
     const double brightness = PostFXTest::MeanBrightness(window);
-    std::printf("frame %d: %d G-buffer errors, picture max |diff| to the plain scene %g, brightness %.3f, "
-                "%d GL errors\n",
-      frame, gbufferErrors, difference, brightness, PostFXTest::CountGLErrors(window, "fallback frame"));
-    ok &= PostFXTest::Check(gbufferErrors == (frame == 1 ? 2 : 0), "the failure is reported once per pass");
+    std::printf(
+      "frame %d: %d G-buffer errors, picture max |diff| to the plain scene %g, brightness %.3f, "
+      "%d GL errors\n",
+      frame, gbufferErrors, difference, brightness,
+      PostFXTest::CountGLErrors(window, "fallback frame"));
+    ok &= PostFXTest::Check(
+      gbufferErrors == (frame == 1 ? 2 : 0), "the failure is reported once per pass");
     ok &= PostFXTest::Check(difference <= 1.0 / 255.0 + 1e-9, "the plain scene is drawn");
     ok &= PostFXTest::Check(brightness > 0.05, "not black");
   }
   std::printf("messages: %d errors, %d warnings\n", messages.GetErrors(), messages.GetWarnings());
-  ok &= PostFXTest::Check(Count(messages.GetText(), "float render targets") >= 2,
-    "the messages name what is missing");
+  ok &= PostFXTest::Check(
+    Count(messages.GetText(), "float render targets") >= 2, "the messages name what is missing");
   ok &= PostFXTest::Check(messages.GetWarnings() == 2, "one warning per pass saying what to do");
   vtkNew<vtkImageData> occlusion;
   ok &= PostFXTest::Check(!scene.AO->ReadOcclusion(occlusion), "no occlusion to read back");

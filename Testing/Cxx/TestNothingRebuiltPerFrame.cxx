@@ -34,12 +34,15 @@ int TestNothingRebuiltPerFrame(int, char*[])
   };
   auto counts = [&]() {
     return Counts{ ao->GetNumberOfShaderBuilds(), bloom->GetNumberOfShaderBuilds(),
-      ao->GetGBuffer()->GetNumberOfTargetCreations() + bloom->GetSceneGBuffer()->GetNumberOfTargetCreations(),
-      ao->GetGBuffer()->GetNumberOfTargetResizes(), bloom->GetGBuffer()->GetNumberOfTargetCreations() };
+      ao->GetGBuffer()->GetNumberOfTargetCreations() +
+        bloom->GetSceneGBuffer()->GetNumberOfTargetCreations(),
+      ao->GetGBuffer()->GetNumberOfTargetResizes(),
+      bloom->GetGBuffer()->GetNumberOfTargetCreations() };
   };
   auto print = [](const char* when, const Counts& c) {
     std::cout << when << ": AO shaders " << c.AOBuilds << ", bloom shaders " << c.BloomBuilds
-              << ", targets created " << c.Creations << ", AO G-buffer resizes " << c.Resizes << "\n";
+              << ", targets created " << c.Creations << ", AO G-buffer resizes " << c.Resizes
+              << "\n";
   };
 
   bool ok = true;
@@ -68,7 +71,8 @@ int TestNothingRebuiltPerFrame(int, char*[])
   window->Render();
   const Counts method = counts();
   print("after a method change", method);
-  ok &= PostFXTest::Check(method.AOBuilds == first.AOBuilds + 1, "a method change rebuilds one shader");
+  ok &=
+    PostFXTest::Check(method.AOBuilds == first.AOBuilds + 1, "a method change rebuilds one shader");
   ok &= PostFXTest::Check(method.BloomBuilds == first.BloomBuilds, "bloom shaders untouched");
 
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;

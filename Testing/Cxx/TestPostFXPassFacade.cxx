@@ -5,9 +5,9 @@
 #include "PostFXDemoScene.h"
 #include "PostFXTestUtilities.h"
 
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkOpenGLFXAAPass.h"
 #include "vtkPointData.h"
@@ -78,8 +78,8 @@ int TestPostFXPassFacade(int, char*[])
   ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetNumberOfOcclusionComputations() == computed &&
       postfx->GetSSAOPass()->GetNumberOfReusedOcclusions() == 0,
     "AO off does no AO work");
-  ok &= PostFXTest::Check(postfx->GetBloomPass()->GetNumberOfCountedChains() == chains,
-    "bloom off does no bloom work");
+  ok &= PostFXTest::Check(
+    postfx->GetBloomPass()->GetNumberOfCountedChains() == chains, "bloom off does no bloom work");
   const double plainDifference = MaxDifference(off, plain);
   std::cout << "both off vs plain render: largest difference " << plainDifference << "\n";
   ok &= PostFXTest::Check(plainDifference == 0.0, "both off is the plain render");

@@ -51,8 +51,8 @@ int TestSSAOSkipsAndReusesWork(int, char*[])
   window->Render();
   std::cout << "translucent only: computed " << ao->GetNumberOfOcclusionComputations()
             << ", skipped " << ao->GetNumberOfSkippedOcclusions() << "\n";
-  ok &= PostFXTest::Check(ao->GetNumberOfOcclusionComputations() == 0 &&
-      ao->GetNumberOfSkippedOcclusions() == 1,
+  ok &= PostFXTest::Check(
+    ao->GetNumberOfOcclusionComputations() == 0 && ao->GetNumberOfSkippedOcclusions() == 1,
     "a translucent-only scene runs no AO");
   vtkNew<vtkImageData> none;
   ao->ReadOcclusion(none);

@@ -94,18 +94,22 @@ double PixelDifference(vtkImageData* pixels, int x0, vtkImageData* reference,
 
 bool SameOcclusion(vtkPostFXSSAOPass* ao, const Reference& reference, const std::string& label)
 {
-  const double difference = PostFXTest::MaxAbsDifference(PostFXTest::Occlusion(ao), reference.Occlusion);
+  const double difference =
+    PostFXTest::MaxAbsDifference(PostFXTest::Occlusion(ao), reference.Occlusion);
   std::printf("%-34s occlusion max |diff| %g\n", label.c_str(), difference);
-  return PostFXTest::Check(difference <= OcclusionBound, label + ": occlusion matches one window's");
+  return PostFXTest::Check(
+    difference <= OcclusionBound, label + ": occlusion matches one window's");
 }
 
 Reference RenderReference()
 {
   SceneChain chain;
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(chain.Scene.Renderer, Width, Height);
+  vtkSmartPointer<vtkRenderWindow> window =
+    PostFXTest::MakeWindow(chain.Scene.Renderer, Width, Height);
   window->Render();
   Reference reference{ PostFXTest::Occlusion(chain.Scene.AO), PostFXTest::ReadWindow(window) };
-  const PostFXTest::Statistics s = PostFXTest::Measure(reference.Occlusion, 0, 0, Width - 1, Height - 1);
+  const PostFXTest::Statistics s =
+    PostFXTest::Measure(reference.Occlusion, 0, 0, Width - 1, Height - 1);
   std::printf("reference: occlusion max %g, mean %g\n", s.Max, s.Mean);
   PostFXTest::CountGLErrors(window, "reference");
   chain.Release(window);
@@ -141,7 +145,8 @@ bool SeveralWindows(const Reference& reference)
   }
   for (int i = 0; i < 3; ++i)
   {
-    const double difference = PixelDifference(PostFXTest::ReadWindow(windows[i]), 0, reference.Pixels);
+    const double difference =
+      PixelDifference(PostFXTest::ReadWindow(windows[i]), 0, reference.Pixels);
     std::printf("%-34s pixels max |diff| %g\n", names[i], difference);
     ok &= PostFXTest::Check(difference <= PixelBound, std::string(names[i]) + ": picture matches");
     chains[i]->Release(windows[i]);
@@ -154,7 +159,8 @@ bool SideBySideViewports(const Reference& reference)
   SceneChain left, right;
   left.Scene.Renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
   right.Scene.Renderer->SetViewport(0.5, 0.0, 1.0, 1.0);
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(left.Scene.Renderer, 2 * Width, Height);
+  vtkSmartPointer<vtkRenderWindow> window =
+    PostFXTest::MakeWindow(left.Scene.Renderer, 2 * Width, Height);
   window->AddRenderer(right.Scene.Renderer);
   window->Render();
   bool ok = SameOcclusion(left.Scene.AO, reference, "left viewport");
@@ -163,7 +169,8 @@ bool SideBySideViewports(const Reference& reference)
   for (int half = 0; half < 2; ++half)
   {
     const double difference = PixelDifference(pixels, half * Width, reference.Pixels);
-    std::printf("%-34s pixels max |diff| %g\n", half ? "right viewport" : "left viewport", difference);
+    std::printf(
+      "%-34s pixels max |diff| %g\n", half ? "right viewport" : "left viewport", difference);
     ok &= PostFXTest::Check(difference <= PixelBound, "viewport picture matches");
   }
   ok &= PostFXTest::CountGLErrors(window, "side-by-side viewports") == 0;
@@ -199,7 +206,8 @@ bool Layers(const Reference& reference, vtkRenderPass* overlayPass, const std::s
   overlay->GetActiveCamera()->SetFocalPoint(2.0, -1.5, 0.0);
   overlay->ResetCameraClippingRange();
   overlay->SetPass(overlayPass);
-  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(scene.Scene.Renderer, Width, Height);
+  vtkSmartPointer<vtkRenderWindow> window =
+    PostFXTest::MakeWindow(scene.Scene.Renderer, Width, Height);
   window->SetNumberOfLayers(2);
   window->AddRenderer(overlay);
   window->Render();
@@ -227,7 +235,8 @@ bool Layers(const Reference& reference, vtkRenderPass* overlayPass, const std::s
     {
       for (int dx = -1; dx <= 1; ++dx)
       {
-        if (x + dx >= 0 && x + dx < Width && y + dy >= 0 && y + dy < Height && onSphere(x + dx, y + dy))
+        if (x + dx >= 0 && x + dx < Width && y + dy >= 0 && y + dy < Height &&
+          onSphere(x + dx, y + dy))
         {
           return true;
         }
@@ -236,8 +245,10 @@ bool Layers(const Reference& reference, vtkRenderPass* overlayPass, const std::s
     return false;
   };
   const double difference = PixelDifference(pixels, 0, reference.Pixels, nearSphere);
-  std::printf("%-34s %d sphere pixels, elsewhere max |diff| %g\n", label.c_str(), spherePixels, difference);
-  ok &= PostFXTest::Check(spherePixels > 200 && onSphere(40, 90), label + ": the layer-1 sphere is drawn");
+  std::printf(
+    "%-34s %d sphere pixels, elsewhere max |diff| %g\n", label.c_str(), spherePixels, difference);
+  ok &= PostFXTest::Check(
+    spherePixels > 200 && onSphere(40, 90), label + ": the layer-1 sphere is drawn");
   ok &= PostFXTest::Check(difference <= PixelBound, label + ": layer 0 shows through elsewhere");
   ok &= PostFXTest::CountGLErrors(window, label) == 0;
   overlay->SetPass(nullptr);

@@ -193,8 +193,10 @@ int TestVolumeBoxMatchesMeshBox(int, char*[])
   Capture floorOnly, meshBox, volumeBox, clearVolume;
   Render(window, renderer, nullptr, floorOnly);
   Render(window, renderer, BoxMesh(BoxBounds), meshBox);
-  Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance), volumeBox);
-  Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 0.0, SampleDistance), clearVolume);
+  Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance),
+    volumeBox);
+  Render(window, renderer, PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 0.0, SampleDistance),
+    clearVolume);
   const Comparison whole = Compare(renderer, BoxBounds, floorOnly, meshBox, volumeBox);
   std::printf("box pixels %ld: view depth error max %.5f, mean %.5f (sample distance %.3f)\n",
     whole.BoxPixels, whole.MaxDepthError, whole.MeanDepthError, SampleDistance);
@@ -207,9 +209,11 @@ int TestVolumeBoxMatchesMeshBox(int, char*[])
     for (int x = 0; x < Width; ++x)
     {
       clearDepthError = std::max(clearDepthError,
-        static_cast<double>(std::fabs(Value(clearVolume.ViewDepth, x, y) - Value(floorOnly.ViewDepth, x, y))));
+        static_cast<double>(
+          std::fabs(Value(clearVolume.ViewDepth, x, y) - Value(floorOnly.ViewDepth, x, y))));
       clearOcclusionError = std::max(clearOcclusionError,
-        static_cast<double>(std::fabs(Value(clearVolume.Occlusion, x, y) - Value(floorOnly.Occlusion, x, y))));
+        static_cast<double>(
+          std::fabs(Value(clearVolume.Occlusion, x, y) - Value(floorOnly.Occlusion, x, y))));
     }
   }
   std::printf("transparent volume vs floor only: max view depth diff %g, max AO diff %g\n",
@@ -219,7 +223,8 @@ int TestVolumeBoxMatchesMeshBox(int, char*[])
   // (x < 0) kept by the mapper's cropping: each must match the mesh box of the
   // part that remains, cut faces included.
   const double clippedBounds[6] = { -1.0, 1.0, 0.0, 1.5, -1.0, 0.0 };
-  vtkSmartPointer<vtkVolume> clipped = PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance);
+  vtkSmartPointer<vtkVolume> clipped =
+    PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance);
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(0, 0, 0);
   plane->SetNormal(0, 0, -1); // keeps z <= 0
@@ -230,7 +235,8 @@ int TestVolumeBoxMatchesMeshBox(int, char*[])
   const Comparison clip = Compare(renderer, clippedBounds, floorOnly, clippedMesh, clippedVolume);
 
   const double croppedBounds[6] = { -1.0, 0.0, 0.0, 1.5, -1.0, 1.0 };
-  vtkSmartPointer<vtkVolume> cropped = PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance);
+  vtkSmartPointer<vtkVolume> cropped =
+    PostFXTest::MakeBoxVolume(BoxBounds, Spacing, 1.0, SampleDistance);
   auto* croppedMapper = vtkGPUVolumeRayCastMapper::SafeDownCast(cropped->GetMapper());
   croppedMapper->CroppingOn();
   croppedMapper->SetCroppingRegionPlanes(-2.0, 0.0, -1.0, 2.0, -2.0, 2.0);
@@ -255,8 +261,10 @@ int TestVolumeBoxMatchesMeshBox(int, char*[])
   // 0.05 sample distances). The largest errors sit on the box's edges, which
   // trilinear interpolation of a voxelized box rounds off by up to about half
   // a voxel (measured max 0.030 = 0.6 voxel spacings).
-  ok &= PostFXTest::Check(whole.MeanDepthError <= 0.1 * SampleDistance, "mean depth error within 0.1 sample");
-  ok &= PostFXTest::Check(whole.MaxDepthError <= 0.75 * Spacing, "max depth error (edges) within 0.75 voxel");
+  ok &= PostFXTest::Check(
+    whole.MeanDepthError <= 0.1 * SampleDistance, "mean depth error within 0.1 sample");
+  ok &= PostFXTest::Check(
+    whole.MaxDepthError <= 0.75 * Spacing, "max depth error (edges) within 0.75 voxel");
   ok &= PostFXTest::Check(whole.BandPixels > 1000, "the contact band is visible");
   ok &= PostFXTest::Check(whole.MeshBand > 0.1, "the mesh box darkens the floor next to it");
   // Measured: mean AO 0.1222 (mesh) vs 0.1196 (volume), mean |diff| 0.0034.

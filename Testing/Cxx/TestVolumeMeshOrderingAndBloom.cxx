@@ -106,9 +106,9 @@ bool CheckOrderingAndTwoWayOcclusion(vtkRenderWindow* window)
   FrontCamera(renderer);
   window->AddRenderer(renderer);
   vtkSmartPointer<vtkVolume> box = PostFXTest::MakeBoxVolume(BoxBounds, 0.05, 1.0, 0.01);
-  vtkSmartPointer<vtkVolume> slab =
-    PostFXTest::MakeBoxVolume(std::vector<double>{ -1.6, -0.9, -1.2, 1.2, 1.1, 1.6 }.data(), 0.05, 0.4, 0.01);
-  vtkSmartPointer<vtkActor> front = Sphere(0.0, 0.0, 1.45, 0.5); // touches the face z = 1
+  vtkSmartPointer<vtkVolume> slab = PostFXTest::MakeBoxVolume(
+    std::vector<double>{ -1.6, -0.9, -1.2, 1.2, 1.1, 1.6 }.data(), 0.05, 0.4, 0.01);
+  vtkSmartPointer<vtkActor> front = Sphere(0.0, 0.0, 1.45, 0.5);  // touches the face z = 1
   vtkSmartPointer<vtkActor> onTop = Sphere(-0.2, 1.45, 0.0, 0.5); // rests on the face y = 1
   vtkSmartPointer<vtkActor> inside = Sphere(1.0, 0.6, 0.3, 0.45); // half inside the box
 

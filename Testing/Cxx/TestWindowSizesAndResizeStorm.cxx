@@ -81,7 +81,8 @@ bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height
   int aoSize[2], bloomSize[2];
   chain.Scene.AO->GetGBuffer()->GetSize(aoSize);
   chain.Bloom->GetGBuffer()->GetSize(bloomSize);
-  ok &= PostFXTest::Check(aoSize[0] == width && aoSize[1] == height, label + ": AO G-buffer follows the window");
+  ok &= PostFXTest::Check(
+    aoSize[0] == width && aoSize[1] == height, label + ": AO G-buffer follows the window");
   // After a frame with nothing bright the MipChain bloom does not capture (by
   // design): its targets are then only checked on the frames it captured.
   const bool bloomCaptured = chain.Bloom->GetGBuffer()->GetNumberOfCaptures() > bloomCaptures;
@@ -91,10 +92,11 @@ bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height
   vtkSmartPointer<vtkImageData> occlusion = PostFXTest::Occlusion(chain.Scene.AO);
   int dims[3];
   occlusion->GetDimensions(dims);
-  ok &= PostFXTest::Check(dims[0] == width && dims[1] == height, label + ": occlusion has the window's size");
+  ok &= PostFXTest::Check(
+    dims[0] == width && dims[1] == height, label + ": occlusion has the window's size");
   const PostFXTest::Statistics s = PostFXTest::Measure(occlusion, 0, 0, width - 1, height - 1);
-  ok &= PostFXTest::Check(s.NonFinite == 0 && s.Min >= 0.0 && s.Max <= 1.0,
-    label + ": finite occlusion in [0, 1]");
+  ok &= PostFXTest::Check(
+    s.NonFinite == 0 && s.Min >= 0.0 && s.Max <= 1.0, label + ": finite occlusion in [0, 1]");
   brightness = PostFXTest::MeanBrightness(window);
   ok &= PostFXTest::Check(brightness > MinimumBrightness, label + ": picture not black");
   if (!ok)
@@ -118,8 +120,8 @@ bool LargeWindow(vtkRenderWindow* window, Chain& chain, int side)
     const double start = Seconds();
     double frame = 0.0, brightness = 0.0;
     const char* name = vtkPostFXSSAOPass::GetMethodName(method);
-    ok &= RenderAndCheck(window, chain, side, side, std::to_string(side) + "^2 " + name, frame,
-      brightness);
+    ok &= RenderAndCheck(
+      window, chain, side, side, std::to_string(side) + "^2 " + name, frame, brightness);
     std::printf("%dx%d %-10s frame %5.2f s, with the checks %5.2f s, brightness %.3f\n", side, side,
       name, frame, Seconds() - start, brightness);
   }
@@ -159,8 +161,8 @@ bool ResizeStorm(vtkRenderWindow* window, Chain& chain)
     darkest = std::min(darkest, brightness);
     ++frame;
   }
-  std::printf("resize storm: %d frames in %.2f s, %d AO target resizes, darkest frame %.3f\n", frame,
-    Seconds() - start, chain.Scene.AO->GetGBuffer()->GetNumberOfTargetResizes(), darkest);
+  std::printf("resize storm: %d frames in %.2f s, %d AO target resizes, darkest frame %.3f\n",
+    frame, Seconds() - start, chain.Scene.AO->GetGBuffer()->GetNumberOfTargetResizes(), darkest);
   return ok;
 }
 }

@@ -1,9 +1,9 @@
 // vtkPostFXImageError against values computed by hand on tiny images.
+#include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkExecutive.h"
 #include "vtkPostFXImageError.h"
 
 #include <gtest/gtest.h>
@@ -89,8 +89,8 @@ TEST(PostFXImageError, SSIMByHandOnOneWindow)
   error->SetReferenceData(b);
   error->Update();
   const double c1 = 1e-4, c2 = 9e-4;
-  const double expected = ((2 * 0.5 * 0.25 + c1) * (2 * 0.125 + c2)) /
-    ((0.25 + 0.0625 + c1) * (0.25 + 0.0625 + c2));
+  const double expected =
+    ((2 * 0.5 * 0.25 + c1) * (2 * 0.125 + c2)) / ((0.25 + 0.0625 + c1) * (0.25 + 0.0625 + c2));
   EXPECT_NEAR(error->GetSSIM(), expected, 1e-9);
 }
 

@@ -54,9 +54,8 @@ struct TestCamera
    */
   glm::dmat4 GLMProjection() const
   {
-    const double halfHeight = this->Parallel
-      ? this->ParallelScale
-      : this->Near * std::tan(glm::radians(ViewAngle) / 2.0);
+    const double halfHeight =
+      this->Parallel ? this->ParallelScale : this->Near * std::tan(glm::radians(ViewAngle) / 2.0);
     const double halfWidth = Aspect * halfHeight;
     const double left = (this->CenterX - 1.0) * halfWidth;
     const double right = (this->CenterX + 1.0) * halfWidth;
@@ -112,8 +111,8 @@ TEST(PostFXMath, PerspectiveDepthLinearizationInvertsTheProjection)
   const TestCamera camera{ false, 0.5, 200.0 };
   const vtkPostFXMath::Projection p = camera.Terms();
   EXPECT_FALSE(p.Parallel);
-  EXPECT_NEAR(vtkPostFXMath::LinearDepth(p, 0.0), 0.5, 1e-12);   // near plane
-  EXPECT_NEAR(vtkPostFXMath::LinearDepth(p, 1.0), 200.0, 1e-9);  // far plane
+  EXPECT_NEAR(vtkPostFXMath::LinearDepth(p, 0.0), 0.5, 1e-12);  // near plane
+  EXPECT_NEAR(vtkPostFXMath::LinearDepth(p, 1.0), 200.0, 1e-9); // far plane
   for (double distance : { 0.5, 1.0, 7.25, 50.0, 199.0 })
   {
     EXPECT_NEAR(
@@ -148,7 +147,8 @@ TEST(PostFXMath, ViewPositionRoundTripsBothProjections)
     vtkPostFXMath::ViewPosition(camera.Terms(), window.x, window.y, window.z, position);
     for (int i = 0; i < 3; ++i)
     {
-      EXPECT_NEAR(position[i], view[i], 1e-9) << (parallel ? "parallel" : "perspective") << " axis " << i;
+      EXPECT_NEAR(position[i], view[i], 1e-9)
+        << (parallel ? "parallel" : "perspective") << " axis " << i;
     }
   }
 }

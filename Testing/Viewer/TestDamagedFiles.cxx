@@ -116,8 +116,7 @@ public:
   Generator(const Settings& s)
     : S(s)
     , Random(20261215)
-  {
-  }
+  {}
 
   std::vector<Case> Cases;
 
@@ -223,8 +222,7 @@ std::string TetraBigEndianPly()
                       "property list uchar int vertex_indices\nend_header\n";
   const float points[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
   const int faces[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
-  auto put32 = [&bytes](std::uint32_t v)
-  {
+  auto put32 = [&bytes](std::uint32_t v) {
     for (int s = 24; s >= 0; s -= 8)
       bytes += static_cast<char>((v >> s) & 0xff);
   };
@@ -436,8 +434,7 @@ void MeshCases(Generator& g)
   g.Truncations("sphere-binary", "stl", stlBinary, 84, 3);
   g.Flips("sphere-binary", "stl", stlBinary, 84);
   {
-    auto withCount = [&stlBinary](std::uint32_t count)
-    {
+    auto withCount = [&stlBinary](std::uint32_t count) {
       std::string bytes = stlBinary;
       std::memcpy(&bytes[80], &count, 4);
       return bytes;
@@ -626,8 +623,8 @@ void VolumeCases(Generator& g)
 
   // The headsq slices: links to the good ones, one slice damaged.
   const std::string headsq = fs::absolute(data + "/volumes/headsq").string();
-  auto slices = [&](const std::string& name, int damaged, const std::string* bytes, bool directory)
-  {
+  auto slices = [&](
+                  const std::string& name, int damaged, const std::string* bytes, bool directory) {
     const std::string folder = g.Path(name);
     fs::create_directories(folder);
     for (int i = 1; i <= 93; ++i)

@@ -2,7 +2,11 @@
 
 #include "PostFXBenchSweep.h"
 
+#include "vtkNew.h"
 #include "vtkPostFXSSAOPass.h"
+
+#include <fstream>
+#include <iostream>
 
 //------------------------------------------------------------------------------
 std::vector<PostFXBench::Method> PostFXBench::SearchMethods()
@@ -40,8 +44,41 @@ std::vector<PostFXBench::Method> PostFXBench::SearchMethods()
 }
 
 //------------------------------------------------------------------------------
+// presets.csv (method,quality,preset): the presets in force, from the method
+// table, so that preset_search.py compares the search with them.
+bool PostFXBench::WritePresets(const std::string& path)
+{
+  std::ofstream csv(path);
+  csv << "method,quality,preset\n";
+  static const char* const qualities[] = { "Low", "Medium", "High", "Ultra" };
+  vtkNew<vtkPostFXSSAOPass> ao;
+  for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
+  {
+    if (!vtkPostFXSSAOPass::GetMethodUsesQuality(method))
+    {
+      continue;
+    }
+    ao->SetMethod(method);
+    for (int quality = vtkPostFXSSAOPass::Low; quality <= vtkPostFXSSAOPass::Ultra; ++quality)
+    {
+      ao->SetQuality(quality);
+      int directions = 0, steps = 0;
+      ao->GetSampleCounts(directions, steps);
+      csv << vtkPostFXSSAOPass::GetMethodName(method) << "," << qualities[quality] << ","
+          << directions << "x" << steps << "\n";
+    }
+  }
+  return static_cast<bool>(csv);
+}
+
+//------------------------------------------------------------------------------
 int PostFXBench::RunPresetSearch(vtkRenderWindow* window, Settings settings)
 {
+  if (!WritePresets(settings.Output + "/presets.csv"))
+  {
+    std::cerr << "postfx-bench: cannot write " << settings.Output << "/presets.csv\n";
+    return 1;
+  }
   settings.TriangleCounts.clear();
   settings.Resolutions = { settings.ErrorWidth };
   return RunSweep(window, settings, SearchMethods());

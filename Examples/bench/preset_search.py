@@ -7,7 +7,9 @@ horse) and its mean AO time relative to vtkSSAOPass k32 in the same scenes. Each
 preset gets a time budget (Low 0.6x, Medium 0.8x, High 1x, Ultra 2x k32: High's is
 the quality issue's target); the pair
 with the lowest training RMSE within the budget wins, and its RMSE on the held-out
-scene (human) is reported. Usage: preset_search.py RUN_DIR  (prints markdown)
+scene (human) is reported, beside the presets in force (the run's presets.csv,
+written by postfx-bench from the method table). Usage: preset_search.py RUN_DIR
+(prints markdown)
 """
 import csv
 import sys
@@ -16,10 +18,18 @@ from collections import defaultdict
 TRAINING = ["default", "bunny", "horse"]
 HELD_OUT = "human"
 BUDGETS = [("Low", 0.85), ("Medium", 0.9), ("High", 0.95), ("Ultra", 2.0)]
-CURRENT = {"Horizon": ["2x2", "1x6", "2x6", "3x16"], "Hemisphere": ["4x2", "4x3", "4x6", "8x8"]}
+
+
+def current_presets(run_dir):
+    """{method: [Low, Medium, High, Ultra] presets} from the run's presets.csv."""
+    current = defaultdict(dict)
+    for r in csv.DictReader(open(f"{run_dir}/presets.csv")):
+        current[r["method"]][r["quality"]] = r["preset"]
+    return {m: [q[name] for name, _ in BUDGETS] for m, q in current.items()}
 
 
 def main(run_dir):
+    CURRENT = current_presets(run_dir)
     rows = list(csv.DictReader(open(f"{run_dir}/results.csv")))
     k32 = {r["scene"]: float(r["ao_ms_median"]) for r in rows if r["preset"] == "k32"}
     k32_rmse = {r["scene"]: float(r["rmse"]) for r in rows if r["preset"] == "k32"}

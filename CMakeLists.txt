@@ -18,6 +18,14 @@ if (POSTFX_ENABLE_ASAN)
   add_link_options(-fsanitize=address)
 endif ()
 
+# The ParaView plugin is its own build (another VTK): see ParaView/CMakeLists.txt.
+option(POSTFX_BUILD_PARAVIEW_PLUGIN "Build only the ParaView 5.11 plugin (against ParaView's VTK)" OFF)
+if (POSTFX_BUILD_PARAVIEW_PLUGIN)
+  find_package(MPI COMPONENTS C)
+  add_subdirectory(ParaView)
+  return()
+endif ()
+
 option(POSTFX_WRAP_PYTHON "Build the Python package 'postfx' (VTK's wrapping)" ON)
 if (POSTFX_WRAP_PYTHON AND NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   # Debian's VTK Python modules are built for the system interpreter; a python3

@@ -25,6 +25,7 @@ set(shaders
   vtkPostFXCrytekAOFS
   vtkPostFXDepthOnlyAOFS
   vtkPostFXGBufferDepthCodeFS
+  vtkPostFXGBufferFromDepthFS
   vtkPostFXGBufferMeshFS
   vtkPostFXGBufferReadFS
   vtkPostFXGBufferVolumeExitFS

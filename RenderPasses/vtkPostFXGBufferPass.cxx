@@ -25,6 +25,7 @@
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPostFXGBufferDepthCodeFS.h"
+#include "vtkPostFXGBufferFromDepthFS.h"
 #include "vtkPostFXGBufferMeshFS.h"
 #include "vtkPostFXGBufferVolumeExitFS.h"
 #include "vtkPostFXGBufferVolumeRayFS.h"
@@ -113,6 +114,9 @@ void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Inputs: " << GetInputsAsString(this->Inputs) << "\n";
   os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
+  os << indent
+     << "ReconstructGeometryFromDepth: " << (this->ReconstructGeometryFromDepth ? "on" : "off")
+     << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "Valid: " << (this->Valid ? "yes" : "no") << "\n";
 }
@@ -151,6 +155,19 @@ void vtkPostFXGBufferPass::SetInputs(int inputs)
     this->ShaderStageTime.Modified();
   }
   this->Inputs = inputs;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::SetReconstructGeometryFromDepth(bool reconstruct)
+{
+  if (reconstruct == this->ReconstructGeometryFromDepth)
+  {
+    return;
+  }
+  // The mapper shaders write the geometry in one mode only: rebuild them.
+  this->ShaderStageTime.Modified();
+  this->ReconstructGeometryFromDepth = reconstruct;
   this->Modified();
 }
 
@@ -285,7 +302,7 @@ vtkStandardNewMacro(CloseGeometryTargetsPass);
 void vtkPostFXGBufferPass::RenderDelegate(const vtkRenderState* s)
 {
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
-  if (!this->CapturesGeometry() || !this->DelegateUsesDualDepthPeeling())
+  if (!this->WritesGeometryFromMappers() || !this->DelegateUsesDualDepthPeeling())
   {
     this->DelegatePass->Render(s);
     return;
@@ -369,15 +386,19 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   fboState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   fboState.SetFrameBuffer(this->FrameBuffer);
 
-  if (this->CapturesGeometry())
+  if (this->WritesGeometryFromMappers())
   {
     this->PreRender(&fboState);
   }
   this->RenderDelegate(&fboState);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  if (this->CapturesGeometry())
+  if (this->WritesGeometryFromMappers())
   {
     this->PostRender(&fboState);
+  }
+  else if (this->CapturesGeometry())
+  {
+    this->RebuildGeometryFromDepth(ren, renWin);
   }
 
   this->ActivateTargets(false);
@@ -385,6 +406,48 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   this->Valid = true;
   ++this->NumberOfCaptures;
   vtkOpenGLCheckErrorMacro("failed after capturing the G-buffer");
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::RebuildGeometryFromDepth(
+  vtkOpenGLRenderer* ren, vtkOpenGLRenderWindow* renWin)
+{
+  if (!this->FromDepthQuad)
+  {
+    this->FromDepthQuad.reset(new vtkPostFXQuad);
+  }
+  vtkShaderProgram* program = this->FromDepthQuad->Use(renWin, vtkPostFXGBufferFromDepthFS, this);
+  if (!program)
+  {
+    return; // reported; the geometry stays cleared: no AO, the scene still shows
+  }
+  const vtkPostFXMath::Projection projection = vtkPostFXMath::ProjectionFromMatrix(
+    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+
+  // The depth is read here: it must not be an attachment at the same time.
+  this->FrameBuffer->RemoveDepthAttachment();
+  const unsigned int closed = GL_NONE;
+  unsigned int buffers[3] = { closed, this->NormalTexture ? GL_COLOR_ATTACHMENT1 : closed,
+    GL_COLOR_ATTACHMENT2 };
+  ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
+  this->DepthTexture->Activate();
+  program->SetUniformi("windowDepth", this->DepthTexture->GetTextureUnit());
+  vtkPostFXQuad::SetGBufferUniforms(program, projection, this->DepthTexture, this->Size);
+  program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
+  program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
+  this->FromDepthQuad->Draw();
+  this->DepthTexture->Deactivate();
+  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
 }
 
 //------------------------------------------------------------------------------
@@ -447,7 +510,32 @@ void vtkPostFXGBufferPass::ActivateTargets(bool geometry)
   unsigned int buffers[3] = { GL_COLOR_ATTACHMENT0,
     geometry && this->NormalTexture ? GL_COLOR_ATTACHMENT1 : closed,
     geometry && this->ViewDepthTexture ? GL_COLOR_ATTACHMENT2 : closed };
-  this->FrameBuffer->GetContext()->GetState()->vtkDrawBuffers(3, buffers, this->FrameBuffer);
+  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
+  ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
+
+  this->BlendGeometryTargets(!geometry);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::BlendGeometryTargets(bool blend)
+{
+  // Mesh geometry is written, not blended: VTK keeps blending on for opaque
+  // geometry, and llvmpipe blends as dst + (src - dst) * alpha, which over
+  // the parallel background code (1e30) cancels to 0 in float even at alpha
+  // 1 (measured: every parallel-camera mesh lost its geometry). Blending is
+  // per draw buffer since GL 3.0; the color keeps the global setting, and so
+  // do the geometry targets for volumes (their shaders mask with alpha) and
+  // every pass drawn after the capture.
+  if (!blend)
+  {
+    glDisablei(GL_BLEND, 1);
+    glDisablei(GL_BLEND, 2);
+  }
+  else if (this->FrameBuffer->GetContext()->GetState()->GetEnumState(GL_BLEND))
+  {
+    glEnablei(GL_BLEND, 1);
+    glEnablei(GL_BLEND, 2);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -477,7 +565,7 @@ void vtkPostFXGBufferPass::ClearTargets(int width, int height)
 bool vtkPostFXGBufferPass::PreReplaceShaderValues(
   std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
-  if (!this->CapturesGeometry() || SharedWithOtherPasses(prop))
+  if (!this->WritesGeometryFromMappers() || SharedWithOtherPasses(prop))
   {
     return true;
   }
@@ -532,7 +620,7 @@ bool vtkPostFXGBufferPass::InjectVolumeCapture(
 bool vtkPostFXGBufferPass::PostReplaceShaderValues(
   std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
-  if (!this->CapturesGeometry())
+  if (!this->WritesGeometryFromMappers())
   {
     return true;
   }
@@ -612,7 +700,7 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
 {
   // Other passes (translucency, VTK's own FBOs) may draw with our key set:
   // only touch draw buffers while our FBO is the one being drawn into.
-  if (!this->CapturesGeometry() || !this->IsBoundForDrawing() || !program)
+  if (!this->WritesGeometryFromMappers() || !this->IsBoundForDrawing() || !program)
   {
     return true;
   }
@@ -628,6 +716,7 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
   this->ActivateTargets(writesGeometry);
   if (writesGeometry)
   {
+    this->BlendGeometryTargets(IsVolumeMapper(mapper));
     program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
     program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
     if (IsVolumeMapper(mapper))
@@ -646,6 +735,10 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
+  }
+  if (this->FromDepthQuad)
+  {
+    this->FromDepthQuad->ReleaseGraphicsResources(w);
   }
   vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
   for (vtkTextureObject** tex :

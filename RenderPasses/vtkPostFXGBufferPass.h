@@ -42,9 +42,13 @@
 #include "vtkOpenGLRenderPass.h"
 #include "vtkTimeStamp.h" // For ShaderStageTime
 
+#include <memory> // For std::unique_ptr
+
 class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
+class vtkOpenGLRenderer;
+class vtkPostFXQuad;
 class vtkTextureObject;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXGBufferPass : public vtkOpenGLRenderPass
@@ -110,6 +114,26 @@ public:
     }
   }
   vtkGetMacro(VolumeOpacityThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Where the geometry (normals, view depth) comes from. Off (default): the
+   * mapper shaders write it, exact normals and view depth at any near/far
+   * ratio. On: the delegate is drawn unmodified and the geometry is rebuilt
+   * from the window depth it leaves, in one full-screen pass: view depth by
+   * inverting the projection, normals from the screen-space position
+   * differences (on each axis the neighbour closer in depth). For delegates
+   * whose depth arrives composited from elsewhere, such as ParaView's IceT
+   * compositing across MPI ranks, where mapper outputs beyond color and depth
+   * are lost. Costs normal accuracy on curved surfaces and at creases (one
+   * pixel's facet), and the window depth's precision at extreme near/far
+   * ratios (docs/paraview.md has the measured AO error); volumes, which write
+   * no depth, get no geometry this way.
+   */
+  virtual void SetReconstructGeometryFromDepth(bool reconstruct);
+  vtkGetMacro(ReconstructGeometryFromDepth, bool);
+  vtkBooleanMacro(ReconstructGeometryFromDepth, bool);
   ///@}
 
   /**
@@ -195,15 +219,23 @@ protected:
   bool IsBoundForDrawing() const;
   void ClearTargets(int width, int height);
   void ActivateTargets(bool geometry);
+  void BlendGeometryTargets(bool blend);
   bool DelegateUsesDualDepthPeeling() const;
   void RenderDelegate(const vtkRenderState* s);
   bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
+  bool WritesGeometryFromMappers() const
+  {
+    return this->CapturesGeometry() && !this->ReconstructGeometryFromDepth;
+  }
+  void RebuildGeometryFromDepth(vtkOpenGLRenderer* ren, vtkOpenGLRenderWindow* renWin);
 
   vtkRenderPass* DelegatePass = nullptr;
   int Inputs = Color | Normals | ViewDepth;
   vtkTimeStamp ShaderStageTime; // modified when the geometry inputs change
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
+  bool ReconstructGeometryFromDepth = false;
+  std::unique_ptr<vtkPostFXQuad> FromDepthQuad; // RebuildGeometryFromDepth's program
   int DepthFormat = 0;             // a vtkTextureObject depth format, chosen in AllocateTargets
   bool CurrentParallel = false;    // camera projection of the frame being captured
   float CurrentDepthTerms[2] = {}; // its vtkPostFXMath::Projection DepthA, DepthB

@@ -16,6 +16,7 @@
 
 #include "vtkPostFXAOHalfResolutionReadFS.h"
 #include "vtkPostFXAORandomMapFS.h"
+#include "vtkPostFXGBufferDepthCodeFS.h"
 #include "vtkPostFXGBufferReadFS.h"
 
 namespace
@@ -29,6 +30,7 @@ const struct
   { "//PostFX::GBufferRead::Dec", vtkPostFXGBufferReadFS },
   { "//PostFX::AOHalfResolutionRead::Dec", vtkPostFXAOHalfResolutionReadFS },
   { "//PostFX::AORandomMap::Dec", vtkPostFXAORandomMapFS },
+  { "//PostFX::GBufferDepthCode::Dec", vtkPostFXGBufferDepthCodeFS },
 };
 }
 

@@ -40,7 +40,8 @@ public:
    * The shared snippets are put in place of their tags:
    * `//PostFX::GBufferRead::Dec` (the G-buffer reading functions),
    * `//PostFX::AOHalfResolutionRead::Dec` (the half-resolution AO upsample),
-   * `//PostFX::AORandomMap::Dec` (the seed's random vectors).
+   * `//PostFX::AORandomMap::Dec` (the seed's random vectors),
+   * `//PostFX::GBufferDepthCode::Dec` (the view-depth code and window-depth inversion).
    */
   vtkShaderProgram* Use(
     vtkOpenGLRenderWindow* renWin, const char* fragmentSource, vtkObject* owner);

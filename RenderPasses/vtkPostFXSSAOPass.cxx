@@ -238,7 +238,8 @@ vtkPostFXSSAOPass::Signature vtkPostFXSSAOPass::CurrentSignature(const vtkRender
 {
   Signature signature;
   signature.Camera = s->GetRenderer()->GetActiveCamera()->GetMTime();
-  signature.Settings = this->GetMTime();
+  // The G-buffer's settings (inputs, geometry source) shape the occlusion too.
+  signature.Settings = std::max(this->GetMTime(), this->GetSceneGBuffer()->GetMTime());
   this->GBuffer->GetSize(signature.Size);
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {

@@ -27,6 +27,7 @@ set(image_tests
 set(math_tests
   TestAOCreaseDarkerThanOpenFloor
   TestAOFacingPlaneUnoccluded
+  TestAOGeometryFromDepth
   TestAOGrazingPlaneUnoccluded
   TestAOHalfResolution
   TestAONoHaloOnDistantWall

@@ -1,0 +1,56 @@
+#include "vtkPostFXParaViewPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXPass.h"
+#include "vtkPostFXSSAOPass.h"
+
+vtkStandardNewMacro(vtkPostFXParaViewPass);
+
+//------------------------------------------------------------------------------
+vtkPostFXParaViewPass::vtkPostFXParaViewPass()
+{
+  this->PostFX = vtkPostFXPass::New();
+  // ParaView has its own FXAA (the view's UseFXAA property).
+  this->PostFX->AntiAliasingOff();
+  this->PostFX->GetSSAOPass()->GetGBuffer()->ReconstructGeometryFromDepthOn();
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXParaViewPass::~vtkPostFXParaViewPass()
+{
+  this->PostFX->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXParaViewPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PostFX:\n";
+  this->PostFX->PrintSelf(os, indent.GetNextIndent());
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXParaViewPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro("No delegate pass set: nothing to render.");
+    return;
+  }
+  // The scene pass is ParaView's: camera pass -> IceT -> default pass.
+  if (this->PostFX->GetScenePass() != this->DelegatePass)
+  {
+    this->PostFX->SetScenePass(this->DelegatePass);
+  }
+  this->PostFX->Render(s);
+  this->NumberOfRenderedProps = this->PostFX->GetNumberOfRenderedProps();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXParaViewPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  this->PostFX->ReleaseGraphicsResources(w);
+}

@@ -1,0 +1,146 @@
+#include "vtkPostFXRenderView.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkPVSynchronizedRenderer.h"
+#include "vtkPostFXBloomPass.h"
+#include "vtkPostFXParaViewPass.h"
+#include "vtkPostFXPass.h"
+#include "vtkPostFXSSAOPass.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkPostFXRenderView);
+
+namespace
+{
+// The value a setter stores: `value` clamped to [lo, hi], with a warning when
+// it had to be clamped. NaN keeps `current`, with a warning.
+template <class T>
+T Checked(vtkObject* self, const char* property, T value, T lo, T hi, T current)
+{
+  if (std::isnan(static_cast<double>(value)))
+  {
+    vtkWarningWithObjectMacro(self, << property << ": NaN ignored, keeps " << current << ".");
+    return current;
+  }
+  if (value < lo || value > hi)
+  {
+    const T clamped = value < lo ? lo : hi;
+    vtkWarningWithObjectMacro(self, << property << " = " << value << " is outside [" << lo << ", "
+                                    << hi << "]: clamped to " << clamped << ".");
+    return clamped;
+  }
+  return value;
+}
+}
+
+// Each setter clamps (warning) and marks the view modified when the value changes.
+#define vtkPostFXViewSetter(name, type, lo, hi)                                                    \
+  void vtkPostFXRenderView::Set##name(type value)                                                  \
+  {                                                                                                \
+    const type checked = Checked<type>(this, #name, value, lo, hi, this->name);                    \
+    if (checked != this->name)                                                                     \
+    {                                                                                              \
+      this->name = checked;                                                                        \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }
+
+vtkPostFXViewSetter(PostFXAmbientOcclusion, int, 0, 1);
+vtkPostFXViewSetter(PostFXAOMethod, int, vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::Horizon);
+vtkPostFXViewSetter(PostFXAOQuality, int, vtkPostFXSSAOPass::Low, vtkPostFXSSAOPass::Ultra);
+vtkPostFXViewSetter(PostFXAORadius, double, 0.0, 1e30);
+vtkPostFXViewSetter(PostFXAOIntensity, double, 0.0, 100.0);
+vtkPostFXViewSetter(PostFXBloom, int, 0, 1);
+vtkPostFXViewSetter(PostFXBloomThreshold, double, 0.0, 1e6);
+vtkPostFXViewSetter(PostFXBloomStrength, double, 0.0, 100.0);
+
+//------------------------------------------------------------------------------
+vtkPostFXRenderView::vtkPostFXRenderView()
+{
+  this->PostFXPass = vtkPostFXParaViewPass::New();
+  // The passes' own defaults are the view's, except AO's method (Horizon).
+  vtkPostFXPass* fx = this->PostFXPass->GetPostFX();
+  this->PostFXAOQuality = fx->GetSSAOPass()->GetQuality();
+  this->PostFXAOIntensity = fx->GetSSAOPass()->GetIntensity();
+  this->PostFXBloomThreshold = fx->GetBloomPass()->GetThreshold();
+  this->PostFXBloomStrength = fx->GetBloomPass()->GetStrength();
+  if (this->SynchronizedRenderers)
+  {
+    // The image-processing slot runs once, on the composited image; the
+    // composited depth is pasted back for it.
+    this->SynchronizedRenderers->SetImageProcessingPass(this->PostFXPass);
+    this->SynchronizedRenderers->SetUseDepthBuffer(true);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXRenderView::~vtkPostFXRenderView()
+{
+  if (this->SynchronizedRenderers)
+  {
+    this->SynchronizedRenderers->SetImageProcessingPass(nullptr);
+  }
+  this->PostFXPass->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXRenderView::UpdatePostFX()
+{
+  vtkPostFXPass* fx = this->PostFXPass->GetPostFX();
+  bool ao = this->PostFXAmbientOcclusion != 0;
+  if (ao && this->GetUseOrderedCompositing())
+  {
+    // IceT composites these frames without depth: AO would see one rank's.
+    if (!this->WarnedNoDepth)
+    {
+      vtkWarningMacro("PostFX ambient occlusion is skipped while ParaView composites in "
+                      "order (translucent geometry or volumes in parallel): there is no "
+                      "composited depth. Bloom still applies.");
+      this->WarnedNoDepth = true;
+    }
+    ao = false;
+  }
+  fx->SetAmbientOcclusion(ao);
+  fx->SetBloom(this->PostFXBloom != 0);
+
+  this->EffectiveAORadius = this->PostFXAORadius;
+  if (this->EffectiveAORadius <= 0.0)
+  {
+    // GeometryBounds is the union over all ranks (vtkPVRenderView synchronizes it).
+    this->EffectiveAORadius = this->GeometryBounds.IsValid()
+      ? AutomaticRadiusFraction * this->GeometryBounds.GetDiagonalLength()
+      : 1.0;
+  }
+  vtkPostFXSSAOPass* ssao = fx->GetSSAOPass();
+  ssao->SetMethod(this->PostFXAOMethod);
+  ssao->SetQuality(this->PostFXAOQuality);
+  ssao->SetRadius(this->EffectiveAORadius);
+  ssao->SetIntensity(this->PostFXAOIntensity);
+  vtkPostFXBloomPass* bloom = fx->GetBloomPass();
+  bloom->SetThreshold(this->PostFXBloomThreshold);
+  bloom->SetStrength(this->PostFXBloomStrength);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXRenderView::Render(bool interactive, bool skip_rendering)
+{
+  this->UpdatePostFX();
+  this->Superclass::Render(interactive, skip_rendering);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXRenderView::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PostFXAmbientOcclusion: " << this->PostFXAmbientOcclusion << "\n";
+  os << indent << "PostFXAOMethod: " << vtkPostFXSSAOPass::GetMethodName(this->PostFXAOMethod)
+     << "\n";
+  os << indent << "PostFXAOQuality: " << this->PostFXAOQuality << "\n";
+  os << indent << "PostFXAORadius: " << this->PostFXAORadius << " (in use "
+     << this->EffectiveAORadius << ")\n";
+  os << indent << "PostFXAOIntensity: " << this->PostFXAOIntensity << "\n";
+  os << indent << "PostFXBloom: " << this->PostFXBloom << "\n";
+  os << indent << "PostFXBloomThreshold: " << this->PostFXBloomThreshold << "\n";
+  os << indent << "PostFXBloomStrength: " << this->PostFXBloomStrength << "\n";
+}

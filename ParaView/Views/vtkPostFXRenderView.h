@@ -1,0 +1,136 @@
+/**
+ * @class   vtkPostFXRenderView
+ * @brief   ParaView's render view with PostFX ambient occlusion and bloom.
+ *
+ * A vtkPVRenderView (every RenderView property stays) whose image-processing
+ * pass is a vtkPostFXParaViewPass: the effects run once per frame on the
+ * image IceT composited from all ranks, with the composited depth
+ * (SetUseDepthBuffer), so the result does not depend on how the data is
+ * distributed. The AO geometry is rebuilt from that depth (normals from
+ * depth differences, docs/paraview.md has the measured error).
+ *
+ * Where IceT composites without depth (ordered compositing in parallel:
+ * translucent geometry, volumes) AO is skipped, with one warning; bloom,
+ * which reads color only, still runs. ParaView's own tone mapping takes the
+ * image-processing slot only when it is empty, so it is not available in
+ * this view.
+ *
+ * Settings out of range are clamped with a warning; NaN is ignored with a
+ * warning (the setting keeps its value).
+ */
+#ifndef vtkPostFXRenderView_h
+#define vtkPostFXRenderView_h
+
+#include "PostFXParaViewViewsModule.h" // For export macro
+#include "vtkPVRenderView.h"
+
+class vtkPostFXParaViewPass;
+
+class POSTFXPARAVIEWVIEWS_EXPORT vtkPostFXRenderView : public vtkPVRenderView
+{
+public:
+  static vtkPostFXRenderView* New();
+  vtkTypeMacro(vtkPostFXRenderView, vtkPVRenderView);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Automatic AO radius (PostFXAORadius = 0): this fraction of the diagonal
+   * of the visible data's bounds (all ranks'), as ParaView's own SSAO presets
+   * scale theirs (0.1 there, for a kernel that darkens less per length).
+   */
+  static constexpr double AutomaticRadiusFraction = 0.05;
+
+  ///@{
+  /** Ambient occlusion on (1, default) or off (0). */
+  void SetPostFXAmbientOcclusion(int enabled);
+  vtkGetMacro(PostFXAmbientOcclusion, int);
+  ///@}
+
+  ///@{
+  /**
+   * vtkPostFXSSAOPass::MethodType: 0 Crytek, 1 DepthOnly, 2 Hemisphere,
+   * 3 Horizon (default). Clamped to [0, 3].
+   */
+  void SetPostFXAOMethod(int method);
+  vtkGetMacro(PostFXAOMethod, int);
+  ///@}
+
+  ///@{
+  /**
+   * vtkPostFXSSAOPass::QualityType: 0 Low, 1 Medium, 2 High (default),
+   * 3 Ultra (Hemisphere and Horizon). Clamped to [0, 3].
+   */
+  void SetPostFXAOQuality(int quality);
+  vtkGetMacro(PostFXAOQuality, int);
+  ///@}
+
+  ///@{
+  /**
+   * AO radius in world units; 0 (default) for automatic (see
+   * AutomaticRadiusFraction). Clamped to [0, 1e30].
+   */
+  void SetPostFXAORadius(double radius);
+  vtkGetMacro(PostFXAORadius, double);
+  ///@}
+
+  /** The radius the last frame used (PostFXAORadius, or the automatic one). */
+  vtkGetMacro(EffectiveAORadius, double);
+
+  ///@{
+  /** AO strength, vtkPostFXSSAOPass::SetIntensity: default 1, clamped to [0, 100]. */
+  void SetPostFXAOIntensity(double intensity);
+  vtkGetMacro(PostFXAOIntensity, double);
+  ///@}
+
+  ///@{
+  /** Bloom on (1) or off (0, default). */
+  void SetPostFXBloom(int enabled);
+  vtkGetMacro(PostFXBloom, int);
+  ///@}
+
+  ///@{
+  /**
+   * Brightness above which colors bloom, vtkPostFXBloomPass::SetThreshold:
+   * default 1, clamped to [0, 1e6].
+   */
+  void SetPostFXBloomThreshold(double threshold);
+  vtkGetMacro(PostFXBloomThreshold, double);
+  ///@}
+
+  ///@{
+  /** Bloom strength, vtkPostFXBloomPass::SetStrength: clamped to [0, 100]. */
+  void SetPostFXBloomStrength(double strength);
+  vtkGetMacro(PostFXBloomStrength, double);
+  ///@}
+
+  /** The pass in the view's image-processing slot (for tests and settings not exposed). */
+  vtkPostFXParaViewPass* GetPostFXPass() { return this->PostFXPass; }
+
+protected:
+  vtkPostFXRenderView();
+  ~vtkPostFXRenderView() override;
+
+  void Render(bool interactive, bool skip_rendering) override;
+
+  /** Hand this view's settings to the passes, for the frame about to render. */
+  void UpdatePostFX();
+
+  int PostFXAmbientOcclusion = 1;
+  int PostFXAOMethod = 3;
+  int PostFXAOQuality = 2;
+  double PostFXAORadius = 0.0;
+  double PostFXAOIntensity = 1.0;
+  int PostFXBloom = 0;
+  double PostFXBloomThreshold = 1.0;
+  double PostFXBloomStrength = 1.0;
+  double EffectiveAORadius = 0.0;
+  bool WarnedNoDepth = false;
+
+  vtkPostFXParaViewPass* PostFXPass = nullptr;
+
+private:
+  vtkPostFXRenderView(const vtkPostFXRenderView&) = delete;
+  void operator=(const vtkPostFXRenderView&) = delete;
+};
+
+#endif

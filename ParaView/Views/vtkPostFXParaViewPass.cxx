@@ -1,6 +1,7 @@
 #include "vtkPostFXParaViewPass.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkPostFXEightBitColorPass.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
@@ -11,8 +12,9 @@ vtkStandardNewMacro(vtkPostFXParaViewPass);
 vtkPostFXParaViewPass::vtkPostFXParaViewPass()
 {
   this->PostFX = vtkPostFXPass::New();
-  // ParaView has its own FXAA (the view's UseFXAA property).
-  this->PostFX->AntiAliasingOff();
+  this->Scene = vtkPostFXEightBitColorPass::New();
+  this->PostFX->SetScenePass(this->Scene);
+  this->PostFX->AntiAliasingOff(); // see vtkPostFXRenderView::Render
   this->PostFX->GetSSAOPass()->GetGBuffer()->ReconstructGeometryFromDepthOn();
 }
 
@@ -20,6 +22,7 @@ vtkPostFXParaViewPass::vtkPostFXParaViewPass()
 vtkPostFXParaViewPass::~vtkPostFXParaViewPass()
 {
   this->PostFX->Delete();
+  this->Scene->Delete();
 }
 
 //------------------------------------------------------------------------------
@@ -39,11 +42,9 @@ void vtkPostFXParaViewPass::Render(const vtkRenderState* s)
     vtkWarningMacro("No delegate pass set: nothing to render.");
     return;
   }
-  // The scene pass is ParaView's: camera pass -> IceT -> default pass.
-  if (this->PostFX->GetScenePass() != this->DelegatePass)
-  {
-    this->PostFX->SetScenePass(this->DelegatePass);
-  }
+  // The scene pass is ParaView's (camera pass -> IceT -> default pass), at
+  // the precision IceT composites on any number of ranks.
+  this->Scene->SetDelegatePass(this->DelegatePass);
   this->PostFX->Render(s);
   this->NumberOfRenderedProps = this->PostFX->GetNumberOfRenderedProps();
 }

@@ -18,6 +18,7 @@
 #include "PostFXParaViewViewsModule.h" // For export macro
 #include "vtkImageProcessingPass.h"
 
+class vtkPostFXEightBitColorPass;
 class vtkPostFXPass;
 
 class POSTFXPARAVIEWVIEWS_EXPORT vtkPostFXParaViewPass : public vtkImageProcessingPass
@@ -38,6 +39,7 @@ protected:
   ~vtkPostFXParaViewPass() override;
 
   vtkPostFXPass* PostFX = nullptr;
+  vtkPostFXEightBitColorPass* Scene = nullptr; // the delegate, as IceT would deliver it
 
 private:
   vtkPostFXParaViewPass(const vtkPostFXParaViewPass&) = delete;

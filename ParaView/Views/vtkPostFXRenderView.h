@@ -15,6 +15,10 @@
  * image-processing slot only when it is empty, so it is not available in
  * this view.
  *
+ * The view applies no FXAA (UseFXAA is kept but ignored): ParaView's FXAA and
+ * an FXAA in this pass both changed silhouettes with the number of ranks
+ * (docs/paraview.md).
+ *
  * Settings out of range are clamped with a warning; NaN is ignored with a
  * warning (the setting keeps its value).
  */

@@ -1,0 +1,114 @@
+#include "vtkPostFXEightBitColorPass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXQuad.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include "vtkPostFXEightBitColorFS.h"
+
+vtkStandardNewMacro(vtkPostFXEightBitColorPass);
+vtkCxxSetObjectMacro(vtkPostFXEightBitColorPass, DelegatePass, vtkRenderPass);
+
+//------------------------------------------------------------------------------
+vtkPostFXEightBitColorPass::vtkPostFXEightBitColorPass()
+  : Quad(new vtkPostFXQuad)
+{}
+
+//------------------------------------------------------------------------------
+vtkPostFXEightBitColorPass::~vtkPostFXEightBitColorPass()
+{
+  this->SetDelegatePass(nullptr);
+  if (this->FrameBuffer || this->Color || this->Depth)
+  {
+    vtkErrorMacro("destroyed before ReleaseGraphicsResources() was called.");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEightBitColorPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent
+     << "DelegatePass: " << (this->DelegatePass ? this->DelegatePass->GetClassName() : "(none)")
+     << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEightBitColorPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro("No delegate pass set: nothing to render.");
+    return;
+  }
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int region[4];
+  vtkPostFXGBufferPass::GetTargetRegion(s, region);
+  if (!renWin || region[2] < 1 || region[3] < 1)
+  {
+    return;
+  }
+
+  if (!this->FrameBuffer)
+  {
+    this->FrameBuffer = vtkOpenGLFramebufferObject::New();
+    this->FrameBuffer->SetContext(renWin);
+    this->Color = vtkTextureObject::New();
+    this->Color->SetContext(renWin);
+    this->Color->Allocate2D(region[2], region[3], 4, VTK_UNSIGNED_CHAR);
+    this->Depth = vtkTextureObject::New();
+    this->Depth->SetContext(renWin);
+    this->Depth->AllocateDepth(region[2], region[3], vtkTextureObject::Float32);
+  }
+  this->Color->Resize(region[2], region[3]);
+  this->Depth->Resize(region[2], region[3]);
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  this->FrameBuffer->Bind();
+  this->FrameBuffer->AddColorAttachment(0, this->Color);
+  this->FrameBuffer->AddDepthAttachment(this->Depth);
+  this->FrameBuffer->ActivateDrawBuffers(1);
+  this->FrameBuffer->Resize(region[2], region[3]);
+  vtkRenderState fboState(ren);
+  fboState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  fboState.SetFrameBuffer(this->FrameBuffer);
+  this->DelegatePass->Render(&fboState);
+  this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+  ostate->PopFramebufferBindings();
+
+  vtkShaderProgram* program = this->Quad->Use(renWin, vtkPostFXEightBitColorFS, this);
+  if (!program)
+  {
+    return;
+  }
+  this->Color->Activate();
+  this->Depth->Activate();
+  program->SetUniformi("sceneColor", this->Color->GetTextureUnit());
+  program->SetUniformi("sceneDepth", this->Depth->GetTextureUnit());
+  this->Quad->DrawOutput(s);
+  this->Depth->Deactivate();
+  this->Color->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEightBitColorPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->DelegatePass)
+  {
+    this->DelegatePass->ReleaseGraphicsResources(w);
+  }
+  this->Quad->ReleaseGraphicsResources(w);
+  vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
+  vtkPostFXQuad::ReleaseAndDelete(this->Color, w);
+  vtkPostFXQuad::ReleaseAndDelete(this->Depth, w);
+}

@@ -1,0 +1,58 @@
+/**
+ * @class   vtkPostFXEightBitColorPass
+ * @brief   Renders its delegate with the color precision IceT composites.
+ *
+ * On several ranks, ParaView's IceT delivers the composited color in 8 bits
+ * per channel (and the depth as float). On one rank there is no IceT and the
+ * scene reaches the PostFX passes at float precision, so the same scene
+ * differed by one level in 10% of the pixels between 1 and N ranks, and
+ * FXAA, whose edge test has thresholds, amplified that to whole edge
+ * pixels (measured: 44.9 dB). This pass renders its delegate into an RGBA8
+ * color + 32-bit float depth target and draws that into the caller's
+ * framebuffer with its depth: the PostFX passes then get the same input
+ * whatever the number of ranks (on N ranks the rounding changes nothing).
+ */
+#ifndef vtkPostFXEightBitColorPass_h
+#define vtkPostFXEightBitColorPass_h
+
+#include "PostFXParaViewViewsModule.h" // For export macro
+#include "vtkRenderPass.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkOpenGLFramebufferObject;
+class vtkPostFXQuad;
+class vtkTextureObject;
+
+class POSTFXPARAVIEWVIEWS_EXPORT vtkPostFXEightBitColorPass : public vtkRenderPass
+{
+public:
+  static vtkPostFXEightBitColorPass* New();
+  vtkTypeMacro(vtkPostFXEightBitColorPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The pass that draws the scene. */
+  vtkGetObjectMacro(DelegatePass, vtkRenderPass);
+  virtual void SetDelegatePass(vtkRenderPass* delegatePass);
+  ///@}
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+protected:
+  vtkPostFXEightBitColorPass();
+  ~vtkPostFXEightBitColorPass() override;
+
+  vtkRenderPass* DelegatePass = nullptr;
+  vtkOpenGLFramebufferObject* FrameBuffer = nullptr;
+  vtkTextureObject* Color = nullptr;
+  vtkTextureObject* Depth = nullptr;
+  std::unique_ptr<vtkPostFXQuad> Quad;
+
+private:
+  vtkPostFXEightBitColorPass(const vtkPostFXEightBitColorPass&) = delete;
+  void operator=(const vtkPostFXEightBitColorPass&) = delete;
+};
+
+#endif

@@ -33,3 +33,18 @@ if (POSTFX_BUILD_EXAMPLES)
       -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/RunBenchQuick.cmake")
   set_tests_properties(PostFX.BenchQuick PROPERTIES LABELS "bench" TIMEOUT 600)
 endif ()
+
+# The ParaView plugin's tests (label "paraview"): they run Debian's ParaView
+# 5.11 (pvbatch, pvserver, pvpython) with the plugin that
+# scripts/build-paraview-plugin.sh builds (scripts/test.sh does, first).
+find_program(POSTFX_PVBATCH pvbatch3.11)
+if (POSTFX_PVBATCH)
+  foreach (mode IN ITEMS ranks client-server properties volume)
+    add_test(NAME PostFX.ParaView.${mode}
+      COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/ParaView/run_paraview_tests.sh" ${mode}
+              "${CMAKE_BINARY_DIR}/Testing/ParaView")
+    # One at a time: they share the output folder and up to 4 MPI ranks.
+    set_tests_properties(PostFX.ParaView.${mode} PROPERTIES
+      LABELS paraview TIMEOUT 300 RESOURCE_LOCK paraview)
+  endforeach ()
+endif ()

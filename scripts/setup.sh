@@ -12,18 +12,29 @@ packages=(
   libopenimageio-dev openimageio-tools  # image output (PNG/EXR) and oiiotool
   libgtest-dev                    # unit tests
   xvfb xauth                      # an X server for rendering without a display
+  python3-numpy                   # the ParaView tests' image comparison
 )
-missing=()
-for package in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
-    missing+=("$package")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}"
+# ParaView 5.11 for the plugin (ParaView/), without its recommends (they
+# would replace python3-vtk9): python3-paraview is extracted, not installed
+# (scripts/paraview-env.sh).
+paraview_packages=(paraview paraview-dev)
+not_installed() {
+  for package in "$@"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      echo "$package"
+  done
+}
+missing=($(not_installed "${packages[@]}"))
+missing_paraview=($(not_installed "${paraview_packages[@]}"))
+if ((${#missing[@]} + ${#missing_paraview[@]})); then
+  echo "setup: installing ${missing[*]} ${missing_paraview[*]}"
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y "${missing[@]}"
+  export DEBIAN_FRONTEND=noninteractive
+  ((${#missing[@]} == 0)) || $sudo -E apt-get install -y "${missing[@]}"
+  ((${#missing_paraview[@]} == 0)) ||
+    $sudo -E apt-get install -y --no-install-recommends "${missing_paraview[@]}"
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@"

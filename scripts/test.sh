@@ -4,6 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# The ParaView plugin (its own build, against ParaView's VTK) for the
+# "paraview" tests.
+bash scripts/build-paraview-plugin.sh
 cd build
 # -noreset: by default Xvfb resets itself when its last client disconnects, and
 # a client that connects during that reset is dropped: XOpenDisplay returns

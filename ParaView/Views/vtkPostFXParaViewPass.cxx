@@ -29,6 +29,8 @@ vtkPostFXParaViewPass::~vtkPostFXParaViewPass()
 void vtkPostFXParaViewPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "MatchCompositedPrecision: " << (this->MatchCompositedPrecision ? "on" : "off")
+     << "\n";
   os << indent << "PostFX:\n";
   this->PostFX->PrintSelf(os, indent.GetNextIndent());
 }
@@ -45,6 +47,12 @@ void vtkPostFXParaViewPass::Render(const vtkRenderState* s)
   // The scene pass is ParaView's (camera pass -> IceT -> default pass), at
   // the precision IceT composites on any number of ranks.
   this->Scene->SetDelegatePass(this->DelegatePass);
+  vtkRenderPass* scene =
+    this->MatchCompositedPrecision ? static_cast<vtkRenderPass*>(this->Scene) : this->DelegatePass;
+  if (this->PostFX->GetScenePass() != scene)
+  {
+    this->PostFX->SetScenePass(scene);
+  }
   this->PostFX->Render(s);
   this->NumberOfRenderedProps = this->PostFX->GetNumberOfRenderedProps();
 }

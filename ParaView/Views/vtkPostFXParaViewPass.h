@@ -31,6 +31,19 @@ public:
   /** The PostFX chain (its AO and bloom passes hold the settings). Never null. */
   vtkPostFXPass* GetPostFX() { return this->PostFX; }
 
+  ///@{
+  /**
+   * Render the scene at the precision IceT composites (8-bit color, through a
+   * vtkPostFXEightBitColorPass), so that 1 and N ranks give the PostFX passes
+   * the same input. Default on; the view turns it off while ParaView
+   * composites in order or draws volumes (no AO then; with the extra target
+   * VTK's volume mapper reported GL errors inside IceT on 2 ranks, and the
+   * volume vanished on one rank, measured).
+   */
+  vtkSetMacro(MatchCompositedPrecision, bool);
+  vtkGetMacro(MatchCompositedPrecision, bool);
+  ///@}
+
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
@@ -39,6 +52,7 @@ protected:
   ~vtkPostFXParaViewPass() override;
 
   vtkPostFXPass* PostFX = nullptr;
+  bool MatchCompositedPrecision = true;
   vtkPostFXEightBitColorPass* Scene = nullptr; // the delegate, as IceT would deliver it
 
 private:

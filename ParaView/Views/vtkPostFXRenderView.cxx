@@ -1,5 +1,6 @@
 #include "vtkPostFXRenderView.h"
 
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkPostFXBloomPass.h"
@@ -7,6 +8,9 @@
 #include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
 
 #include <cmath>
 
@@ -95,14 +99,35 @@ void vtkPostFXRenderView::UpdatePostFX()
 {
   vtkPostFXPass* fx = this->PostFXPass->GetPostFX();
   bool ao = this->PostFXAmbientOcclusion != 0;
-  if (ao && this->GetUseOrderedCompositing())
+  const bool ordered = this->GetUseOrderedCompositing();
+  // Volumes write no depth, so they get no AO from a composited depth; and on
+  // one rank, where ParaView draws them into the capture directly, the
+  // volume vanished from the depth-rebuilt capture (measured, not solved in
+  // this version). Scenes with a visible volume are drawn without AO.
+  bool volumes = false;
+  vtkVolumeCollection* props = this->GetRenderer()->GetVolumes();
+  props->InitTraversal();
+  while (vtkVolume* volume = props->GetNextVolume())
+  {
+    volumes = volumes || volume->GetVisibility();
+  }
+  if (this->SynchronizedRenderers)
+  {
+    // IceT has no depth to paste in ordered compositing (it reports an error
+    // when asked to).
+    this->SynchronizedRenderers->SetUseDepthBuffer(!ordered);
+  }
+  this->PostFXPass->SetMatchCompositedPrecision(!ordered && !volumes);
+  if (ao && (ordered || volumes))
   {
     // IceT composites these frames without depth: AO would see one rank's.
-    if (!this->WarnedNoDepth)
+    // Once, from the first rank (every rank renders the same frames).
+    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    if (!this->WarnedNoDepth && (!controller || controller->GetLocalProcessId() == 0))
     {
-      vtkWarningMacro("PostFX ambient occlusion is skipped while ParaView composites in "
-                      "order (translucent geometry or volumes in parallel): there is no "
-                      "composited depth. Bloom still applies.");
+      vtkWarningMacro("PostFX ambient occlusion is skipped in scenes with volumes, and while "
+                      "ParaView composites in order (translucent geometry in parallel): there "
+                      "is no composited depth for them. Bloom still applies.");
       this->WarnedNoDepth = true;
     }
     ao = false;

@@ -1,7 +1,12 @@
 """Checks the images render_ranks.py wrote: PostFX's AO must not depend on the
 number of ranks, and must change the image.
 
-Usage: python3 compare_ranks.py OUTPUT_DIR N [N ...]   (run with /usr/bin/python3)
+Usage (run with /usr/bin/python3):
+  compare_ranks.py OUTPUT_DIR N [N ...]       the checks below
+  compare_ranks.py --baseline BASELINE IMAGE  the regression image: >= 45 dB
+  compare_ranks.py --against REFERENCE IMAGE  the same image: >= 55 dB
+  compare_ranks.py --volume OUTPUT_DIR        volume_scene.py's images: AO is
+      skipped in a scene with a volume, on 1 and 2 ranks (AO on = AO off)
 
 For each N: PSNR of np<N>-postfx.png against np1-postfx.png >= 55 dB, and
 the same for AO off. AO on vs off over the same ranks must differ visibly
@@ -36,6 +41,18 @@ def psnr(a, b):
 def differing(a, b, levels=1):
     return numpy.mean(numpy.any(numpy.abs(a - b) >= levels, axis=2))
 
+
+if sys.argv[1] in ('--baseline', '--against'):
+    bound = 45 if sys.argv[1] == '--baseline' else 55
+    p = psnr(read(sys.argv[3]), read(sys.argv[2]))
+    print('%s against %s: PSNR %.1f dB (needs >= %d)' % (sys.argv[3], sys.argv[2], p, bound))
+    sys.exit(0 if p >= bound else 1)
+if sys.argv[1] == '--volume':
+    d = sys.argv[2]
+    one = psnr(read(d + '/np1-volume-ao.png'), read(d + '/np1-volume-off.png'))
+    two = psnr(read(d + '/np2-volume-ao.png'), read(d + '/np2-volume-off.png'))
+    print('mesh + volume, AO on vs off: 1 rank %.1f dB, 2 ranks %.1f dB' % (one, two))
+    sys.exit(0 if one == math.inf and two == math.inf else 1)
 
 folder, counts = sys.argv[1], [int(n) for n in sys.argv[2:]]
 image = lambda n, variant: read(os.path.join(folder, 'np%d-%s.png' % (n, variant)))

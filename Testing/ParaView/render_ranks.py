@@ -2,10 +2,7 @@
 
 Usage: scripts/pvbatch.sh [-np N] render_ranks.py OUTPUT_DIR
 
-A voxel-block surface (Wavelet > Threshold > ExtractSurface: flat faces
-meeting in concave and convex creases on a floor of blocks), redistributed
-across the ranks with RedistributeDataSet, so the partition boundaries cut
-through creases. Writes, for N ranks, OUTPUT_DIR/np<N>-<variant>.png:
+The scene of render_scene.py. Writes, for N ranks, OUTPUT_DIR/np<N>-<variant>.png:
   postfx     PostFXRenderView, AO on (Horizon, automatic radius)
   postfx-off PostFXRenderView, AO off (the plain image)
   paraview   RenderView with ParaView's own UseAmbientOcclusion
@@ -18,33 +15,16 @@ import sys
 from paraview.simple import *
 from paraview import servermanager
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import render_scene
+
 output = sys.argv[1]
 os.makedirs(output, exist_ok=True)
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-size = [480, 360]
+size = render_scene.SIZE
 
-wavelet = Wavelet(WholeExtent=[-12, 12, -12, 12, -6, 6])
-blocks = Threshold(Input=wavelet, Scalars=['POINTS', 'RTData'],
-                   LowerThreshold=150, UpperThreshold=400)
-surface = ExtractSurface(Input=blocks)
-distributed = RedistributeDataSet(Input=surface)
-distributed.UpdatePipeline()
-
-
-def setup(view):
-    view.ViewSize = size
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.32, 0.34, 0.43]
-    display = Show(distributed, view)
-    ColorBy(display, None)
-    display.DiffuseColor = [0.85, 0.82, 0.78]
-    display.Specular = 0.0
-    # After Show, which resets the camera of a view's first data.
-    view.CameraPosition = [26, -30, 34]
-    view.CameraFocalPoint = [0, 0, 0]
-    view.CameraViewUp = [0, 0, 1]
-    view.CameraViewAngle = 30
-    return view
+distributed = render_scene.build()
+setup = lambda view: render_scene.setup(view, distributed)
 
 
 def save(view, name):

@@ -31,6 +31,7 @@
 #include "vtkPostFXGBufferVolumeRayFS.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXQuad.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolumeMapper.h"
 
 #include <functional>
@@ -159,6 +160,27 @@ void vtkPostFXGBufferPass::SetInputs(int inputs)
 }
 
 //------------------------------------------------------------------------------
+int vtkPostFXGBufferPass::GetDelegateDepthFormat(bool dualDepthPeeling)
+{
+  // The depth format must equal that of the depth copies VTK's passes blit
+  // from the bound framebuffer (a blit between formats fails, and what they
+  // draw vanishes): vtkDualDepthPeelingPass copies into DEPTH_COMPONENT32F;
+  // VTK 9.1's vtkOpenGLGPUVolumeRayCastMapper into DEPTH_COMPONENT32 (which
+  // also resolves window depth near 1 256 times finer than float), the VTK
+  // 9.2 that ParaView 5.11 bundles into a 24-bit depth (measured: with 32 bits
+  // every volume vanished, with a GL error).
+  if (dualDepthPeeling)
+  {
+    return vtkTextureObject::Float32;
+  }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+  return vtkTextureObject::Fixed24;
+#else
+  return vtkTextureObject::Fixed32;
+#endif
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXGBufferPass::SetReconstructGeometryFromDepth(bool reconstruct)
 {
   if (reconstruct == this->ReconstructGeometryFromDepth)
@@ -189,13 +211,7 @@ void vtkPostFXGBufferPass::GetTargetRegion(const vtkRenderState* s, int region[4
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
-  // The depth format must equal that of the depth copies VTK's passes blit
-  // from the bound framebuffer (a blit between formats fails, and what they
-  // draw vanishes): VTK 9.1's vtkOpenGLGPUVolumeRayCastMapper copies into
-  // DEPTH_COMPONENT32 (which also resolves window depth near 1 256 times finer
-  // than float), vtkDualDepthPeelingPass into DEPTH_COMPONENT32F.
-  const int depthFormat =
-    this->DelegateUsesDualDepthPeeling() ? vtkTextureObject::Float32 : vtkTextureObject::Fixed32;
+  const int depthFormat = GetDelegateDepthFormat(this->DelegateUsesDualDepthPeeling());
   if (this->DepthTexture && depthFormat != this->DepthFormat)
   {
     this->FrameBuffer->RemoveDepthAttachment();

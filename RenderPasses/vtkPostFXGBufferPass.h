@@ -197,6 +197,13 @@ public:
    */
   static void GetTargetRegion(const vtkRenderState* s, int region[4]);
 
+  /**
+   * The depth format (vtkTextureObject::DepthTextureFormats) of a target that
+   * VTK's passes render into: the one their own depth copies use, so that
+   * their blits from it work (volumes; dual depth peeling if `dualDepthPeeling`).
+   */
+  static int GetDelegateDepthFormat(bool dualDepthPeeling);
+
   bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
   bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,

@@ -67,9 +67,9 @@ void vtkPostFXEightBitColorPass::Render(const vtkRenderState* s)
     this->Color->Allocate2D(region[2], region[3], 4, VTK_UNSIGNED_CHAR);
     this->Depth = vtkTextureObject::New();
     this->Depth->SetContext(renWin);
-    // DEPTH_COMPONENT32: the format vtkOpenGLGPUVolumeRayCastMapper blits
-    // the bound depth into (a blit between depth formats fails).
-    this->Depth->AllocateDepth(region[2], region[3], vtkTextureObject::Fixed32);
+    // The format VTK's volume mapper blits the bound depth into.
+    this->Depth->AllocateDepth(
+      region[2], region[3], vtkPostFXGBufferPass::GetDelegateDepthFormat(false));
   }
   this->Color->Resize(region[2], region[3]);
   this->Depth->Resize(region[2], region[3]);

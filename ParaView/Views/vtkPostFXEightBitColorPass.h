@@ -8,7 +8,7 @@
  * differed by one level in 10% of the pixels between 1 and N ranks, and
  * FXAA, whose edge test has thresholds, amplified that to whole edge
  * pixels (measured: 44.9 dB). This pass renders its delegate into an RGBA8
- * color + 32-bit depth target and draws that into the caller's
+ * color + depth target and draws that into the caller's
  * framebuffer with its depth: the PostFX passes then get the same input
  * whatever the number of ranks (on N ranks the rounding changes nothing).
  */

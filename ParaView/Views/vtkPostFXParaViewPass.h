@@ -36,9 +36,7 @@ public:
    * Render the scene at the precision IceT composites (8-bit color, through a
    * vtkPostFXEightBitColorPass), so that 1 and N ranks give the PostFX passes
    * the same input. Default on; the view turns it off while ParaView
-   * composites in order or draws volumes (no AO then; with the extra target
-   * VTK's volume mapper reported GL errors inside IceT on 2 ranks, and the
-   * volume vanished on one rank, measured).
+   * composites in order (no AO then, and no need for it).
    */
   vtkSetMacro(MatchCompositedPrecision, bool);
   vtkGetMacro(MatchCompositedPrecision, bool);

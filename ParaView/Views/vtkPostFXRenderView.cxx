@@ -7,10 +7,9 @@
 #include "vtkPostFXParaViewPass.h"
 #include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
+#include "vtkProcessModule.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkVolume.h"
-#include "vtkVolumeCollection.h"
 
 #include <cmath>
 
@@ -18,6 +17,7 @@ vtkStandardNewMacro(vtkPostFXRenderView);
 
 namespace
 {
+
 // The value a setter stores: `value` clamped to [lo, hi], with a warning when
 // it had to be clamped. NaN keeps `current`, with a warning.
 template <class T>
@@ -82,16 +82,29 @@ vtkPostFXRenderView::vtkPostFXRenderView()
 //------------------------------------------------------------------------------
 vtkPostFXRenderView::~vtkPostFXRenderView()
 {
-  // ParaView does not release the image-processing pass's GL objects itself.
-  if (vtkRenderWindow* window = this->GetRenderWindow())
-  {
-    this->PostFXPass->ReleaseGraphicsResources(window);
-  }
   if (this->SynchronizedRenderers)
   {
     this->SynchronizedRenderers->SetImageProcessingPass(nullptr);
   }
+  if (!vtkProcessModule::GetProcessModule())
+  {
+    // The process is exiting with this view still open: ParaView may have
+    // torn the window system down already, and releasing (or deleting) GL
+    // objects then makes a dead window current (measured: a crash in X).
+    // They end with the process: the pass is deliberately not destroyed.
+    return;
+  }
+  this->ReleasePostFX();
   this->PostFXPass->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXRenderView::ReleasePostFX()
+{
+  if (vtkRenderWindow* window = this->GetRenderWindow())
+  {
+    this->PostFXPass->ReleaseGraphicsResources(window);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -100,34 +113,23 @@ void vtkPostFXRenderView::UpdatePostFX()
   vtkPostFXPass* fx = this->PostFXPass->GetPostFX();
   bool ao = this->PostFXAmbientOcclusion != 0;
   const bool ordered = this->GetUseOrderedCompositing();
-  // Volumes write no depth, so they get no AO from a composited depth; and on
-  // one rank, where ParaView draws them into the capture directly, the
-  // volume vanished from the depth-rebuilt capture (measured, not solved in
-  // this version). Scenes with a visible volume are drawn without AO.
-  bool volumes = false;
-  vtkVolumeCollection* props = this->GetRenderer()->GetVolumes();
-  props->InitTraversal();
-  while (vtkVolume* volume = props->GetNextVolume())
-  {
-    volumes = volumes || volume->GetVisibility();
-  }
   if (this->SynchronizedRenderers)
   {
     // IceT has no depth to paste in ordered compositing (it reports an error
     // when asked to).
     this->SynchronizedRenderers->SetUseDepthBuffer(!ordered);
   }
-  this->PostFXPass->SetMatchCompositedPrecision(!ordered && !volumes);
-  if (ao && (ordered || volumes))
+  this->PostFXPass->SetMatchCompositedPrecision(!ordered);
+  if (ao && ordered)
   {
     // IceT composites these frames without depth: AO would see one rank's.
     // Once, from the first rank (every rank renders the same frames).
     vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
     if (!this->WarnedNoDepth && (!controller || controller->GetLocalProcessId() == 0))
     {
-      vtkWarningMacro("PostFX ambient occlusion is skipped in scenes with volumes, and while "
-                      "ParaView composites in order (translucent geometry in parallel): there "
-                      "is no composited depth for them. Bloom still applies.");
+      vtkWarningMacro("PostFX ambient occlusion is skipped while ParaView composites in "
+                      "order (translucent geometry or volumes in parallel): there is no "
+                      "composited depth. Bloom still applies.");
       this->WarnedNoDepth = true;
     }
     ao = false;

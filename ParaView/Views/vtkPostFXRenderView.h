@@ -119,6 +119,9 @@ protected:
   /** Hand this view's settings to the passes, for the frame about to render. */
   void UpdatePostFX();
 
+  /** Release the pass's GL objects (ParaView does not). */
+  void ReleasePostFX();
+
   int PostFXAmbientOcclusion = 1;
   int PostFXAOMethod = 3;
   int PostFXAOQuality = 2;

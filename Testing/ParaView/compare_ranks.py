@@ -5,8 +5,8 @@ Usage (run with /usr/bin/python3):
   compare_ranks.py OUTPUT_DIR N [N ...]       the checks below
   compare_ranks.py --baseline BASELINE IMAGE  the regression image: >= 45 dB
   compare_ranks.py --against REFERENCE IMAGE  the same image: >= 55 dB
-  compare_ranks.py --volume OUTPUT_DIR        volume_scene.py's images: AO is
-      skipped in a scene with a volume, on 1 and 2 ranks (AO on = AO off)
+  compare_ranks.py --volume OUTPUT_DIR        volume_scene.py's images: on 1 rank
+      AO changes the image (the meshes), on 2 ranks it does not (skipped)
 
 For each N: PSNR of np<N>-postfx.png against np1-postfx.png >= 55 dB, and
 the same for AO off. AO on vs off over the same ranks must differ visibly
@@ -52,7 +52,7 @@ if sys.argv[1] == '--volume':
     one = psnr(read(d + '/np1-volume-ao.png'), read(d + '/np1-volume-off.png'))
     two = psnr(read(d + '/np2-volume-ao.png'), read(d + '/np2-volume-off.png'))
     print('mesh + volume, AO on vs off: 1 rank %.1f dB, 2 ranks %.1f dB' % (one, two))
-    sys.exit(0 if one == math.inf and two == math.inf else 1)
+    sys.exit(0 if one < 45 and two == math.inf else 1)
 
 folder, counts = sys.argv[1], [int(n) for n in sys.argv[2:]]
 image = lambda n, variant: read(os.path.join(folder, 'np%d-%s.png' % (n, variant)))

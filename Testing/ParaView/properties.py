@@ -1,8 +1,9 @@
 """PostFXRenderView's properties: each round-trips (proxy and the server-side
 view's PrintSelf agree), bad values clamp with a warning (counted by the
 caller from stderr), and names work from Python (view.PostFXAOMethod =
-'Horizon'). Run with pvbatch (scripts/pvbatch.sh). Exit 1 on a failure."""
-import sys
+'Horizon'). Run with pvbatch (scripts/pvbatch.sh); the caller checks the
+last line, "properties: 0 failure(s)": pvbatch 5.11 crashes at exit after a
+sys.exit() in the script, with any view (measured with a plain RenderView)."""
 
 from paraview.simple import *
 from paraview import servermanager
@@ -69,5 +70,5 @@ if abs(in_use - 0.05 * diagonal) > 1e-6 * diagonal:
 
 for failure in failures:
     print('FAILED: ' + failure)
+Delete(view)
 print('properties: %d failure(s)' % len(failures))
-sys.exit(1 if failures else 0)

@@ -33,7 +33,8 @@ client-server)
   compare --against "$out/np1-postfx.png" "$out/client-server.png"
   ;;
 properties)
-  pvbatch "$here/properties.py" 2>"$out/properties.err"
+  pvbatch "$here/properties.py" 2>"$out/properties.err" | tee "$out/properties.out"
+  grep -q "^properties: 0 failure(s)" "$out/properties.out"
   warnings=$(grep -c "is outside" "$out/properties.err" || true)
   echo "properties: $warnings clamp warnings"
   [ "$warnings" -eq 6 ] || { cat "$out/properties.err"; exit 1; }
@@ -43,7 +44,7 @@ volume)
     pvbatch -np "$n" "$here/volume_scene.py" "$out" 2>"$out/volume-np$n.err"
     warnings=$(grep -c "ambient occlusion is skipped" "$out/volume-np$n.err" || true)
     echo "volume, $n rank(s): $warnings skip warning(s)"
-    [ "$warnings" -eq 1 ] || { cat "$out/volume-np$n.err"; exit 1; }
+    [ "$warnings" -eq $((n > 1)) ] || { cat "$out/volume-np$n.err"; exit 1; }
     ! grep -q "OpenGL errors" "$out/volume-np$n.err" || { cat "$out/volume-np$n.err"; exit 1; }
   done
   compare --volume "$out"

@@ -2,9 +2,10 @@
 
 Usage: scripts/pvbatch.sh [-np N] volume_scene.py OUTPUT_DIR
 Writes np<N>-volume-ao.png (AO on) and np<N>-volume-off.png (AO off). What
-the docs promise (checked by run_paraview_tests.sh): AO is skipped in a
-scene with a visible volume, with one warning, on 1 and N ranks: the image
-is the AO-off image, volume included."""
+the docs promise (checked by run_paraview_tests.sh): on one rank the meshes
+get AO, the volume none, no warning; on N ranks ParaView composites in order
+(no depth), so AO is skipped with one warning and the image is the AO-off
+image, volume included."""
 import os
 import sys
 

@@ -45,6 +45,7 @@ add_executable(postfx-bench
   bench/PostFXBenchConfigurations.cxx
   bench/PostFXBenchEffects.cxx
   bench/PostFXBenchPresetSearch.cxx
+  bench/PostFXBenchProfile.cxx
   bench/PostFXBenchProgressive.cxx
   bench/PostFXBenchReport.cxx
   bench/PostFXBenchScenes.cxx
@@ -58,7 +59,7 @@ target_include_directories(postfx-bench PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(postfx-bench PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters
-  VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+  VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::FiltersSources VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS postfx-bench MODULES
   VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2)
@@ -75,7 +76,7 @@ add_executable(postfx-volume-bench
 target_include_directories(postfx-volume-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(postfx-volume-bench PRIVATE
   PostFXDemoScene PostFX::RenderPasses
-  VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+  VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS postfx-volume-bench MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2)

@@ -7,7 +7,8 @@ set(classes
 
 set(nowrap_classes
   vtkPostFXMath
-  vtkPostFXQuad)
+  vtkPostFXQuad
+  vtkPostFXStageTimer)
 
 # Each shader stays a plain .glsl file and is embedded as a C string.
 set(shaders

@@ -6,6 +6,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXQuad.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -119,6 +120,7 @@ void vtkPostFXBloomPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWi
 //------------------------------------------------------------------------------
 void vtkPostFXBloomPass::RenderSeed(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
 {
+  vtkPostFXStageTimer::Scope stage("bloom.seed");
   vtkShaderProgram* program = this->SeedQuad->Use(renWin, vtkPostFXSeedBloomFS, this);
   if (!program)
   {
@@ -229,6 +231,7 @@ void vtkPostFXBloomPass::RenderedWithoutCapture(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 void vtkPostFXBloomPass::Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color)
 {
+  vtkPostFXStageTimer::Scope stage("bloom.extract");
   vtkOpenGLState* ostate = renWin->GetState();
   // The discarded blocks must read as black: clear first. Up[0] is cleared too:
   // when the chain is skipped the composite reads it.
@@ -295,6 +298,7 @@ void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRender
   if (vtkShaderProgram* program =
         this->DownsampleQuad->Use(renWin, vtkPostFXBloomDownsampleFS, this))
   {
+    vtkPostFXStageTimer::Scope stage("bloom.down");
     for (int i = 1; i < levels; ++i)
     {
       float texel[2];
@@ -308,6 +312,7 @@ void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRender
   }
   if (vtkShaderProgram* program = this->UpsampleQuad->Use(renWin, vtkPostFXBloomUpsampleFS, this))
   {
+    vtkPostFXStageTimer::Scope stage("bloom.up");
     for (int i = levels - 2; i >= 0; --i)
     {
       vtkTextureObject* lower = (i + 1 == levels - 1) ? this->Down[i + 1] : this->Up[i + 1];
@@ -326,6 +331,7 @@ void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRender
   glEndConditionalRender();
 
   // 4. Composite: scene + Strength x mean of the levels, with the scene depth.
+  vtkPostFXStageTimer::Scope stage("bloom.composite");
   if (vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXBloomCompositeFS, this))
   {
     vtkTextureObject* accumulated = levels > 1 ? this->Up[0] : this->Down[0];

@@ -144,6 +144,7 @@ protected:
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color);
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
+  const char* GetCaptureStageName() const override { return "bloom.capture"; }
   void ReleaseEffectResources(vtkWindow* w) override;
 
   void RenderSeed(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin);

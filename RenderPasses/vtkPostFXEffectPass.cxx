@@ -3,6 +3,7 @@
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 
@@ -73,7 +74,12 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
   }
 
   this->GBuffer->SetDelegatePass(this->DelegatePass);
-  this->GBuffer->Render(s);
+  {
+    // The capture's own work: clearing and binding the targets (the delegate's
+    // stages, an inner effect's or a timed scene's, are charged to themselves).
+    vtkPostFXStageTimer::Scope stage(this->GetCaptureStageName());
+    this->GBuffer->Render(s);
+  }
   if (!this->GBuffer->IsValid())
   {
     // The G-buffer reported why (the driver cannot render to float targets):

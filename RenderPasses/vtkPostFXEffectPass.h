@@ -138,6 +138,9 @@ protected:
   virtual bool NeedsCapture(const vtkRenderState*) { return true; }
   virtual void RenderedWithoutCapture(const vtkRenderState*) {}
 
+  /** The name of this effect's capture in vtkPostFXStageTimer's profile. */
+  virtual const char* GetCaptureStageName() const { return "effect.capture"; }
+
   /** Draw the effect; the G-buffer holds this frame. */
   virtual void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) = 0;
 

@@ -8,6 +8,7 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -80,6 +81,7 @@ void vtkPostFXQuad::Draw()
 {
   if (this->Helper)
   {
+    vtkPostFXStageTimer::CountFullScreenPass();
     this->Helper->Render();
   }
 }

@@ -12,6 +12,7 @@
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXQuad.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkProp.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
@@ -377,6 +378,7 @@ void vtkPostFXSSAOPass::SetGBufferReadUniforms(vtkShaderProgram* program, vtkTex
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ClearOcclusion()
 {
+  vtkPostFXStageTimer::Scope stage("ao.clear");
   vtkTextureObject* target = this->AveragedOcclusion();
   vtkOpenGLState* ostate = target->GetContext()->GetState();
   vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
@@ -474,6 +476,7 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
   std::string source = vtkPostFXAOFS;
   vtkShaderProgram::Substitute(source, "//PostFX::AOMethod::Dec", *row.Shader);
   vtkShaderProgram::Substitute(source, "POSTFX_AO_READS_NORMALS", row.ReadsNormals ? "1" : "0");
+  vtkPostFXStageTimer::Scope stage("ao.occlusion");
   vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source.c_str(), this);
   if (!program)
   {
@@ -565,8 +568,10 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin)
   const int axes[2][2] = { { 1, 0 }, { 0, 1 } };
   vtkTextureObject* sources[2] = { this->OcclusionTexture, this->HalfBlurredTexture };
   vtkTextureObject* targets[2] = { this->HalfBlurredTexture, this->BlurredTexture };
+  static const char* const stages[2] = { "ao.blur-x", "ao.blur-y" };
   for (int pass = 0; pass < 2; ++pass)
   {
+    vtkPostFXStageTimer::Scope stage(stages[pass]);
     sources[pass]->Activate();
     program->SetUniformi("occlusionMap", sources[pass]->GetTextureUnit());
     program->SetUniform2i("blurAxis", axes[pass]);
@@ -579,6 +584,7 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin)
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::AccumulateOcclusion(vtkOpenGLRenderWindow* renWin)
 {
+  vtkPostFXStageTimer::Scope stage("ao.accumulate");
   vtkShaderProgram* program = this->AccumulateQuad->Use(renWin, vtkPostFXAOAccumulateFS, this);
   if (!program)
   {
@@ -638,6 +644,7 @@ vtkTextureObject* vtkPostFXSSAOPass::UpsampleOcclusion()
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
 {
+  vtkPostFXStageTimer::Scope stage("ao.composite");
   vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXAOCompositeFS, this);
   if (!program)
   {

@@ -328,6 +328,7 @@ protected:
   void WarnAboutVolumesWithoutSurface(const vtkRenderState* s);
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
+  const char* GetCaptureStageName() const override { return "ao.capture"; }
   void ReleaseEffectResources(vtkWindow* w) override;
 
   void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);

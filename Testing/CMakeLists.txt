@@ -32,4 +32,10 @@ if (POSTFX_BUILD_EXAMPLES)
       "-DOUT=${CMAKE_BINARY_DIR}/Testing/Temporary/bench-quick"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/RunBenchQuick.cmake")
   set_tests_properties(PostFX.BenchQuick PROPERTIES LABELS "bench" TIMEOUT 600)
+  # postfx-bench --profile --quick: the per-stage profile's files and columns.
+  add_test(NAME PostFX.BenchProfileQuick
+    COMMAND "${CMAKE_COMMAND}" "-DBENCH=$<TARGET_FILE:postfx-bench>"
+      "-DOUT=${CMAKE_BINARY_DIR}/Testing/Temporary/bench-profile-quick"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/RunBenchProfileQuick.cmake")
+  set_tests_properties(PostFX.BenchProfileQuick PROPERTIES LABELS "bench" TIMEOUT 300)
 endif ()

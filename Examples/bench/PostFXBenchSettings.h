@@ -32,6 +32,7 @@ struct Settings
   bool Images = false;       // also write the AO images compared (PNG, white = open)
   bool EffectsOnly = false;  // only the effects and skipping measurements
   bool PresetSearch = false; // a grid of Horizon/Hemisphere sample counts at the error size
+  bool Profile = false;      // only the per-stage profile of the default chains
   // Progressive mode: error against frames averaged (--progressive-only)
   bool ProgressiveOnly = false;
   // --methods: only these configurations ("Method Preset", comma-separated),

@@ -30,6 +30,24 @@ struct ChartSpec
   int Height = 600;
 };
 
+/** One panel of stacked bars: Values[stack][bar]. */
+struct StackedBars
+{
+  std::string Title;
+  std::vector<std::string> Bars;   // the x axis' labels
+  std::vector<std::string> Stacks; // the legend, bottom to top
+  std::vector<std::vector<double>> Values;
+  std::vector<std::vector<unsigned char>> Colors; // RGB per stack; empty: a qualitative palette
+};
+
+/**
+ * Render the panels one above the other into one PNG (each its own chart,
+ * y = `yLabel`); returns false with `error` set on failure.
+ */
+bool WriteStackedBarCharts(const std::string& path, const std::string& yLabel,
+  const std::vector<StackedBars>& panels, std::string& error, int width = 1400,
+  int panelHeight = 420);
+
 /** Render the series into a PNG; returns false with `error` set on failure. */
 bool WriteChart(const std::string& path, const ChartSpec& spec, const std::vector<Series>& series,
   std::string& error);

@@ -1,7 +1,7 @@
 // postfx-bench: time against error for every AO method, against a ray-traced
 // reference, with VTK's own vtkSSAOPass as the yardstick, all in one process.
 //
-//   postfx-bench [--quick] [--images] [--effects-only | --progressive-only |
+//   postfx-bench [--quick] [--images] [--effects-only | --progressive-only | --profile |
 //                --methods 'Method Preset,...'] --output DIR [--data DIR]
 //   postfx-bench --list-methods
 //
@@ -12,6 +12,10 @@
 // --progressive-only writes DIR/progressive.csv and progressive-<scene>.png,
 // progressive-noise-<scene>.png instead: the progressive mode's error against
 // the reference, and its noise, against the number of frames averaged.
+// --profile writes DIR/profile.csv (chain,stage,width,height,ms_median,ms_min),
+// DIR/passes.csv (full-screen passes per frame) and DIR/profile.png instead: the
+// glFinish-fenced self time of every stage of the default chains at 512x384,
+// 1280x720 and 1920x1080 (PostFXBenchProfile.h).
 // --list-methods prints the PostFX AO methods' names (the rows they get), one a line.
 //
 // AO time is the glFinish-fenced time of a frame with the AO pass minus that of
@@ -30,6 +34,7 @@
 #include "PostFXBenchConfigurations.h"
 #include "PostFXBenchEffects.h"
 #include "PostFXBenchPresetSearch.h"
+#include "PostFXBenchProfile.h"
 #include "PostFXBenchProgressive.h"
 #include "PostFXBenchSettings.h"
 #include "PostFXBenchSweep.h"
@@ -50,8 +55,8 @@ int Usage(const std::string& problem)
 {
   std::cerr << "postfx-bench: " << problem << "\n"
             << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
-               "                    --preset-search | --methods 'Method Preset,...'] --output DIR "
-               "[--data DIR]\n"
+               "                    --profile | --preset-search | --methods 'Method Preset,...']\n"
+               "                    --output DIR [--data DIR]\n"
                "       postfx-bench --list-methods\n";
   return 2;
 }
@@ -86,6 +91,10 @@ int main(int argc, char* argv[])
     else if (flag == "--progressive-only")
     {
       settings.ProgressiveOnly = true;
+    }
+    else if (flag == "--profile")
+    {
+      settings.Profile = true;
     }
     else if (flag == "--preset-search")
     {
@@ -140,6 +149,10 @@ int main(int argc, char* argv[])
   if (settings.ProgressiveOnly)
   {
     return PostFXBench::RunProgressive(window, settings);
+  }
+  if (settings.Profile)
+  {
+    return PostFXBench::RunProfile(window, settings);
   }
   if (settings.EffectsOnly)
   {

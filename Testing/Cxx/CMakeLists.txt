@@ -45,6 +45,7 @@ set(math_tests
   TestPostFXPassFacade
   TestSSAOKeepsDepth
   TestSSAOSkipsAndReusesWork
+  TestStageProfile
   TestViewportsAndChainOrder)
 # Numerical-stability cases (docs/stability.md), labelled "stress".
 set(stress_tests

@@ -1,9 +1,11 @@
 set(classes
   vtkPostFXImageError
-  vtkPostFXReferenceAO)
+  vtkPostFXReferenceAO
+  vtkPostFXScreenSpaceReferenceAO)
 
 vtk_module_add_module(PostFX::Filters
-  CLASSES ${classes})
+  CLASSES         ${classes}
+  PRIVATE_HEADERS vtkPostFXAOTracing.h)
 # Embree traces the reference AO; it is an implementation detail of the shared
 # library, so downstream projects need neither its headers nor its package.
 # GLM (header-only) is used in the sources only: BUILD_INTERFACE keeps it out of

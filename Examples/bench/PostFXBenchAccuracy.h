@@ -13,6 +13,8 @@
 #include "vtkPostFXImageError.h"
 #include "vtkSmartPointer.h"
 
+#include <vector>
+
 class vtkDataArray;
 class vtkRenderPass;
 class vtkRenderWindow;
@@ -35,7 +37,36 @@ struct Comparison
   vtkSmartPointer<vtkImageData> Reference; // occlusion as scalars
   vtkSmartPointer<vtkImageData> Mask;
   vtkSmartPointer<vtkFloatArray> Plain;
+  // Where the reference is smooth (noise_rms is measured there): every pixel of
+  // the 7x7 window is compared, and the reference blurred by the 7x7 Gaussian
+  // varies by at most SmoothRange over the window (docs/benchmarks.md).
+  std::vector<unsigned char> Smooth;
+  int Width = 0, Height = 0;
 };
+
+/** The largest range of the blurred reference over a 7x7 window that counts as smooth. */
+constexpr double SmoothRange = 0.05;
+
+/**
+ * `image` (first component, width x height) blurred by the normalized 7x7
+ * Gaussian of sigma 1.5 pixels; pixels nearer than 3 to the border keep their value.
+ */
+std::vector<double> Gaussian7x7(const std::vector<double>& image, int width, int height);
+
+/**
+ * noise_rms: the RMS of (AO minus its own 7x7 Gaussian blur) over the pixels
+ * where the reference is smooth (Comparison::Smooth); NaN where none is.
+ */
+double NoiseRMS(vtkImageData* occlusion, const Comparison& c);
+
+/**
+ * The screen-space limit of the scene at the error size: the AO that
+ * vtkPostFXScreenSpaceReferenceAO integrates, with `rays` rays, over the
+ * G-buffer of a PostFX AO pass (view depth and normals) rendered from the
+ * scene's camera; the window must hold the scene's renderer at the error size.
+ */
+vtkSmartPointer<vtkImageData> ScreenSpaceLimit(
+  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays);
 
 /**
  * Renders the scene plainly through `steps` (the window must hold the

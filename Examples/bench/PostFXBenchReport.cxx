@@ -69,7 +69,8 @@ void PostFXBench::WriteCSV(const std::string& path, const std::vector<Row>& rows
 {
   std::ofstream csv(path);
   csv << "scene,method,preset,params,width,height,ao_ms_median,ao_ms_min,rmse,ssim,"
-         "gpu_ms_median,gpu_ms_min,frame_ms_median,triangles,mae,max_error,psnr,reference_rays\n";
+         "gpu_ms_median,gpu_ms_min,frame_ms_median,triangles,mae,max_error,psnr,reference_rays,"
+         "noise_rms,screen_limit_rmse\n";
   for (const Row& r : rows)
   {
     csv << r.Scene << ',' << r.Method << ',' << r.Preset << ",\"" << r.Params << "\"," << r.Width
@@ -77,7 +78,7 @@ void PostFXBench::WriteCSV(const std::string& path, const std::vector<Row>& rows
         << Number(r.RMSE) << ',' << Number(r.SSIM) << ',' << Number(r.T.GPUMedian) << ','
         << Number(r.T.GPUMin) << ',' << Number(r.T.FrameMedian) << ',' << r.Triangles << ','
         << Number(r.MAE) << ',' << Number(r.MaxError) << ',' << Number(r.PSNR) << ','
-        << r.ReferenceRays << '\n';
+        << r.ReferenceRays << ',' << Number(r.NoiseRMS) << ',' << Number(r.ScreenLimitRMSE) << '\n';
   }
 }
 

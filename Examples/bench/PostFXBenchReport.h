@@ -24,6 +24,8 @@ struct Row
   Timing T;
   double RMSE = NaN, MAE = NaN, MaxError = NaN, PSNR = NaN, SSIM = NaN;
   int ReferenceRays = 0;
+  double NoiseRMS = NaN;        // AO minus its 7x7 Gaussian blur, where the reference is smooth
+  double ScreenLimitRMSE = NaN; // the scene's screen-space limit against the reference
 };
 
 /** One row of progressive.csv: error against the number of frames averaged. */

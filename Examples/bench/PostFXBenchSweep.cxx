@@ -29,6 +29,18 @@ void PostFXBench::MeasureErrors(vtkRenderWindow* window, Scene& scene,
   vtkNew<vtkRenderStepsPass> steps;
   const Comparison comparison = Compare(window, scene, steps, settings, settings.ReferenceRays);
   std::string imageError;
+  // The best a single-layer screen-space method can do on this scene and size.
+  vtkSmartPointer<vtkImageData> limit =
+    ScreenSpaceLimit(window, scene, steps, settings.ReferenceRays);
+  const double limitRMSE = ErrorOf(limit, comparison)->GetRMSE();
+  std::cout << "  screen-space limit rmse " << std::setprecision(4) << limitRMSE << "\n";
+  if (settings.Images)
+  {
+    vtkNew<vtkFloatArray> values;
+    values->DeepCopy(limit->GetPointData()->GetArray("Occlusion"));
+    PostFXDemo::WriteGrayImage(values->GetPointer(0), w, h, true,
+      settings.Output + "/ao-" + scene.Name + "-screen-limit.png", imageError);
+  }
 
   for (const Method& method : methods)
   {
@@ -66,9 +78,11 @@ void PostFXBench::MeasureErrors(vtkRenderWindow* window, Scene& scene,
     r.PSNR = error->GetPSNR();
     r.SSIM = error->GetSSIM();
     r.ReferenceRays = settings.ReferenceRays;
+    r.NoiseRMS = NoiseRMS(occlusion, comparison);
+    r.ScreenLimitRMSE = limitRMSE;
     std::cout << "  " << std::left << std::setw(12) << method.Name << std::setw(6) << method.Preset
               << std::setw(22) << method.Params << " rmse " << std::setprecision(4) << r.RMSE
-              << "  ssim " << r.SSIM << "\n";
+              << "  ssim " << r.SSIM << "  noise " << r.NoiseRMS << "\n";
     scene.Renderer->SetPass(nullptr);
     chain->ReleaseGraphicsResources(window);
   }

@@ -5,7 +5,8 @@ add_executable(PostFXUnitTests
   TestPostFXImageError.cxx
   TestPostFXMath.cxx
   TestPostFXParameters.cxx
-  TestPostFXReferenceAO.cxx)
+  TestPostFXReferenceAO.cxx
+  TestPostFXScreenSpaceReferenceAO.cxx)
 target_include_directories(PostFXUnitTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
 target_link_libraries(PostFXUnitTests PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel

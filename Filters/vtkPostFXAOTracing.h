@@ -1,0 +1,269 @@
+/**
+ * Internal to PostFX::Filters (not installed): what the two reference AO
+ * filters share, vtkPostFXReferenceAO (the scene's triangles) and
+ * vtkPostFXScreenSpaceReferenceAO (the G-buffer's visible surface): the
+ * random numbers, the tangent frame, the Embree BVH of a triangle mesh and
+ * the occlusion rays of one point. See docs/algorithms.md, "Reference ambient
+ * occlusion".
+ */
+#ifndef vtkPostFXAOTracing_h
+#define vtkPostFXAOTracing_h
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace vtkPostFXAOTracing
+{
+using glm::dvec3;
+
+inline double MaxAbs(const dvec3& a)
+{
+  return std::max({ std::abs(a.x), std::abs(a.y), std::abs(a.z) });
+}
+
+/**
+ * SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number
+ * generators", OOPSLA 2014): a 64-bit counter stepped by an odd constant, each
+ * value passed through a bijective mixing function. Fully specified integer
+ * arithmetic, so a seed gives the same numbers with every compiler and library.
+ */
+class SplitMix64
+{
+public:
+  explicit SplitMix64(std::uint64_t state)
+    : State(state)
+  {}
+
+  static std::uint64_t Mix(std::uint64_t z)
+  {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+
+  /** Uniform in [0, 1): the top 53 bits, which a double holds exactly. */
+  double NextDouble()
+  {
+    this->State += 0x9E3779B97F4A7C15ull;
+    return static_cast<double>(Mix(this->State) >> 11) * 0x1.0p-53;
+  }
+
+private:
+  std::uint64_t State;
+};
+
+/**
+ * The tangent frame of the unit vector n: the columns (t, b, n) are a
+ * right-handed orthonormal basis, stable for every n (Duff et al., "Building an
+ * Orthonormal Basis, Revisited", JCGT 2017); it maps tangent space (z along n)
+ * to world space.
+ */
+inline glm::dmat3 TangentFrame(const dvec3& n)
+{
+  const double sign = std::copysign(1.0, n.z);
+  const double a = -1.0 / (sign + n.z);
+  const double c = n.x * n.y * a;
+  const dvec3 t(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
+  const dvec3 b(c, sign + n.y * n.y * a, -n.y);
+  return glm::dmat3(t, b, n);
+}
+
+/** The scene's opaque triangles in world coordinates, merged into one mesh. */
+struct TriangleMesh
+{
+  std::vector<glm::vec3> Points;     // Embree's RTC_FORMAT_FLOAT3 vertices
+  std::vector<glm::uvec3> Triangles; // and RTC_FORMAT_UINT3 triangles
+
+  /** Appends the polygons and strips of the polydata; false if indices would overflow. */
+  bool Append(vtkPolyData* input, vtkMatrix4x4* toWorld)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    vtkPolyData* triangles = triangulate->GetOutput();
+    vtkPoints* points = triangles->GetPoints();
+    if (!points || triangles->GetNumberOfPolys() == 0)
+    {
+      return true;
+    }
+    const vtkIdType first = static_cast<vtkIdType>(this->Points.size());
+    const vtkIdType count = points->GetNumberOfPoints();
+    if (first + count > std::numeric_limits<std::uint32_t>::max())
+    {
+      return false;
+    }
+    std::vector<bool> finite(count);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      double local[4] = { 0.0, 0.0, 0.0, 1.0 };
+      glm::dvec4 world;
+      points->GetPoint(k, local);
+      toWorld->MultiplyPoint(local, glm::value_ptr(world));
+      const glm::vec3 point(dvec3(world) / world.w);
+      this->Points.push_back(point);
+      finite[k] = std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z);
+    }
+    // Triangles with a NaN or infinite vertex are left out: they have no
+    // meaningful surface and Embree's results on them are unspecified.
+    auto cell = vtk::TakeSmartPointer(triangles->GetPolys()->NewIterator());
+    for (cell->GoToFirstCell(); !cell->IsDoneWithTraversal(); cell->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      cell->GetCurrentCell(size, ids);
+      if (size == 3 && finite[ids[0]] && finite[ids[1]] && finite[ids[2]])
+      {
+        this->Triangles.emplace_back(first + ids[0], first + ids[1], first + ids[2]);
+      }
+    }
+    return true;
+  }
+
+  dvec3 Vertex(std::uint32_t triangle, int corner) const
+  {
+    return dvec3(this->Points[this->Triangles[triangle][corner]]);
+  }
+};
+
+/** Embree's device and BVH for one run, released when the run ends. */
+class EmbreeScene
+{
+public:
+  EmbreeScene() = default;
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+  ~EmbreeScene()
+  {
+    if (this->Scene)
+    {
+      rtcReleaseScene(this->Scene);
+    }
+    if (this->Device)
+    {
+      rtcReleaseDevice(this->Device);
+    }
+  }
+
+  /** Builds the BVH of the mesh; on failure returns false with Error set. */
+  bool Build(const TriangleMesh& mesh)
+  {
+    this->Device = rtcNewDevice(nullptr);
+    if (!this->Device)
+    {
+      this->Error =
+        "rtcNewDevice failed, Embree error " + std::to_string(rtcGetDeviceError(nullptr));
+      return false;
+    }
+    rtcSetDeviceErrorFunction(
+      this->Device,
+      [](void* user, RTCError, const char* message) {
+        auto* error = static_cast<std::string*>(user);
+        if (error->empty())
+        {
+          *error = message ? message : "unknown Embree error";
+        }
+      },
+      &this->Error);
+
+    this->Scene = rtcNewScene(this->Device);
+    // A reference favours accuracy and trace speed over build time.
+    rtcSetSceneFlags(this->Scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(this->Scene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geometry = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // GLM's vectors are packed (no SIMD alignment is requested), so the mesh's
+    // arrays are Embree's buffers as they are.
+    static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::uvec3) == 12, "unpadded GLM vectors");
+    void* vertices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+      sizeof(glm::vec3), mesh.Points.size());
+    void* indices = rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+      sizeof(glm::uvec3), mesh.Triangles.size());
+    if (vertices && indices)
+    {
+      std::copy(mesh.Points.begin(), mesh.Points.end(), static_cast<glm::vec3*>(vertices));
+      std::copy(mesh.Triangles.begin(), mesh.Triangles.end(), static_cast<glm::uvec3*>(indices));
+    }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(this->Scene, geometry);
+    rtcReleaseGeometry(geometry); // the scene holds it now
+    rtcCommitScene(this->Scene);
+    return this->Error.empty();
+  }
+
+  RTCScene Get() const { return this->Scene; }
+  const std::string& GetError() const { return this->Error; }
+
+private:
+  RTCDevice Device = nullptr;
+  RTCScene Scene = nullptr;
+  std::string Error;
+};
+
+inline void SetRay(RTCRay& ray, const dvec3& origin, const dvec3& direction, double tfar)
+{
+  ray.org_x = static_cast<float>(origin.x);
+  ray.org_y = static_cast<float>(origin.y);
+  ray.org_z = static_cast<float>(origin.z);
+  ray.tnear = 0.0f;
+  ray.dir_x = static_cast<float>(direction.x);
+  ray.dir_y = static_cast<float>(direction.y);
+  ray.dir_z = static_cast<float>(direction.z);
+  ray.time = 0.0f;
+  ray.tfar = static_cast<float>(tfar);
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+}
+
+/**
+ * The occlusion rays of one point: `rays` cosine-distributed directions about
+ * the unit `normal` from `start` (already lifted off the surface), each
+ * tested for a hit within `radius`; returns the number of rays that hit. The
+ * random sequence is the pixel's own, from (seed, pixel).
+ */
+inline int CountOccludingRays(RTCScene scene, const dvec3& start, const dvec3& normal,
+  double radius, int rays, unsigned int seed, vtkIdType pixel)
+{
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  const glm::dmat3 frame = TangentFrame(normal);
+  SplitMix64 random(SplitMix64::Mix(SplitMix64::Mix(seed) + static_cast<std::uint64_t>(pixel)));
+  int hits = 0;
+  for (int k = 0; k < rays; ++k)
+  {
+    // Malley's method: a uniform point (r cos phi, r sin phi) of the unit
+    // disk, lifted to the hemisphere, is distributed as cos(theta) / pi.
+    const double u1 = random.NextDouble();
+    const double u2 = random.NextDouble();
+    const double r = std::sqrt(u1);
+    const double phi = 2.0 * vtkMath::Pi() * u2;
+    const dvec3 w = frame * dvec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(1.0 - u1));
+    RTCRay ray;
+    SetRay(ray, start, w, radius);
+    rtcOccluded1(scene, &context, &ray);
+    hits += ray.tfar < 0.0f; // Embree sets tfar to -inf when something is hit
+  }
+  return hits;
+}
+}
+
+#endif

@@ -6,6 +6,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXQuad.h"
+#include "vtkPostFXSSAOPass.h"
 #include "vtkPostFXStageTimer.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
@@ -76,6 +77,8 @@ void vtkPostFXBloomPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Knee: " << this->Knee << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "SeedTapSpacing: " << this->SeedTapSpacing << "\n";
+  os << indent << "FuseWithAO: " << (this->FuseWithAO ? "On" : "Off") << "\n";
+  os << indent << "NumberOfFusedFrames: " << this->NumberOfFusedFrames << "\n";
   os << indent << "NumberOfSkippedChains: " << this->NumberOfSkippedChains << " of "
      << this->NumberOfCountedChains << "\n";
 }
@@ -196,8 +199,16 @@ void vtkPostFXBloomPass::CollectQuery(bool wait)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXBloomPass::NeedsCapture(const vtkRenderState*)
+bool vtkPostFXBloomPass::NeedsCapture(const vtkRenderState* s)
 {
+  auto* ao = vtkPostFXSSAOPass::SafeDownCast(this->DelegatePass);
+  if (this->Method == MipChain && this->FuseWithAO && ao && ao->CanFuseBloom(s))
+  {
+    // The AO pass draws the chain and adds it in its composite.
+    ao->SetFusedBloom(this);
+    this->Fused = true;
+    return false;
+  }
   if (this->Method != MipChain || !vtkPostFXEffectPass::SafeDownCast(this->DelegatePass))
   {
     return true;
@@ -210,6 +221,14 @@ bool vtkPostFXBloomPass::NeedsCapture(const vtkRenderState*)
 //------------------------------------------------------------------------------
 void vtkPostFXBloomPass::RenderedWithoutCapture(const vtkRenderState* s)
 {
+  if (this->Fused)
+  {
+    this->Fused = false;
+    ++this->NumberOfFusedFrames;
+    // Cleared by the AO pass when it composited; also when it could not.
+    vtkPostFXSSAOPass::SafeDownCast(this->DelegatePass)->SetFusedBloom(nullptr);
+    return;
+  }
   // The delegate drew straight to the window. Test this frame's scene color,
   // held by the inner effect's G-buffer, so the next frame knows whether to
   // capture. Without a fresh inner capture, capture next frame to find out.
@@ -229,7 +248,8 @@ void vtkPostFXBloomPass::RenderedWithoutCapture(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXBloomPass::Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color)
+void vtkPostFXBloomPass::Extract(
+  vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, vtkTextureObject* occlusion)
 {
   vtkPostFXStageTimer::Scope stage("bloom.extract");
   vtkOpenGLState* ostate = renWin->GetState();
@@ -258,12 +278,22 @@ void vtkPostFXBloomPass::Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject
   {
     color->Activate();
     program->SetUniformi("sceneColor", color->GetTextureUnit());
+    program->SetUniformi("darkenByOcclusion", occlusion ? 1 : 0);
+    if (occlusion)
+    {
+      occlusion->Activate();
+      program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
+    }
     program->SetUniformf("threshold", static_cast<float>(this->Threshold));
     program->SetUniformf("knee", static_cast<float>(this->Knee * this->Threshold));
     glBeginQuery(GL_ANY_SAMPLES_PASSED, this->BrightQuery);
     this->PrefilterQuad->DrawInto(this->ChainFrameBuffer, this->Down[0]);
     glEndQuery(GL_ANY_SAMPLES_PASSED);
     this->QueryPending = true;
+    if (occlusion)
+    {
+      occlusion->Deactivate();
+    }
     color->Deactivate();
   }
 }
@@ -294,6 +324,31 @@ void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRender
   this->Extract(renWin, color);
 
   // 2. and 3. Down and up the chain, only if the GPU found bright pixels.
+  this->RenderChain(renWin, levels);
+
+  // 4. Composite: scene + Strength x mean of the levels, with the scene depth.
+  vtkPostFXStageTimer::Scope stage("bloom.composite");
+  if (vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXBloomCompositeFS, this))
+  {
+    vtkTextureObject* accumulated = levels > 1 ? this->Up[0] : this->Down[0];
+    color->Activate();
+    depth->Activate();
+    accumulated->Activate();
+    program->SetUniformi("sceneColor", color->GetTextureUnit());
+    program->SetUniformi("sceneDepth", depth->GetTextureUnit());
+    program->SetUniformi("bloom", accumulated->GetTextureUnit());
+    program->SetUniformf("strength", static_cast<float>(this->Strength / levels));
+    this->CompositeQuad->DrawOutput(s);
+    accumulated->Deactivate();
+    depth->Deactivate();
+    color->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::RenderChain(vtkOpenGLRenderWindow* renWin, int levels)
+{
+  // Down and up the chain, only if the GPU found bright pixels.
   glBeginConditionalRender(this->BrightQuery, GL_QUERY_WAIT);
   if (vtkShaderProgram* program =
         this->DownsampleQuad->Use(renWin, vtkPostFXBloomDownsampleFS, this))
@@ -329,24 +384,27 @@ void vtkPostFXBloomPass::RenderMipChain(const vtkRenderState* s, vtkOpenGLRender
     }
   }
   glEndConditionalRender();
+}
 
-  // 4. Composite: scene + Strength x mean of the levels, with the scene depth.
-  vtkPostFXStageTimer::Scope stage("bloom.composite");
-  if (vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXBloomCompositeFS, this))
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXBloomPass::RenderFusedChain(vtkOpenGLRenderWindow* renWin,
+  vtkTextureObject* color, vtkTextureObject* occlusion, double& strength)
+{
+  const int width = static_cast<int>(color->GetWidth());
+  const int height = static_cast<int>(color->GetHeight());
+  const int levels = this->GetNumberOfLevels(width, height);
+  this->AllocateChain(renWin, width, height, levels);
+  this->CollectQuery(false); // last frame's answer, if the GPU has it already
+  // As unfused: after a frame known to have nothing bright, only the test runs.
+  const bool add = this->QueryPending || !this->NothingBrightLastFrame;
+  this->Extract(renWin, color, occlusion);
+  if (!add)
   {
-    vtkTextureObject* accumulated = levels > 1 ? this->Up[0] : this->Down[0];
-    color->Activate();
-    depth->Activate();
-    accumulated->Activate();
-    program->SetUniformi("sceneColor", color->GetTextureUnit());
-    program->SetUniformi("sceneDepth", depth->GetTextureUnit());
-    program->SetUniformi("bloom", accumulated->GetTextureUnit());
-    program->SetUniformf("strength", static_cast<float>(this->Strength / levels));
-    this->CompositeQuad->DrawOutput(s);
-    accumulated->Deactivate();
-    depth->Deactivate();
-    color->Deactivate();
+    return nullptr;
   }
+  this->RenderChain(renWin, levels);
+  strength = this->Strength / levels;
+  return levels > 1 ? this->Up[0] : this->Down[0];
 }
 
 //------------------------------------------------------------------------------

@@ -22,6 +22,12 @@
  *   captured: the delegate draws straight to the window and the threshold is
  *   tested on the inner effect's scene color for the next frame (so light that
  *   turns bright blooms one frame later).
+ *   Directly over a vtkPostFXSSAOPass at full resolution (FuseWithAO, the
+ *   default), bloom captures nothing and draws no composite of its own: the AO
+ *   pass runs the chain on its AO-darkened scene color (the extraction
+ *   multiplies by the occlusion) and adds the bloom in its own composite, two
+ *   full-screen passes fewer (the capture's clear and bloom's composite); the
+ *   image is the same to half-float rounding (docs/design.md).
  * - Seed: the report's kernel, exactly as restated in
  *   docs/algorithms.md (the seed algorithms): sum = 0.25 * the 8 x 6 taps at
  *   texcoord + (j, i) * SeedTapSpacing (rows i = -4..3, columns j = -3..2);
@@ -122,6 +128,30 @@ public:
   void CollectStatistics();
   ///@}
 
+  ///@{
+  /**
+   * MipChain directly over a vtkPostFXSSAOPass at full resolution: fold the
+   * bloom into the AO pass's composite instead of capturing the AO pass's
+   * output and compositing again (see the class comment). Default on.
+   */
+  vtkSetMacro(FuseWithAO, bool);
+  vtkGetMacro(FuseWithAO, bool);
+  vtkBooleanMacro(FuseWithAO, bool);
+  ///@}
+
+  /** Frames whose bloom was folded into the AO pass's composite. */
+  vtkGetMacro(NumberOfFusedFrames, int);
+
+  /**
+   * Internal, called by the vtkPostFXSSAOPass this pass is fused with, before
+   * its composite: extract from `color` darkened by `occlusion` (first
+   * component, same size), run the chain, and return the texture to add with
+   * `strength` (nullptr: nothing to add, the last answered test found nothing
+   * bright; this frame's test still runs).
+   */
+  vtkTextureObject* RenderFusedChain(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color,
+    vtkTextureObject* occlusion, double& strength);
+
   /** Shader programs built by this pass (grows only when the method changes). */
   int GetNumberOfShaderBuilds() const;
 
@@ -142,7 +172,9 @@ protected:
 
   bool NeedsCapture(const vtkRenderState* s) override;
   void RenderedWithoutCapture(const vtkRenderState* s) override;
-  void Extract(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color);
+  void Extract(
+    vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, vtkTextureObject* occlusion = nullptr);
+  void RenderChain(vtkOpenGLRenderWindow* renWin, int levels);
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   const char* GetCaptureStageName() const override { return "bloom.capture"; }
   void ReleaseEffectResources(vtkWindow* w) override;
@@ -173,6 +205,9 @@ protected:
   int LastInnerCapture = -1;           // inner scene G-buffer capture last tested
   int NumberOfSkippedChains = 0;
   int NumberOfCountedChains = 0;
+  bool FuseWithAO = true;
+  bool Fused = false; // this frame is folded into the AO pass's composite
+  int NumberOfFusedFrames = 0;
 
 private:
   vtkPostFXBloomPass(const vtkPostFXBloomPass&) = delete;

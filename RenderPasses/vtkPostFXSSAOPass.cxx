@@ -9,6 +9,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
+#include "vtkPostFXBloomPass.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXQuad.h"
@@ -465,7 +466,36 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   }
   this->LastSignature = std::move(signature);
   this->OcclusionValid = true;
-  this->CompositeOutput(renWin, s);
+  // A bloom over this pass: its chain from this frame's result, added in the
+  // composite (the extraction darkens the scene color by the occlusion, as
+  // the composite does).
+  vtkPostFXBloomPass* bloom = this->FusedBloom;
+  this->FusedBloom = nullptr;
+  double bloomStrength = 0.0;
+  vtkTextureObject* bloomTexture = bloom
+    ? bloom->RenderFusedChain(
+        renWin, this->GBuffer->GetColorTexture(), this->AveragedOcclusion(), bloomStrength)
+    : nullptr;
+  this->CompositeOutput(renWin, s, bloomTexture, bloomStrength);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXSSAOPass::CanFuseBloom(const vtkRenderState* s)
+{
+  if (this->OutputMode != Composite || this->HalfResolution || this->CaptureUnsupported ||
+    !this->DelegatePass)
+  {
+    return false;
+  }
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (prop->GetVisibility() && HasSurfaceForAO(prop))
+    {
+      return true; // NeedsCapture will say so: RenderEffect runs
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -642,7 +672,8 @@ vtkTextureObject* vtkPostFXSSAOPass::UpsampleOcclusion()
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s,
+  vtkTextureObject* bloom, double bloomStrength)
 {
   vtkPostFXStageTimer::Scope stage("ao.composite");
   vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXAOCompositeFS, this);
@@ -662,11 +693,22 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
   program->SetUniformi("sceneDepth", depth->GetTextureUnit());
   program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
   program->SetUniformi("occlusionOnly", this->OutputMode == OcclusionOnly ? 1 : 0);
+  program->SetUniformi("addBloom", bloom ? 1 : 0);
+  if (bloom)
+  {
+    bloom->Activate();
+    program->SetUniformi("bloomMap", bloom->GetTextureUnit());
+    program->SetUniformf("bloomStrength", static_cast<float>(bloomStrength));
+  }
   this->SetGBufferReadUniforms(program, viewDepth);
   this->SetHalfResolutionReadUniforms(program);
 
   this->CompositeQuad->DrawOutput(s);
 
+  if (bloom)
+  {
+    bloom->Deactivate();
+  }
   occlusion->Deactivate();
   viewDepth->Deactivate();
   depth->Deactivate();

@@ -65,6 +65,7 @@
 
 class vtkImageData;
 class vtkOpenGLFramebufferObject;
+class vtkPostFXBloomPass;
 class vtkPostFXQuad;
 class vtkShaderProgram;
 class vtkTextureObject;
@@ -314,6 +315,19 @@ public:
    */
   bool ReadOcclusion(vtkImageData* image);
 
+  /**
+   * Internal, for a vtkPostFXBloomPass drawn directly over this pass: whether
+   * this frame's composite can take the bloom in (full resolution, composite
+   * output, a frame this pass captures).
+   */
+  bool CanFuseBloom(const vtkRenderState* s);
+
+  /**
+   * Internal: for the next Render() only, run `bloom`'s chain on this pass's
+   * result and add it in the composite (vtkPostFXBloomPass::RenderFusedChain).
+   */
+  void SetFusedBloom(vtkPostFXBloomPass* bloom) { this->FusedBloom = bloom; }
+
   /** Seed of the random-vector map (fixed: frames and runs are reproducible). */
   static constexpr unsigned int RandomMapSeed = 20170120u;
   /** Side of the tiled random-vector map, in texels (the classic 4x4). */
@@ -334,7 +348,9 @@ protected:
   void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
   void ComputeOcclusion(vtkOpenGLRenderWindow* renWin);
   void BlurOcclusion(vtkOpenGLRenderWindow* renWin);
-  void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s);
+  void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s,
+    vtkTextureObject* bloom = nullptr, double bloomStrength = 0.0);
+  vtkPostFXBloomPass* FusedBloom = nullptr; // for this frame only, set by the bloom over it
   void AccumulateOcclusion(vtkOpenGLRenderWindow* renWin);
   // Half resolution: the occlusion at full resolution, for ReadOcclusion (the
   // composite upsamples as it reads).

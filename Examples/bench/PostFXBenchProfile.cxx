@@ -96,6 +96,20 @@ std::vector<Chain> Chains()
   chains.push_back({ "ao+bloom-reused",
     "vtkPostFXPass defaults, an unchanged frame (AO reused, the default)", false,
     [](vtkRenderPass* scene, double radius) { return Facade(scene, radius, true, false); } });
+  // The bloom targets of issue #15: bloom with nothing bright against the same
+  // AO alone, recomputed and reused, on the scene with nothing bright.
+  chains.push_back({ "ao-dark", "vtkPostFXSSAOPass defaults, nothing bright, recomputed", true,
+    [](vtkRenderPass* scene, double radius) {
+      return vtkSmartPointer<vtkRenderPass>(MakeAO(AOConfiguration(), scene, radius).Get());
+    } });
+  chains.push_back({ "ao+bloom-dark", "vtkPostFXPass defaults, nothing bright, AO recomputed", true,
+    [](vtkRenderPass* scene, double radius) { return Facade(scene, radius, false, true); } });
+  chains.push_back({ "ao-dark-reused", "vtkPostFXSSAOPass defaults, nothing bright, AO reused",
+    true, [](vtkRenderPass* scene, double radius) {
+      AOConfiguration c;
+      c.ComputeEveryFrame = false;
+      return vtkSmartPointer<vtkRenderPass>(MakeAO(c, scene, radius).Get());
+    } });
   chains.push_back({ "ao+bloom-dark-reused",
     "vtkPostFXPass defaults, nothing bright (threshold 2), AO reused", true,
     [](vtkRenderPass* scene, double radius) { return Facade(scene, radius, true, true); } });

@@ -11,6 +11,9 @@ uniform sampler2D sceneColor;
 uniform sampler2D occlusionMap; // full resolution (when occlusionStride is 1)
 uniform sampler2D sceneDepth;   // window depth
 uniform int occlusionOnly;
+uniform sampler2D bloomMap; // an outer MipChain bloom fused into this pass (addBloom 1)
+uniform float bloomStrength;
+uniform int addBloom;
 
 void main()
 {
@@ -18,7 +21,11 @@ void main()
   float occlusion =
     occlusionStride == 1 ? texture(occlusionMap, texCoord).r : upsampledOcclusion(texCoord);
   float accessibility = 1.0 - occlusion;
-  gl_FragData[0] = occlusionOnly == 1 ? vec4(vec3(accessibility), 1.0)
-                                      : vec4(color.rgb * accessibility, color.a);
+  vec3 rgb = color.rgb * accessibility;
+  if (addBloom == 1)
+  {
+    rgb += bloomStrength * texture(bloomMap, texCoord).rgb; // as vtkPostFXBloomCompositeFS
+  }
+  gl_FragData[0] = occlusionOnly == 1 ? vec4(vec3(accessibility), 1.0) : vec4(rgb, color.a);
   gl_FragDepth = texture(sceneDepth, texCoord).r;
 }

@@ -7,6 +7,8 @@
 in vec2 texCoord;
 //VTK::Output::Dec
 uniform sampler2D sceneColor;
+uniform sampler2D occlusionMap; // fused into the AO pass: its occlusion (same size)
+uniform int darkenByOcclusion;  // 1: the color is the AO-darkened scene color
 uniform float threshold; // luminance
 uniform float knee;      // width of the soft knee, luminance units
 
@@ -38,6 +40,10 @@ void main()
   {
     ivec2 texel = min(source + ivec2(i & 1, i >> 1), last);
     vec3 color = max(texelFetch(sceneColor, texel, 0).rgb, vec3(0.0));
+    if (darkenByOcclusion == 1)
+    {
+      color *= 1.0 - texelFetch(occlusionMap, texel, 0).r; // as the AO composite writes it
+    }
     vec3 bright = aboveThreshold(color);
     anyLight = anyLight || luminance(bright) > 0.0;
     float weight = 1.0 / (1.0 + luminance(bright));

@@ -24,10 +24,15 @@ set(bloom_stages scene bloom.capture bloom.extract bloom.down bloom.up bloom.com
 set(chain_ao ${ao_stages})
 set(chain_horizon-high ${ao_stages})
 set(chain_bloom ${bloom_stages})
-set(chain_ao+bloom ${ao_stages} ${bloom_stages})
-set(chain_ao+bloom-reused scene ao.capture ao.composite bloom.extract bloom.composite total)
+# Bloom over AO is fused into the AO composite: no bloom capture or composite.
+set(chain_ao+bloom ${ao_stages} bloom.extract bloom.down bloom.up)
+set(chain_ao+bloom-reused scene ao.capture ao.composite bloom.extract bloom.down bloom.up total)
 set(chain_ao+bloom-dark-reused scene ao.capture ao.composite total)
-foreach (chain ao horizon-high bloom ao+bloom ao+bloom-reused ao+bloom-dark-reused)
+set(chain_ao-dark ${ao_stages})
+set(chain_ao+bloom-dark ${ao_stages} bloom.extract)
+set(chain_ao-dark-reused scene ao.capture ao.composite total)
+foreach (chain ao horizon-high bloom ao+bloom ao+bloom-reused ao-dark ao+bloom-dark ao-dark-reused
+    ao+bloom-dark-reused)
   foreach (size 160,120 320,180)
     foreach (stage IN LISTS chain_${chain})
       string(REPLACE "+" "[+]" escaped "${chain}")
@@ -44,10 +49,14 @@ foreach (chain ao horizon-high bloom ao+bloom ao+bloom-reused ao+bloom-dark-reus
     endforeach ()
   endforeach ()
 endforeach ()
-# Stages that need an AO recomputed must not appear where the AO is reused.
+# Stages that need an AO recomputed must not appear where the AO is reused,
+# nor bloom's capture and composite where bloom is fused into the AO composite.
 foreach (line IN LISTS lines)
   if (line MATCHES "^ao[+]bloom-(dark-)?reused,ao[.](occlusion|blur)")
     message(FATAL_ERROR "a chain that reuses its AO recomputed it: '${line}'")
+  endif ()
+  if (line MATCHES "^ao[+]bloom[^,]*,bloom[.](capture|composite),")
+    message(FATAL_ERROR "bloom over AO is not fused: '${line}'")
   endif ()
 endforeach ()
 file(STRINGS "${OUT}/passes.csv" passes)

@@ -32,6 +32,7 @@ set(math_tests
   TestAONoHaloOnDistantWall
   TestAOProgressiveConverges
   TestBloomBandCoefficients
+  TestBloomFusedIntoAO
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint
   TestGBufferInputs

@@ -3,7 +3,8 @@
 // the bloom no longer captures the scene (the inner AO draws straight to the
 // window, the threshold is tested on the AO's scene color). When something
 // turns bright, the next frame captures and blooms again; the picture of a
-// skipped frame is the AO-only picture.
+// skipped frame is the AO-only picture. This is the unfused chain
+// (FuseWithAOOff; fused, bloom never captures: TestBloomFusedIntoAO).
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
@@ -31,6 +32,7 @@ int TestMipChainBloomSkipsCapture(int, char*[])
   bloom->SetThreshold(5.0); // the lamp (4, 2.6, 1) is below: nothing blooms
   bloom->SetKnee(0.0);
   bloom->SetDelegatePass(ao);
+  bloom->FuseWithAOOff();
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 160, 120);
   bool ok = true;
 

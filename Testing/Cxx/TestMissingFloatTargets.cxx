@@ -107,6 +107,7 @@ int TestMissingFloatTargets(int, char*[])
   bool ok = true;
   PostFXTest::MessageCounter messages;
   scene.Renderer->SetPass(bloom);
+  int reported = 0;
   for (int frame = 1; frame <= 3; ++frame)
   {
     const std::string before = messages.GetText();
@@ -120,12 +121,16 @@ int TestMissingFloatTargets(int, char*[])
       "%d GL errors\n",
       frame, gbufferErrors, difference, brightness,
       PostFXTest::CountGLErrors(window, "fallback frame"));
-    ok &= PostFXTest::Check(
-      gbufferErrors == (frame == 1 ? 2 : 0), "the failure is reported once per pass");
+    // Bloom over AO is fused into the AO pass (no capture of its own) until the
+    // AO pass finds it cannot capture: the AO G-buffer reports in frame 1, the
+    // bloom's, capturing from then on, in frame 2; nothing after.
+    reported += gbufferErrors;
+    ok &= PostFXTest::Check(gbufferErrors == (frame == 3 ? 0 : 1), "each pass reports once");
     ok &= PostFXTest::Check(difference <= 1.0 / 255.0 + 1e-9, "the plain scene is drawn");
     ok &= PostFXTest::Check(brightness > 0.05, "not black");
   }
   std::printf("messages: %d errors, %d warnings\n", messages.GetErrors(), messages.GetWarnings());
+  ok &= PostFXTest::Check(reported == 2, "the failure is reported once per pass");
   ok &= PostFXTest::Check(
     Count(messages.GetText(), "float render targets") >= 2, "the messages name what is missing");
   ok &= PostFXTest::Check(messages.GetWarnings() == 2, "one warning per pass saying what to do");

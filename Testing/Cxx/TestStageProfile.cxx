@@ -5,7 +5,8 @@
 //   inner one is charged only its own part);
 // - every stage of the AO and bloom chains is reported, and the full-screen
 //   passes a frame draws are counted per stage: the numbers docs/design.md
-//   gives per chain ("Full-screen passes per frame").
+//   gives per chain ("Full-screen passes per frame"), bloom over AO fused
+//   (the default) and not.
 #include "PostFXTestUtilities.h"
 
 #include "vtkCamera.h"
@@ -63,10 +64,15 @@ int TestStageProfile(int, char*[])
     charged += stage.Milliseconds;
   }
   ok &= PostFXTest::Check(charged == 0.0, "no time charged while timing is off");
-  for (const char* name : { "bloom.capture", "ao.capture", "ao.occlusion", "ao.blur-x", "ao.blur-y",
-         "ao.composite", "bloom.extract", "bloom.down", "bloom.up", "bloom.composite" })
+  for (const char* name : { "ao.capture", "ao.occlusion", "ao.blur-x", "ao.blur-y", "ao.composite",
+         "bloom.extract", "bloom.down", "bloom.up" })
   {
     ok &= PostFXTest::Check(StagesByName().count(name) == 1, std::string("stage ") + name);
+  }
+  // Bloom over AO is fused into the AO composite: no capture, no composite of its own.
+  for (const char* name : { "bloom.capture", "bloom.composite" })
+  {
+    ok &= PostFXTest::Check(StagesByName().count(name) == 0, std::string("no stage ") + name);
   }
 
   // Full-screen passes per frame (quad draws), as docs/design.md lists them.
@@ -81,10 +87,26 @@ int TestStageProfile(int, char*[])
       Passes("ao.blur-y") == 1 && Passes("ao.composite") == 1,
     "AO: one pass each for occlusion, the two blur directions, composite");
   ok &= PostFXTest::Check(Passes("bloom.extract") == 1 && Passes("bloom.down") == levels - 1 &&
-      Passes("bloom.up") == levels - 1 && Passes("bloom.composite") == 1,
-    "bloom: extract, levels - 1 down, levels - 1 up, composite");
-  ok &= PostFXTest::Check(
-    vtkPostFXStageTimer::GetNumberOfFullScreenPasses() == 4 + 2 * levels, "frame: 4 + 2 levels");
+      Passes("bloom.up") == levels - 1,
+    "bloom: extract, levels - 1 down, levels - 1 up");
+  ok &= PostFXTest::Check(vtkPostFXStageTimer::GetNumberOfFullScreenPasses() == 3 + 2 * levels,
+    "fused frame: 3 + 2 levels");
+
+  // Unfused (bloom captures the AO output and composites again): one more.
+  bloom->FuseWithAOOff();
+  window->Render();
+  vtkPostFXStageTimer::Reset();
+  window->Render();
+  std::cout << "unfused frame: " << vtkPostFXStageTimer::GetNumberOfFullScreenPasses()
+            << " passes\n";
+  ok &= PostFXTest::Check(Passes("bloom.composite") == 1, "unfused: bloom composites");
+  ok &= PostFXTest::Check(vtkPostFXStageTimer::GetNumberOfFullScreenPasses() == 4 + 2 * levels,
+    "unfused frame: 4 + 2 levels");
+  bloom->FuseWithAOOn();
+  window->Render();
+  vtkPostFXStageTimer::Reset();
+  window->Render();
+  untimed = PostFXTest::ReadWindow(window);
 
   // Timing on: the same image.
   vtkPostFXStageTimer::SetTimingEnabled(true);

@@ -1,0 +1,124 @@
+// MipChain bloom directly over the AO pass is folded into the AO composite
+// (FuseWithAO, the default): the same picture as the unfused chain (which
+// captures the AO output and composites again) to half-float rounding, with
+// no bloom capture at all; after a frame with nothing bright the picture is
+// exactly the AO-only one and the chain is skipped; light that turns bright
+// blooms from the next frame; half-resolution AO is not fused.
+#include "PostFXTestUtilities.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPostFXBloomPass.h"
+#include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+
+namespace
+{
+// Largest and mean absolute difference over the RGB of two window images.
+void Compare(vtkImageData* a, vtkImageData* b, double& worst, double& mean)
+{
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  vtkDataArray* y = b->GetPointData()->GetScalars();
+  worst = 0.0;
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = std::abs(x->GetComponent(i, c) - y->GetComponent(i, c));
+      worst = std::max(worst, d);
+      sum += d;
+    }
+  }
+  mean = sum / (3.0 * x->GetNumberOfTuples());
+}
+}
+
+int TestBloomFusedIntoAO(int, char*[])
+{
+  PostFXTest::DefaultSceneWithAO scene;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkPostFXSSAOPass* ao = scene.AO;
+  vtkNew<vtkPostFXBloomPass> bloom;
+  bloom->SetDelegatePass(ao);
+  bloom->SetStrength(2.0); // a clearly visible bloom around the lamp
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 200, 150);
+  renderer->SetPass(bloom);
+  bool ok = true;
+  auto captures = [&]() { return bloom->GetGBuffer()->GetNumberOfCaptures(); };
+
+  // Unfused: the reference picture.
+  bloom->FuseWithAOOff();
+  window->Render();
+  window->Render();
+  vtkSmartPointer<vtkImageData> unfused = PostFXTest::ReadWindow(window);
+  const int unfusedCaptures = captures();
+  ok &= PostFXTest::Check(unfusedCaptures == 2 && bloom->GetNumberOfFusedFrames() == 0,
+    "unfused: bloom captures every frame");
+
+  bloom->FuseWithAOOn();
+  for (int frame = 0; frame < 3; ++frame)
+  {
+    window->Render();
+  }
+  vtkSmartPointer<vtkImageData> fused = PostFXTest::ReadWindow(window);
+  ok &= PostFXTest::Check(captures() == unfusedCaptures && bloom->GetNumberOfFusedFrames() == 3,
+    "fused: no bloom capture, three fused frames");
+  double worst = 0.0, mean = 0.0;
+  Compare(fused, unfused, worst, mean);
+  // How much the bloom adds at all, for scale.
+  renderer->SetPass(ao);
+  window->Render();
+  vtkSmartPointer<vtkImageData> aoOnly = PostFXTest::ReadWindow(window);
+  double bloomWorst = 0.0, bloomMean = 0.0;
+  Compare(unfused, aoOnly, bloomWorst, bloomMean);
+  std::cout << "fused vs unfused: max " << worst << ", mean " << mean << "; the bloom itself: max "
+            << bloomWorst << ", mean " << bloomMean << "\n";
+  ok &= PostFXTest::Check(bloomWorst > 0.2, "the bloom is visible (the test can see it)");
+  ok &= PostFXTest::Check(worst <= 2.0 / 255.0 + 1e-6, "fused = unfused to 2/255");
+  ok &= PostFXTest::Check(mean < 0.001, "fused = unfused on average to 0.001");
+
+  // Nothing bright: after the first frame says so, the AO-only picture exactly.
+  renderer->SetPass(bloom);
+  bloom->SetThreshold(5.0);
+  bloom->SetKnee(0.0);
+  window->Render(); // the last answer was bright: blooms (nothing), tests
+  bloom->CollectStatistics();
+  window->Render(); // the last answer: nothing bright
+  bloom->CollectStatistics();
+  vtkSmartPointer<vtkImageData> dark = PostFXTest::ReadWindow(window);
+  Compare(dark, aoOnly, worst, mean);
+  ok &= PostFXTest::Check(worst == 0.0, "nothing bright: exactly the AO-only picture");
+  const int skipped = bloom->GetNumberOfSkippedChains();
+  bloom->SetThreshold(1.0); // the defaults again
+  bloom->SetKnee(0.5);
+  window->Render(); // still adds nothing, finds the lamp bright
+  bloom->CollectStatistics();
+  window->Render(); // blooms
+  bloom->CollectStatistics();
+  vtkSmartPointer<vtkImageData> bright = PostFXTest::ReadWindow(window);
+  Compare(bright, fused, worst, mean);
+  std::cout << "skipped chains " << skipped << "; bright again vs fused: max " << worst << "\n";
+  ok &= PostFXTest::Check(skipped >= 2, "the dark frames skipped the chain");
+  ok &= PostFXTest::Check(worst == 0.0, "bright again: the fused picture again");
+  ok &= PostFXTest::Check(captures() == unfusedCaptures, "and still no bloom capture");
+
+  // Half-resolution AO is not fused: bloom captures.
+  ao->SetHalfResolution(true);
+  const int fusedFrames = bloom->GetNumberOfFusedFrames();
+  window->Render();
+  ok &= PostFXTest::Check(
+    captures() == unfusedCaptures + 1 && bloom->GetNumberOfFusedFrames() == fusedFrames,
+    "half resolution: unfused");
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  renderer->SetPass(nullptr);
+  bloom->ReleaseGraphicsResources(window);
+  ao->ReleaseGraphicsResources(window);
+  return ok ? 0 : 1;
+}

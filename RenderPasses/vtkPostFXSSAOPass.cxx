@@ -9,9 +9,11 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
+#include "vtkPostFXBloomPass.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXQuad.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkProp.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
@@ -378,6 +380,7 @@ void vtkPostFXSSAOPass::SetGBufferReadUniforms(vtkShaderProgram* program, vtkTex
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::ClearOcclusion()
 {
+  vtkPostFXStageTimer::Scope stage("ao.clear");
   vtkTextureObject* target = this->AveragedOcclusion();
   vtkOpenGLState* ostate = target->GetContext()->GetState();
   vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
@@ -464,7 +467,36 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   }
   this->LastSignature = std::move(signature);
   this->OcclusionValid = true;
-  this->CompositeOutput(renWin, s);
+  // A bloom over this pass: its chain from this frame's result, added in the
+  // composite (the extraction darkens the scene color by the occlusion, as
+  // the composite does).
+  vtkPostFXBloomPass* bloom = this->FusedBloom;
+  this->FusedBloom = nullptr;
+  double bloomStrength = 0.0;
+  vtkTextureObject* bloomTexture = bloom
+    ? bloom->RenderFusedChain(
+        renWin, this->GBuffer->GetColorTexture(), this->AveragedOcclusion(), bloomStrength)
+    : nullptr;
+  this->CompositeOutput(renWin, s, bloomTexture, bloomStrength);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXSSAOPass::CanFuseBloom(const vtkRenderState* s)
+{
+  if (this->OutputMode != Composite || this->HalfResolution || this->CaptureUnsupported ||
+    !this->DelegatePass)
+  {
+    return false;
+  }
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (prop->GetVisibility() && HasSurfaceForAO(prop))
+    {
+      return true; // NeedsCapture will say so: RenderEffect runs
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -475,6 +507,7 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
   std::string source = vtkPostFXAOFS;
   vtkShaderProgram::Substitute(source, "//PostFX::AOMethod::Dec", *row.Shader);
   vtkShaderProgram::Substitute(source, "POSTFX_AO_READS_NORMALS", row.ReadsNormals ? "1" : "0");
+  vtkPostFXStageTimer::Scope stage("ao.occlusion");
   vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source.c_str(), this);
   if (!program)
   {
@@ -566,8 +599,10 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin)
   const int axes[2][2] = { { 1, 0 }, { 0, 1 } };
   vtkTextureObject* sources[2] = { this->OcclusionTexture, this->HalfBlurredTexture };
   vtkTextureObject* targets[2] = { this->HalfBlurredTexture, this->BlurredTexture };
+  static const char* const stages[2] = { "ao.blur-x", "ao.blur-y" };
   for (int pass = 0; pass < 2; ++pass)
   {
+    vtkPostFXStageTimer::Scope stage(stages[pass]);
     sources[pass]->Activate();
     program->SetUniformi("occlusionMap", sources[pass]->GetTextureUnit());
     program->SetUniform2i("blurAxis", axes[pass]);
@@ -580,6 +615,7 @@ void vtkPostFXSSAOPass::BlurOcclusion(vtkOpenGLRenderWindow* renWin)
 //------------------------------------------------------------------------------
 void vtkPostFXSSAOPass::AccumulateOcclusion(vtkOpenGLRenderWindow* renWin)
 {
+  vtkPostFXStageTimer::Scope stage("ao.accumulate");
   vtkShaderProgram* program = this->AccumulateQuad->Use(renWin, vtkPostFXAOAccumulateFS, this);
   if (!program)
   {
@@ -637,8 +673,10 @@ vtkTextureObject* vtkPostFXSSAOPass::UpsampleOcclusion()
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s)
+void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s,
+  vtkTextureObject* bloom, double bloomStrength)
 {
+  vtkPostFXStageTimer::Scope stage("ao.composite");
   vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXAOCompositeFS, this);
   if (!program)
   {
@@ -656,11 +694,22 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
   program->SetUniformi("sceneDepth", depth->GetTextureUnit());
   program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
   program->SetUniformi("occlusionOnly", this->OutputMode == OcclusionOnly ? 1 : 0);
+  program->SetUniformi("addBloom", bloom ? 1 : 0);
+  if (bloom)
+  {
+    bloom->Activate();
+    program->SetUniformi("bloomMap", bloom->GetTextureUnit());
+    program->SetUniformf("bloomStrength", static_cast<float>(bloomStrength));
+  }
   this->SetGBufferReadUniforms(program, viewDepth);
   this->SetHalfResolutionReadUniforms(program);
 
   this->CompositeQuad->DrawOutput(s);
 
+  if (bloom)
+  {
+    bloom->Deactivate();
+  }
   occlusion->Deactivate();
   viewDepth->Deactivate();
   depth->Deactivate();

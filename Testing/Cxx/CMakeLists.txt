@@ -33,6 +33,7 @@ set(math_tests
   TestAONoHaloOnDistantWall
   TestAOProgressiveConverges
   TestBloomBandCoefficients
+  TestBloomFusedIntoAO
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint
   TestGBufferInputs
@@ -46,6 +47,7 @@ set(math_tests
   TestPostFXPassFacade
   TestSSAOKeepsDepth
   TestSSAOSkipsAndReusesWork
+  TestStageProfile
   TestViewportsAndChainOrder)
 # Numerical-stability cases (docs/stability.md), labelled "stress".
 set(stress_tests

@@ -38,6 +38,9 @@ void vtkPostFXEightBitColorPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "DelegatePass: " << (this->DelegatePass ? this->DelegatePass->GetClassName() : "(none)")
      << "\n";
+  os << indent << "BackgroundMode: " << this->BackgroundMode << "\n";
+  os << indent << "Background: " << this->Background[0] << ", " << this->Background[1] << ", "
+     << this->Background[2] << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -97,6 +100,10 @@ void vtkPostFXEightBitColorPass::Render(const vtkRenderState* s)
   this->Depth->Activate();
   program->SetUniformi("sceneColor", this->Color->GetTextureUnit());
   program->SetUniformi("sceneDepth", this->Depth->GetTextureUnit());
+  program->SetUniformi("backgroundMode", this->BackgroundMode);
+  float background[3] = { static_cast<float>(this->Background[0]),
+    static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]) };
+  program->SetUniform3f("background", background);
   this->Quad->DrawOutput(s);
   this->Depth->Deactivate();
   this->Color->Deactivate();

@@ -37,6 +37,27 @@ public:
   virtual void SetDelegatePass(vtkRenderPass* delegatePass);
   ///@}
 
+  /**
+   * How the captured image is made opaque before the effects see it, so that
+   * an FXAA over it finds the same silhouettes on any number of ranks: IceT
+   * delivers its composite over black with alpha 0 in the background (ParaView
+   * fills the background in later), one rank's renderer clears to the
+   * background color with alpha 0. Keep: as captured (default). Opaque: the
+   * image already holds the background (one rank). OverBackground: the image
+   * is over black; put it over SetBackground's color (N ranks). Only for a
+   * flat background color.
+   */
+  enum BackgroundMode
+  {
+    Keep = 0,
+    Opaque = 1,
+    OverBackground = 2
+  };
+  vtkSetClampMacro(BackgroundMode, int, Keep, OverBackground);
+  vtkGetMacro(BackgroundMode, int);
+  vtkSetVector3Macro(Background, double);
+  vtkGetVector3Macro(Background, double);
+
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
@@ -45,6 +66,8 @@ protected:
   ~vtkPostFXEightBitColorPass() override;
 
   vtkRenderPass* DelegatePass = nullptr;
+  int BackgroundMode = Keep;
+  double Background[3] = { 0.0, 0.0, 0.0 };
   vtkOpenGLFramebufferObject* FrameBuffer = nullptr;
   vtkTextureObject* Color = nullptr;
   vtkTextureObject* Depth = nullptr;

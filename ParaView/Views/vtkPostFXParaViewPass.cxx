@@ -14,7 +14,6 @@ vtkPostFXParaViewPass::vtkPostFXParaViewPass()
   this->PostFX = vtkPostFXPass::New();
   this->Scene = vtkPostFXEightBitColorPass::New();
   this->PostFX->SetScenePass(this->Scene);
-  this->PostFX->AntiAliasingOff(); // see vtkPostFXRenderView::Render
   this->PostFX->GetSSAOPass()->GetGBuffer()->ReconstructGeometryFromDepthOn();
 }
 

@@ -31,6 +31,9 @@ public:
   /** The PostFX chain (its AO and bloom passes hold the settings). Never null. */
   vtkPostFXPass* GetPostFX() { return this->PostFX; }
 
+  /** The pass that captures the scene at IceT's precision (its background settings). */
+  vtkPostFXEightBitColorPass* GetScene() { return this->Scene; }
+
   ///@{
   /**
    * Render the scene at the precision IceT composites (8-bit color, through a

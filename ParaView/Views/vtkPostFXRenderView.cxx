@@ -2,8 +2,10 @@
 
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVRenderViewSettings.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkPostFXBloomPass.h"
+#include "vtkPostFXEightBitColorPass.h"
 #include "vtkPostFXParaViewPass.h"
 #include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
@@ -120,6 +122,7 @@ void vtkPostFXRenderView::UpdatePostFX()
     this->SynchronizedRenderers->SetUseDepthBuffer(!ordered);
   }
   this->PostFXPass->SetMatchCompositedPrecision(!ordered);
+  this->UpdateBackground(ordered);
   if (ao && ordered)
   {
     // IceT composites these frames without depth: AO would see one rank's.
@@ -156,16 +159,43 @@ void vtkPostFXRenderView::UpdatePostFX()
 }
 
 //------------------------------------------------------------------------------
+void vtkPostFXRenderView::UpdateBackground(bool ordered)
+{
+  // The flat background color every rank agrees on: the view's, or the
+  // settings' (color palette) when the view follows them.
+  double background[3];
+  int mode = this->ViewBackgroundColorMode;
+  this->GetBackground(background);
+  if (this->GetUseRenderViewSettingsForBackground())
+  {
+    vtkPVRenderViewSettings* settings = vtkPVRenderViewSettings::GetInstance();
+    settings->GetBackgroundColor(background);
+    mode = settings->GetBackgroundColorMode();
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool composited = controller && controller->GetNumberOfProcesses() > 1;
+  // Opaque over the flat background, the same on 1 and N ranks: then FXAA
+  // (drawn last by the PostFX chain) sees the same silhouettes. Otherwise
+  // (gradient, image or sky box backgrounds; ordered compositing) the image
+  // stays as captured and FXAA is not applied.
+  this->FXAAApplicable = mode == vtkPVRenderView::DEFAULT && !ordered;
+  vtkPostFXEightBitColorPass* scene = this->PostFXPass->GetScene();
+  scene->SetBackground(background);
+  scene->SetBackgroundMode(!this->FXAAApplicable ? vtkPostFXEightBitColorPass::Keep
+      : composited                               ? vtkPostFXEightBitColorPass::OverBackground
+                                                 : vtkPostFXEightBitColorPass::Opaque);
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXRenderView::Render(bool interactive, bool skip_rendering)
 {
   this->UpdatePostFX();
-  // No FXAA in this view (UseFXAA is kept but not applied): ParaView's runs
-  // before the image-processing pass, on images that differ with the number
-  // of ranks, and FXAA in the pass would see IceT's transparent background
-  // (filled in by ParaView after it) on N ranks and the opaque one on one
-  // rank. Either way silhouettes changed with the rank count (measured:
-  // 44.9 dB np 2 vs np 1, against 92.7 dB without FXAA).
+  // ParaView's FXAA runs before the image-processing pass, per rank count:
+  // its edges differed between 1 and N ranks (measured 44.9 dB). PostFX draws
+  // FXAA itself, last, over the image made opaque (UpdateBackground), where
+  // the background allows it; ParaView's stays off.
   const bool useFXAA = this->UseFXAA;
+  this->PostFXPass->GetPostFX()->SetAntiAliasing(useFXAA && this->FXAAApplicable);
   this->UseFXAA = false;
   this->Superclass::Render(interactive, skip_rendering);
   this->UseFXAA = useFXAA;

@@ -15,9 +15,10 @@
  * image-processing slot only when it is empty, so it is not available in
  * this view.
  *
- * The view applies no FXAA (UseFXAA is kept but ignored): ParaView's FXAA and
- * an FXAA in this pass both changed silhouettes with the number of ranks
- * (docs/paraview.md).
+ * UseFXAA is honoured by PostFX's own FXAA, drawn last over the capture made
+ * opaque over the flat background color (ParaView's FXAA, which runs before
+ * the image-processing pass, stays off: its edges changed with the number of
+ * ranks). With a gradient, image or sky-box background no FXAA is applied.
  *
  * Settings out of range are clamped with a warning; NaN is ignored with a
  * warning (the setting keeps its value).
@@ -107,6 +108,14 @@ public:
   vtkGetMacro(PostFXBloomStrength, double);
   ///@}
 
+  /** Recorded too (vtkPVRenderView has no getter): FXAA needs a flat background. */
+  void SetBackgroundColorMode(int mode) override
+  {
+    this->Superclass::SetBackgroundColorMode(mode);
+    this->ViewBackgroundColorMode =
+      mode < DEFAULT ? DEFAULT : (mode > STEREO_SKYBOX ? STEREO_SKYBOX : mode);
+  }
+
   /** The pass in the view's image-processing slot (for tests and settings not exposed). */
   vtkPostFXParaViewPass* GetPostFXPass() { return this->PostFXPass; }
 
@@ -118,6 +127,9 @@ protected:
 
   /** Hand this view's settings to the passes, for the frame about to render. */
   void UpdatePostFX();
+
+  /** The scene capture's background handling and whether FXAA can apply. */
+  void UpdateBackground(bool ordered);
 
   /** Release the pass's GL objects (ParaView does not). */
   void ReleasePostFX();
@@ -132,6 +144,8 @@ protected:
   double PostFXBloomStrength = 1.0;
   double EffectiveAORadius = 0.0;
   bool WarnedNoDepth = false;
+  bool FXAAApplicable = false;
+  int ViewBackgroundColorMode = DEFAULT;
 
   vtkPostFXParaViewPass* PostFXPass = nullptr;
 

@@ -1,5 +1,7 @@
 #include "vtkPostFXBloomPass.h"
 
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -388,13 +390,33 @@ void vtkPostFXBloomPass::RenderChain(vtkOpenGLRenderWindow* renWin, int levels)
 
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPostFXBloomPass::RenderFusedChain(vtkOpenGLRenderWindow* renWin,
-  vtkTextureObject* color, vtkTextureObject* occlusion, double& strength)
+  vtkTextureObject* color, vtkTextureObject* occlusion, double& strength, bool sceneUnchanged,
+  vtkRenderer* renderer)
 {
   const int width = static_cast<int>(color->GetWidth());
   const int height = static_cast<int>(color->GetHeight());
   const int levels = this->GetNumberOfLevels(width, height);
   this->AllocateChain(renWin, width, height, levels);
   this->CollectQuery(false); // last frame's answer, if the GPU has it already
+  // An unchanged frame over an answer of "nothing bright": the same answer
+  // again, without the test (the common redraw of a still view). The AO's
+  // signature covers camera, props and size; the color also depends on the
+  // lights and on this pass's threshold.
+  vtkMTimeType inputsTime = this->GetMTime();
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    inputsTime = std::max(inputsTime, light->GetMTime());
+  }
+  if (sceneUnchanged && !this->QueryPending && this->NothingBrightLastFrame &&
+    inputsTime == this->LastTestInputsTime)
+  {
+    ++this->NumberOfReusedBrightnessTests;
+    return nullptr;
+  }
+  this->LastTestInputsTime = inputsTime;
   // As unfused: after a frame known to have nothing bright, only the test runs.
   const bool add = this->QueryPending || !this->NothingBrightLastFrame;
   this->Extract(renWin, color, occlusion);

@@ -49,6 +49,7 @@
 
 class vtkOpenGLFramebufferObject;
 class vtkPostFXQuad;
+class vtkRenderer;
 class vtkTextureObject;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXBloomPass : public vtkPostFXEffectPass
@@ -128,6 +129,14 @@ public:
   void CollectStatistics();
   ///@}
 
+  /**
+   * Fused frames (see FuseWithAO) that ran not even the brightness test: the
+   * AO pass reused its occlusion (nothing it depends on changed), the lights
+   * and this pass's settings did not change, and the last answered test found
+   * nothing bright, so this frame's scene has nothing bright either.
+   */
+  vtkGetMacro(NumberOfReusedBrightnessTests, int);
+
   ///@{
   /**
    * MipChain directly over a vtkPostFXSSAOPass at full resolution: fold the
@@ -147,10 +156,12 @@ public:
    * its composite: extract from `color` darkened by `occlusion` (first
    * component, same size), run the chain, and return the texture to add with
    * `strength` (nullptr: nothing to add, the last answered test found nothing
-   * bright; this frame's test still runs).
+   * bright; this frame's test still runs, unless `sceneUnchanged` (the AO
+   * reused its occlusion) and the lights and settings are those of the last
+   * test, see GetNumberOfReusedBrightnessTests).
    */
   vtkTextureObject* RenderFusedChain(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color,
-    vtkTextureObject* occlusion, double& strength);
+    vtkTextureObject* occlusion, double& strength, bool sceneUnchanged, vtkRenderer* renderer);
 
   /** Shader programs built by this pass (grows only when the method changes). */
   int GetNumberOfShaderBuilds() const;
@@ -205,6 +216,8 @@ protected:
   int LastInnerCapture = -1;           // inner scene G-buffer capture last tested
   int NumberOfSkippedChains = 0;
   int NumberOfCountedChains = 0;
+  int NumberOfReusedBrightnessTests = 0;
+  vtkMTimeType LastTestInputsTime = 0; // settings and lights at the last fused test
   bool FuseWithAO = true;
   bool Fused = false; // this frame is folded into the AO pass's composite
   int NumberOfFusedFrames = 0;

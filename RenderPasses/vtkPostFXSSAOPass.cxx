@@ -437,7 +437,8 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   const bool unchanged = this->OcclusionValid && signature == this->LastSignature;
   const bool refine = unchanged && signature.AnyOpaque && this->Accumulates() &&
     this->NumberOfAccumulatedFrames < this->MaximumAccumulatedFrames;
-  if (unchanged && this->ReuseUnchangedOcclusion && !refine)
+  const bool reused = unchanged && this->ReuseUnchangedOcclusion && !refine;
+  if (reused)
   {
     ++this->NumberOfReusedOcclusions;
   }
@@ -474,8 +475,8 @@ void vtkPostFXSSAOPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWin
   this->FusedBloom = nullptr;
   double bloomStrength = 0.0;
   vtkTextureObject* bloomTexture = bloom
-    ? bloom->RenderFusedChain(
-        renWin, this->GBuffer->GetColorTexture(), this->AveragedOcclusion(), bloomStrength)
+    ? bloom->RenderFusedChain(renWin, this->GBuffer->GetColorTexture(), this->AveragedOcclusion(),
+        bloomStrength, reused, s->GetRenderer())
     : nullptr;
   this->CompositeOutput(renWin, s, bloomTexture, bloomStrength);
 }

@@ -2,12 +2,16 @@
 // (FuseWithAO, the default): the same picture as the unfused chain (which
 // captures the AO output and composites again) to half-float rounding, with
 // no bloom capture at all; after a frame with nothing bright the picture is
-// exactly the AO-only one and the chain is skipped; light that turns bright
+// exactly the AO-only one and the chain is skipped; in a still view (the AO
+// reuses its occlusion) nothing bright stays known without even the
+// brightness test, until a light or setting changes; light that turns bright
 // blooms from the next frame; half-resolution AO is not fused.
 #include "PostFXTestUtilities.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPostFXBloomPass.h"
@@ -95,7 +99,32 @@ int TestBloomFusedIntoAO(int, char*[])
   vtkSmartPointer<vtkImageData> dark = PostFXTest::ReadWindow(window);
   Compare(dark, aoOnly, worst, mean);
   ok &= PostFXTest::Check(worst == 0.0, "nothing bright: exactly the AO-only picture");
-  const int skipped = bloom->GetNumberOfSkippedChains();
+  // The second dark frame is a still view (the AO reuses its occlusion): it
+  // skips even the brightness test, which counts as a skipped chain too.
+  const int skipped = bloom->GetNumberOfSkippedChains() + bloom->GetNumberOfReusedBrightnessTests();
+  // More still dark frames: no brightness test, the AO-only picture.
+  window->Render();
+  bloom->CollectStatistics();
+  const int reusedBefore = bloom->GetNumberOfReusedBrightnessTests();
+  window->Render();
+  window->Render();
+  vtkSmartPointer<vtkImageData> still = PostFXTest::ReadWindow(window);
+  Compare(still, aoOnly, worst, mean);
+  std::cout << "still dark frames: reused brightness tests "
+            << bloom->GetNumberOfReusedBrightnessTests() - reusedBefore << " of 2\n";
+  ok &= PostFXTest::Check(bloom->GetNumberOfReusedBrightnessTests() - reusedBefore == 2,
+    "a still dark view runs no brightness test");
+  ok &= PostFXTest::Check(worst == 0.0, "and still shows the AO-only picture");
+  // A brighter light makes the lamp's surroundings bright: the test runs again.
+  renderer->GetLights()->InitTraversal();
+  vtkLight* light = renderer->GetLights()->GetNextItem();
+  const double intensity = light->GetIntensity();
+  light->SetIntensity(intensity * 1.5);
+  const int reusedAfter = bloom->GetNumberOfReusedBrightnessTests();
+  window->Render();
+  ok &= PostFXTest::Check(
+    bloom->GetNumberOfReusedBrightnessTests() == reusedAfter, "a light change runs the test again");
+  light->SetIntensity(intensity);
   bloom->SetThreshold(1.0); // the defaults again
   bloom->SetKnee(0.5);
   window->Render(); // still adds nothing, finds the lamp bright

@@ -24,6 +24,13 @@ struct Settings
   std::vector<int> Resolutions = { 512, 1024, 2048 };
   int WarmUp = 3;
   int Repetitions = 9;
+  // The sweep's AO timing (MeasureTimes, TimeInterleaved): the configurations
+  // of a scene and size take turns in TimingRounds rounds, after one untimed
+  // turn each of WarmUp pairs; a turn is TurnWarmUp untimed (plain, AO) pairs,
+  // then TurnPairs timed ones. --rounds sets TimingRounds.
+  int TimingRounds = 3;
+  int TurnPairs = 5;
+  int TurnWarmUp = 1;
   // Error
   int ErrorWidth = 512;
   int ErrorHeight = 384;

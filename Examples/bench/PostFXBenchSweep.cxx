@@ -108,22 +108,23 @@ void PostFXBench::MeasureTimes(vtkRenderWindow* window, Scene& scene,
     const int w = resolution;
     const int h = resolution * settings.ErrorHeight / settings.ErrorWidth;
     window->SetSize(w, h);
-    // Settle first: right after the error measurement (and a resize) the
-    // plain frames of the first configuration timed ran up to 2x slower
-    // (19 ms against 9.5 ms on the default scene), even after a dozen plain
-    // frames alone, which made its AO time read low (Horizon Low 9.3 ms
-    // where it is 22-24). So the first configuration is timed once more
-    // beforehand and that timing discarded.
-    if (!methods.empty())
-    {
-      vtkSmartPointer<vtkRenderPass> chain = methods.front().Make(steps, scene.Radius);
-      Time(window, timed, steps, chain, settings);
-      timed->SetDelegatePass(nullptr);
-      chain->ReleaseGraphicsResources(window);
-    }
+    // Every configuration's chain, timed together (TimeInterleaved): they
+    // take turns in rounds after an untimed turn each, so that the machine's
+    // drift is shared between them. (Timed one after the other, as before,
+    // the first configuration's plain frames ran up to 2x slower right after
+    // the error measurement, and a configuration timed in a busy few seconds
+    // read up to 30% off against the others.)
+    std::vector<vtkSmartPointer<vtkRenderPass>> chains;
+    std::vector<vtkRenderPass*> passes;
     for (const Method& method : methods)
     {
-      vtkSmartPointer<vtkRenderPass> chain = method.Make(steps, scene.Radius);
+      chains.push_back(method.Make(steps, scene.Radius));
+      passes.push_back(chains.back());
+    }
+    const std::vector<Timing> timings = TimeInterleaved(window, timed, steps, passes, settings);
+    for (size_t m = 0; m < methods.size(); ++m)
+    {
+      const Method& method = methods[m];
       Row r;
       auto found = errors.find(method.Name + "|" + method.Preset + "|" + method.Params);
       if (found != errors.end() && w == settings.ErrorWidth && h == settings.ErrorHeight)
@@ -137,13 +138,15 @@ void PostFXBench::MeasureTimes(vtkRenderWindow* window, Scene& scene,
       r.Width = w;
       r.Height = h;
       r.Triangles = scene.Triangles;
-      r.T = Time(window, timed, steps, chain, settings);
+      r.T = timings[m];
       std::cout << "  " << scene.Name << " " << w << "x" << h << " " << std::left << std::setw(17)
                 << method.Name << std::setw(6) << method.Preset << " AO " << std::fixed
                 << std::setprecision(2) << r.T.CPUMedian << " ms (fenced median), " << r.T.GPUMedian
                 << " ms (GL timer)\n";
       rows.push_back(r);
-      timed->SetDelegatePass(nullptr);
+    }
+    for (vtkRenderPass* chain : passes)
+    {
       chain->ReleaseGraphicsResources(window);
     }
   }

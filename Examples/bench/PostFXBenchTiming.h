@@ -1,7 +1,8 @@
 /**
  * postfx-bench: fenced frame timing. AO time is that of a frame with the AO
- * pass minus that of the same frame without it, over repetitions
- * interleaved with the plain frames (see postfx-bench.cxx).
+ * pass minus that of the same frame without it, over (plain, AO) pairs
+ * interleaved frame by frame, the configurations taking turns in rounds
+ * (see postfx-bench.cxx).
  */
 #ifndef PostFXBenchTiming_h
 #define PostFXBenchTiming_h
@@ -30,9 +31,21 @@ double Median(std::vector<double> v);
 double Min(const std::vector<double>& v);
 
 /**
- * Interleave frames with and without the AO pass; AO time = difference: the
- * median of the paired differences and the difference of the minima.
+ * Time every chain of `withAO` against the same `plain` pass. Each chain
+ * first gets an untimed turn of settings.WarmUp (plain, AO) pairs; then the
+ * chains take turns in settings.TimingRounds rounds (forward, then backward,
+ * so that no chain always follows the same one), so that the machine's drift
+ * over the measurement is shared between them. A turn is
+ * settings.TurnWarmUp untimed pairs (the first frames after a switch of
+ * chain), then settings.TurnPairs timed AO frames, each between two plain
+ * frames. AO time = difference: the median over the turns' AO frames of the
+ * AO frame minus the mean of the plain frames either side of it (so that a
+ * drift within the pair cancels too), and the difference of the minima.
  */
+std::vector<Timing> TimeInterleaved(vtkRenderWindow* window, PostFXTimedPass* timed,
+  vtkRenderPass* plain, const std::vector<vtkRenderPass*>& withAO, const Settings& settings);
+
+/** TimeInterleaved for one chain. */
 Timing Time(vtkRenderWindow* window, PostFXTimedPass* timed, vtkRenderPass* plain,
   vtkRenderPass* withAO, const Settings& settings);
 

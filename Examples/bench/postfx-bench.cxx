@@ -2,8 +2,8 @@
 // reference, with VTK's own vtkSSAOPass as the yardstick, all in one process.
 //
 //   postfx-bench [--quick] [--images] [--effects-only | --progressive-only | --profile |
-//                --methods 'Method Preset,...'] --output DIR [--data DIR]
-//   postfx-bench --list-methods
+//                --methods 'Method Preset,...'] [--rounds N] --output DIR [--data DIR]
+//   postfx-bench --list-methods | --help
 //
 // Writes DIR/results.csv and PNG charts: pareto-<scene>.png (AO time against
 // RMSE, Pareto front dashed), scaling-pixels.png and scaling-triangles.png;
@@ -20,8 +20,11 @@
 //
 // AO time is the glFinish-fenced time of a frame with the AO pass minus that of
 // the same frame without it: the median of the paired differences (each AO
-// frame against the plain frame just before it) and the difference of the
-// minima, over repetitions interleaved with the plain frames. The GL_TIME_ELAPSED times are written
+// frame against the mean of the plain frames just before and after it) and the
+// difference of the minima. The configurations of a scene and size take turns
+// in rounds (--rounds, 3 by default; each turn 1 untimed and 5 timed pairs,
+// after an untimed turn of 3 pairs each), so that the machine's drift is shared
+// between them (PostFXBenchTiming.h). The GL_TIME_ELAPSED times are written
 // too (gpu_ms_*), but on Mesa's llvmpipe they miss rendering that is still binned when the query
 // ends (a plain frame reads 0.01 ms there), so the fenced time leads. Errors are measured on
 // occlusion (not composited color) over pixels the reference covers and the plain render lights.
@@ -43,6 +46,7 @@
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderWindow.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -51,13 +55,18 @@
 
 namespace
 {
+const char* const UsageText =
+  "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
+  "                    --profile | --preset-search | --methods 'Method Preset,...']\n"
+  "                    [--rounds N] --output DIR [--data DIR]\n"
+  "       postfx-bench --list-methods | --help\n"
+  "  --rounds N  rounds of the sweep's AO timing: the configurations of a scene\n"
+  "              and size take turns N times, 5 timed (plain, AO) pairs a turn\n"
+  "              (default 3; --quick: 1 round of 3 pairs)\n";
+
 int Usage(const std::string& problem)
 {
-  std::cerr << "postfx-bench: " << problem << "\n"
-            << "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
-               "                    --profile | --preset-search | --methods 'Method Preset,...']\n"
-               "                    --output DIR [--data DIR]\n"
-               "       postfx-bench --list-methods\n";
+  std::cerr << "postfx-bench: " << problem << "\n" << UsageText;
   return 2;
 }
 }
@@ -65,10 +74,16 @@ int Usage(const std::string& problem)
 int main(int argc, char* argv[])
 {
   PostFXBench::Settings settings;
+  int rounds = 0; // --rounds, 0: the default
   for (int i = 1; i < argc; ++i)
   {
     const std::string flag = argv[i];
-    if (flag == "--list-methods")
+    if (flag == "--help" || flag == "-h")
+    {
+      std::cout << UsageText;
+      return 0;
+    }
+    else if (flag == "--list-methods")
     {
       for (int method = 0; method < vtkPostFXSSAOPass::GetNumberOfMethods(); ++method)
       {
@@ -108,6 +123,14 @@ int main(int argc, char* argv[])
         settings.OnlyMethods.push_back(name);
       }
     }
+    else if (flag == "--rounds" && i + 1 < argc)
+    {
+      rounds = std::atoi(argv[++i]);
+      if (rounds < 1)
+      {
+        return Usage("--rounds needs a number of rounds >= 1, not '" + std::string(argv[i]) + "'");
+      }
+    }
     else if ((flag == "--output" || flag == "--data") && i + 1 < argc)
     {
       (flag == "--output" ? settings.Output : settings.Data) = argv[++i];
@@ -127,12 +150,18 @@ int main(int argc, char* argv[])
     settings.Resolutions = { 128, 256 };
     settings.WarmUp = 1;
     settings.Repetitions = 3;
+    settings.TimingRounds = 1;
+    settings.TurnPairs = 3;
     settings.ErrorWidth = 128;
     settings.ErrorHeight = 96;
     settings.ReferenceRays = 32;
     settings.TriangleCounts = { 1000, 10000 };
     settings.ProgressiveFrames = 4;
     settings.ProgressiveReferenceRays = 32;
+  }
+  if (rounds > 0)
+  {
+    settings.TimingRounds = rounds;
   }
   std::error_code ec;
   std::filesystem::create_directories(settings.Output, ec);

@@ -113,7 +113,8 @@ void PostFXBench::MeasureTimes(vtkRenderWindow* window, Scene& scene,
     // drift is shared between them. (Timed one after the other, as before,
     // the first configuration's plain frames ran up to 2x slower right after
     // the error measurement, and a configuration timed in a busy few seconds
-    // read up to 30% off against the others.)
+    // read 10-40% off against the others: Horizon High 1.36x and 1.03x k32's
+    // time in two runs back to back, issue #15.)
     std::vector<vtkSmartPointer<vtkRenderPass>> chains;
     std::vector<vtkRenderPass*> passes;
     for (const Method& method : methods)

@@ -24,7 +24,13 @@ postfx_pv_python() {
   local version tmp
   version="$(dpkg-query -W -f='${Version}' paraview)"
   tmp="$(mktemp -d)"
-  (cd "$tmp" && apt-get download "python3-paraview=$version" >/dev/null)
+  # apt-get download needs the package lists; fetch them once if it fails.
+  (cd "$tmp" && apt-get download "python3-paraview=$version" >/dev/null 2>&1) || {
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update >/dev/null
+    (cd "$tmp" && apt-get download "python3-paraview=$version" >/dev/null)
+  }
   mkdir -p "$postfx_pv_python_root"
   dpkg -x "$tmp"/python3-paraview_*.deb "$postfx_pv_python_root"
   rm -rf "$tmp"

@@ -441,15 +441,6 @@ void vtkPostFXGBufferPass::RebuildGeometryFromDepth(
     ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
 
   vtkOpenGLState* ostate = renWin->GetState();
-  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_BLEND);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
-
   // The depth is read here: it must not be an attachment at the same time.
   this->FrameBuffer->RemoveDepthAttachment();
   const unsigned int closed = GL_NONE;
@@ -461,7 +452,7 @@ void vtkPostFXGBufferPass::RebuildGeometryFromDepth(
   vtkPostFXQuad::SetGBufferUniforms(program, projection, this->DepthTexture, this->Size);
   program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
   program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
-  this->FromDepthQuad->Draw();
+  this->FromDepthQuad->DrawWithoutTests(ostate, this->Size[0], this->Size[1]);
   this->DepthTexture->Deactivate();
   this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
 }

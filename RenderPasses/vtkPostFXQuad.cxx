@@ -119,20 +119,26 @@ void vtkPostFXQuad::SetGBufferUniforms(vtkShaderProgram* program,
 void vtkPostFXQuad::DrawInto(vtkOpenGLFramebufferObject* fbo, vtkTextureObject* target)
 {
   vtkOpenGLState* ostate = fbo->GetContext()->GetState();
-  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_BLEND);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->PushFramebufferBindings();
   fbo->Bind();
   fbo->AddColorAttachment(0, target);
   fbo->ActivateDrawBuffers(1);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglViewport(0, 0, target->GetWidth(), target->GetHeight());
-  this->Draw();
+  this->DrawWithoutTests(ostate, target->GetWidth(), target->GetHeight());
   ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXQuad::DrawWithoutTests(vtkOpenGLState* ostate, int width, int height)
+{
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglViewport(0, 0, width, height);
+  this->Draw();
 }
 
 //------------------------------------------------------------------------------

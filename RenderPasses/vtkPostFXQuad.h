@@ -23,6 +23,7 @@ class vtkObject;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
 class vtkRenderState;
 class vtkShaderProgram;
 class vtkTextureObject;
@@ -63,6 +64,13 @@ public:
    * G-buffer), through `fbo`; restores the caller's framebuffer and viewport.
    */
   void DrawInto(vtkOpenGLFramebufferObject* fbo, vtkTextureObject* target);
+
+  /**
+   * Draw with the current program into the draw buffers already set on the
+   * bound framebuffer, over (0, 0, width, height), without blending, depth
+   * test or scissor; restores those and the viewport.
+   */
+  void DrawWithoutTests(vtkOpenGLState* state, int width, int height);
 
   /**
    * Draw with the current program into the framebuffer the caller had bound,

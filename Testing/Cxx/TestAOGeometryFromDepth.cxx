@@ -16,6 +16,7 @@
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -23,7 +24,6 @@
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkVariant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -147,12 +147,13 @@ int TestAOGeometryFromDepth(int, char*[])
   scene.Window->Render();
   vtkSmartPointer<vtkImageData> after = PostFXTest::ReadWindow(scene.Window);
   double drift = 0.0;
-  vtkDataArray* first = before->GetPointData()->GetScalars();
-  vtkDataArray* second = after->GetPointData()->GetScalars();
+  // ReadWindow's pixels: RGBA floats.
+  vtkFloatArray* first = vtkFloatArray::SafeDownCast(before->GetPointData()->GetScalars());
+  vtkFloatArray* second = vtkFloatArray::SafeDownCast(after->GetPointData()->GetScalars());
   for (vtkIdType i = 0; i < first->GetNumberOfValues(); ++i)
   {
-    drift = std::max(drift,
-      std::abs(first->GetVariantValue(i).ToDouble() - second->GetVariantValue(i).ToDouble()));
+    drift =
+      std::max(drift, static_cast<double>(std::abs(first->GetValue(i) - second->GetValue(i))));
   }
   std::cout << "mapper geometry before and after a frame rebuilt from depth: largest difference "
             << drift << "\n";

@@ -276,11 +276,12 @@ void vtkPostFXBloomPass::Extract(
     }
     ostate->PopFramebufferBindings();
   }
-  if (vtkShaderProgram* program = this->PrefilterQuad->Use(renWin, vtkPostFXBloomPrefilterFS, this))
+  std::string source = vtkPostFXBloomPrefilterFS;
+  vtkShaderProgram::Substitute(source, "POSTFX_DARKEN_BY_OCCLUSION", occlusion ? "1" : "0");
+  if (vtkShaderProgram* program = this->PrefilterQuad->Use(renWin, source.c_str(), this))
   {
     color->Activate();
     program->SetUniformi("sceneColor", color->GetTextureUnit());
-    program->SetUniformi("darkenByOcclusion", occlusion ? 1 : 0);
     if (occlusion)
     {
       occlusion->Activate();

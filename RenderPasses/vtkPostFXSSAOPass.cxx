@@ -118,6 +118,7 @@ vtkPostFXSSAOPass::vtkPostFXSSAOPass()
   : OcclusionQuad(new vtkPostFXQuad)
   , BlurQuad(new vtkPostFXQuad)
   , CompositeQuad(new vtkPostFXQuad)
+  , FusedBloomCompositeQuad(new vtkPostFXQuad)
   , AccumulateQuad(new vtkPostFXQuad)
   , UpsampleQuad(new vtkPostFXQuad)
 {}
@@ -231,7 +232,8 @@ int vtkPostFXSSAOPass::GetInputs() const
 int vtkPostFXSSAOPass::GetNumberOfShaderBuilds() const
 {
   return this->OcclusionQuad->GetNumberOfBuilds() + this->BlurQuad->GetNumberOfBuilds() +
-    this->CompositeQuad->GetNumberOfBuilds() + this->AccumulateQuad->GetNumberOfBuilds() +
+    this->CompositeQuad->GetNumberOfBuilds() + this->FusedBloomCompositeQuad->GetNumberOfBuilds() +
+    this->AccumulateQuad->GetNumberOfBuilds() +
     this->UpsampleQuad->GetNumberOfBuilds();
 }
 
@@ -508,6 +510,12 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
   std::string source = vtkPostFXAOFS;
   vtkShaderProgram::Substitute(source, "//PostFX::AOMethod::Dec", *row.Shader);
   vtkShaderProgram::Substitute(source, "POSTFX_AO_READS_NORMALS", row.ReadsNormals ? "1" : "0");
+  // The sample counts are compile-time: a program per count (a setting, not
+  // a per-frame value), whose loops the compiler can unroll.
+  int directions = 0, steps = 0;
+  this->GetSampleCounts(directions, steps);
+  vtkShaderProgram::Substitute(source, "POSTFX_DIRECTION_COUNT", std::to_string(directions));
+  vtkShaderProgram::Substitute(source, "POSTFX_STEP_COUNT", std::to_string(steps));
   vtkPostFXStageTimer::Scope stage("ao.occlusion");
   vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source.c_str(), this);
   if (!program)
@@ -558,14 +566,10 @@ void vtkPostFXSSAOPass::SetMethodUniforms(vtkShaderProgram* program)
 
   int size[2];
   this->GetOcclusionSize(size);
-  int directions = 0, steps = 0;
-  this->GetSampleCounts(directions, steps);
   // Set only where the program has it (IsUniformUsed), silently otherwise.
+  // (The sample counts are compiled in: ComputeOcclusion.)
   auto setFloat = [program](const char* name, double value) {
     return !program->IsUniformUsed(name) || program->SetUniformf(name, static_cast<float>(value));
-  };
-  auto setInt = [program](const char* name, int value) {
-    return !program->IsUniformUsed(name) || program->SetUniformi(name, value);
   };
   auto setPair = [program](const char* name, double x, double y) {
     const float pair[2] = { static_cast<float>(x), static_cast<float>(y) };
@@ -574,9 +578,6 @@ void vtkPostFXSSAOPass::SetMethodUniforms(vtkShaderProgram* program)
   setFloat("bias", this->Bias);
   setFloat("scale", this->Scale);
   setFloat("falloff", 0.2); // docs/algorithms.md: fade over the last 20% of the radius
-  setInt("sliceCount", directions);
-  setInt("directionCount", directions);
-  setInt("stepCount", steps);
   setPair("viewportPixels", size[0], size[1]);
   setPair("randomTiling", static_cast<double>(size[0]) / RandomMapSize,
     static_cast<double>(size[1]) / RandomMapSize);
@@ -678,7 +679,17 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
   vtkTextureObject* bloom, double bloomStrength)
 {
   vtkPostFXStageTimer::Scope stage("ao.composite");
-  vtkShaderProgram* program = this->CompositeQuad->Use(renWin, vtkPostFXAOCompositeFS, this);
+  // Each option is compiled in or out (see the shader); a frame with a bloom
+  // and one without use two programs, so neither is rebuilt when bloom comes
+  // and goes.
+  const bool halfResolution = this->OcclusionStride() > 1;
+  std::string source = vtkPostFXAOCompositeFS;
+  vtkShaderProgram::Substitute(source, "POSTFX_HALF_RESOLUTION", halfResolution ? "1" : "0");
+  vtkShaderProgram::Substitute(
+    source, "POSTFX_OCCLUSION_ONLY", this->OutputMode == OcclusionOnly ? "1" : "0");
+  vtkShaderProgram::Substitute(source, "POSTFX_ADD_BLOOM", bloom ? "1" : "0");
+  vtkPostFXQuad* quad = bloom ? this->FusedBloomCompositeQuad.get() : this->CompositeQuad.get();
+  vtkShaderProgram* program = quad->Use(renWin, source.c_str(), this);
   if (!program)
   {
     return;
@@ -693,9 +704,6 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
   occlusion->Activate();
   program->SetUniformi("sceneColor", color->GetTextureUnit());
   program->SetUniformi("sceneDepth", depth->GetTextureUnit());
-  program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
-  program->SetUniformi("occlusionOnly", this->OutputMode == OcclusionOnly ? 1 : 0);
-  program->SetUniformi("addBloom", bloom ? 1 : 0);
   if (bloom)
   {
     bloom->Activate();
@@ -703,9 +711,16 @@ void vtkPostFXSSAOPass::CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtk
     program->SetUniformf("bloomStrength", static_cast<float>(bloomStrength));
   }
   this->SetGBufferReadUniforms(program, viewDepth);
-  this->SetHalfResolutionReadUniforms(program);
+  if (halfResolution)
+  {
+    this->SetHalfResolutionReadUniforms(program);
+  }
+  else
+  {
+    program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
+  }
 
-  this->CompositeQuad->DrawOutput(s);
+  quad->DrawOutput(s);
 
   if (bloom)
   {
@@ -764,6 +779,7 @@ void vtkPostFXSSAOPass::ReleaseEffectResources(vtkWindow* w)
   this->OcclusionQuad->ReleaseGraphicsResources(w);
   this->BlurQuad->ReleaseGraphicsResources(w);
   this->CompositeQuad->ReleaseGraphicsResources(w);
+  this->FusedBloomCompositeQuad->ReleaseGraphicsResources(w);
   this->AccumulateQuad->ReleaseGraphicsResources(w);
   this->UpsampleQuad->ReleaseGraphicsResources(w);
   vtkPostFXQuad::ReleaseAndDelete(this->EffectFrameBuffer, w);

@@ -423,6 +423,7 @@ protected:
   std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
   std::unique_ptr<vtkPostFXQuad> BlurQuad;
   std::unique_ptr<vtkPostFXQuad> CompositeQuad;
+  std::unique_ptr<vtkPostFXQuad> FusedBloomCompositeQuad; // the composite that adds a bloom
   std::unique_ptr<vtkPostFXQuad> AccumulateQuad;
   std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
 

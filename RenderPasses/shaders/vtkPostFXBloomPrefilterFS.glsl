@@ -7,8 +7,12 @@
 in vec2 texCoord;
 //VTK::Output::Dec
 uniform sampler2D sceneColor;
-uniform sampler2D occlusionMap; // fused into the AO pass: its occlusion (same size)
-uniform int darkenByOcclusion;  // 1: the color is the AO-darkened scene color
+#if POSTFX_DARKEN_BY_OCCLUSION
+// Fused into the AO pass: its occlusion (same size) darkens the color, as the
+// AO composite does. Compile-time (vtkPostFXBloomPass::Extract), as llvmpipe
+// would fetch it in an untaken branch too.
+uniform sampler2D occlusionMap;
+#endif
 uniform float threshold; // luminance
 uniform float knee;      // width of the soft knee, luminance units
 
@@ -40,10 +44,9 @@ void main()
   {
     ivec2 texel = min(source + ivec2(i & 1, i >> 1), last);
     vec3 color = max(texelFetch(sceneColor, texel, 0).rgb, vec3(0.0));
-    if (darkenByOcclusion == 1)
-    {
-      color *= 1.0 - texelFetch(occlusionMap, texel, 0).r; // as the AO composite writes it
-    }
+#if POSTFX_DARKEN_BY_OCCLUSION
+    color *= 1.0 - texelFetch(occlusionMap, texel, 0).r; // as the AO composite writes it
+#endif
     vec3 bright = aboveThreshold(color);
     anyLight = anyLight || luminance(bright) > 0.0;
     float weight = 1.0 / (1.0 + luminance(bright));

@@ -7,8 +7,10 @@
 // fraction of blocked rays estimates the same quantity as the ray-traced
 // reference.
 uniform float bias;          // start offset along the normal, in radii
-uniform int directionCount;
-uniform int stepCount;
+// Sample counts are compile-time (vtkPostFXSSAOPass::ComputeOcclusion): fixed
+// trip counts let the compiler unroll the loops.
+const int directionCount = POSTFX_DIRECTION_COUNT;
+const int stepCount = POSTFX_STEP_COUNT;
 uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
 
 float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)

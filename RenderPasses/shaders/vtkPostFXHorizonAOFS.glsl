@@ -9,8 +9,10 @@
 // the hemisphere seen within the radius. Samples beyond the radius fade toward
 // the tangent plane instead of occluding, so distant geometry leaves no halo.
 uniform float falloff;       // fraction of the radius over which samples fade out
-uniform int sliceCount;
-uniform int stepCount;
+// Sample counts are compile-time (vtkPostFXSSAOPass::ComputeOcclusion): fixed
+// trip counts let the compiler unroll the loops.
+const int sliceCount = POSTFX_DIRECTION_COUNT;
+const int stepCount = POSTFX_STEP_COUNT;
 uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
 
 float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)

@@ -6,6 +6,7 @@ set(classes
   vtkPostFXSSAOPass)
 
 set(nowrap_classes
+  vtkPostFXLuminanceBound
   vtkPostFXMath
   vtkPostFXQuad
   vtkPostFXStageTimer)

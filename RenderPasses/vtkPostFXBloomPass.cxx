@@ -7,6 +7,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXLuminanceBound.h"
 #include "vtkPostFXQuad.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkPostFXStageTimer.h"
@@ -24,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkPostFXBloomPass);
 
@@ -79,6 +81,9 @@ void vtkPostFXBloomPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Knee: " << this->Knee << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "SeedTapSpacing: " << this->SeedTapSpacing << "\n";
+  os << indent << "UseLuminanceBound: " << (this->UseLuminanceBound ? "On" : "Off") << "\n";
+  os << indent << "LastLuminanceBound: " << this->LastLuminanceBound << "\n";
+  os << indent << "NumberOfFramesDarkByBound: " << this->NumberOfFramesDarkByBound << "\n";
   os << indent << "FuseWithAO: " << (this->FuseWithAO ? "On" : "Off") << "\n";
   os << indent << "NumberOfFusedFrames: " << this->NumberOfFusedFrames << "\n";
   os << indent << "NumberOfSkippedChains: " << this->NumberOfSkippedChains << " of "
@@ -203,6 +208,28 @@ void vtkPostFXBloomPass::CollectQuery(bool wait)
 //------------------------------------------------------------------------------
 bool vtkPostFXBloomPass::NeedsCapture(const vtkRenderState* s)
 {
+  this->DarkByBound = false;
+  if (this->Method == MipChain)
+  {
+    // Only a delegate that draws nothing but the props is bounded by them.
+    this->LastLuminanceBound = vtkPostFXLuminanceBound::DrawsOnlyProps(this->DelegatePass)
+      ? vtkPostFXLuminanceBound::Compute(
+          s->GetRenderer(), s->GetPropArray(), s->GetPropArrayCount())
+      : std::numeric_limits<double>::infinity();
+    // The extraction keeps luminance above Threshold x (1 - Knee); the margin
+    // covers the GPU's rounding of the shading the bound follows.
+    const double kept = this->Threshold * (1.0 - this->Knee);
+    this->DarkByBound = this->UseLuminanceBound && this->LastLuminanceBound < 0.999 * kept;
+  }
+  if (this->DarkByBound)
+  {
+    ++this->NumberOfFramesDarkByBound;
+    // A frame the bound cannot prove dark then runs the whole chain at once
+    // (no frame of lag): forget any older test's answer.
+    this->QueryPending = false;
+    this->NothingBrightLastFrame = false;
+    return false;
+  }
   auto* ao = vtkPostFXSSAOPass::SafeDownCast(this->DelegatePass);
   if (this->Method == MipChain && this->FuseWithAO && ao && ao->CanFuseBloom(s))
   {
@@ -223,6 +250,10 @@ bool vtkPostFXBloomPass::NeedsCapture(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 void vtkPostFXBloomPass::RenderedWithoutCapture(const vtkRenderState* s)
 {
+  if (this->DarkByBound)
+  {
+    return; // nothing can bloom: nothing to test either
+  }
   if (this->Fused)
   {
     this->Fused = false;

@@ -139,6 +139,29 @@ public:
 
   ///@{
   /**
+   * MipChain: before any GPU test, bound on the CPU the brightest pixel the
+   * frame can have from its lights, materials and background
+   * (vtkPostFXLuminanceBound: VTK's Phong model; volumes, PBR, custom shader
+   * code and other props it does not model give no bound). Where the bound is
+   * below the start of the threshold's knee, Threshold x (1 - Knee), nothing
+   * can bloom and the pass does nothing at all: no capture, no test, no chain;
+   * the delegate draws straight to the window. Default on. Turn it off where
+   * a mapper's own shader replacements or shader callbacks can brighten
+   * colors beyond the property's (the bound does not see those).
+   */
+  vtkSetMacro(UseLuminanceBound, bool);
+  vtkGetMacro(UseLuminanceBound, bool);
+  vtkBooleanMacro(UseLuminanceBound, bool);
+  ///@}
+
+  /** Frames in which the luminance bound proved nothing bright (bloom did nothing). */
+  vtkGetMacro(NumberOfFramesDarkByBound, int);
+
+  /** The last frame's luminance bound (infinity where it could not tell; MipChain only). */
+  vtkGetMacro(LastLuminanceBound, double);
+
+  ///@{
+  /**
    * MipChain directly over a vtkPostFXSSAOPass at full resolution: fold the
    * bloom into the AO pass's composite instead of capturing the AO pass's
    * output and compositing again (see the class comment). Default on.
@@ -213,6 +236,10 @@ protected:
   unsigned int BrightQuery = 0;        // GL_ANY_SAMPLES_PASSED on the extraction
   bool QueryPending = false;
   bool NothingBrightLastFrame = false; // the last answer of the query
+  bool UseLuminanceBound = true;
+  bool DarkByBound = false; // this frame: the bound proved nothing bright
+  int NumberOfFramesDarkByBound = 0;
+  double LastLuminanceBound = 0.0;
   int LastInnerCapture = -1;           // inner scene G-buffer capture last tested
   int NumberOfSkippedChains = 0;
   int NumberOfCountedChains = 0;

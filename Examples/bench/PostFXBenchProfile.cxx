@@ -31,20 +31,19 @@ namespace
 {
 using namespace PostFXBench;
 
-// The scene pass of a chain, its render charged to the stage "scene".
-class SceneStagePass : public vtkRenderPass
+// The scene pass of a chain, its render charged to the stage "scene". A
+// vtkRenderStepsPass still (it draws the props and nothing else), so bloom's
+// luminance bound applies as over the plain scene.
+class SceneStagePass : public vtkRenderStepsPass
 {
 public:
   static SceneStagePass* New();
-  vtkTypeMacro(SceneStagePass, vtkRenderPass);
+  vtkTypeMacro(SceneStagePass, vtkRenderStepsPass);
   void Render(const vtkRenderState* s) override
   {
     vtkPostFXStageTimer::Scope stage("scene");
-    this->Steps->Render(s);
-    this->NumberOfRenderedProps = this->Steps->GetNumberOfRenderedProps();
+    this->Superclass::Render(s);
   }
-  void ReleaseGraphicsResources(vtkWindow* w) override { this->Steps->ReleaseGraphicsResources(w); }
-  vtkNew<vtkRenderStepsPass> Steps;
 };
 vtkStandardNewMacro(SceneStagePass);
 
@@ -56,7 +55,8 @@ struct Chain
   std::function<vtkSmartPointer<vtkRenderPass>(vtkRenderPass* scene, double radius)> Make;
 };
 
-vtkSmartPointer<vtkRenderPass> Facade(vtkRenderPass* scene, double radius, bool reuse, bool dark)
+vtkSmartPointer<vtkRenderPass> Facade(
+  vtkRenderPass* scene, double radius, bool reuse, bool dark, bool luminanceBound = true)
 {
   vtkNew<vtkPostFXPass> facade;
   facade->SetScenePass(scene);
@@ -67,6 +67,7 @@ vtkSmartPointer<vtkRenderPass> Facade(vtkRenderPass* scene, double radius, bool 
     facade->GetBloomPass()->SetThreshold(2.0);
     facade->GetBloomPass()->SetKnee(0.0);
   }
+  facade->GetBloomPass()->SetUseLuminanceBound(luminanceBound);
   return facade.Get();
 }
 
@@ -104,6 +105,11 @@ std::vector<Chain> Chains()
     } });
   chains.push_back({ "ao+bloom-dark", "vtkPostFXPass defaults, nothing bright, AO recomputed", true,
     [](vtkRenderPass* scene, double radius) { return Facade(scene, radius, false, true); } });
+  // The same without the luminance bound (which proves this scene dark on the
+  // CPU): the cost of the GPU's brightness test, for scenes the bound cannot prove.
+  chains.push_back({ "ao+bloom-dark-tested",
+    "vtkPostFXPass, nothing bright, AO recomputed, UseLuminanceBound off", true,
+    [](vtkRenderPass* scene, double radius) { return Facade(scene, radius, false, true, false); } });
   chains.push_back({ "ao-dark-reused", "vtkPostFXSSAOPass defaults, nothing bright, AO reused",
     true, [](vtkRenderPass* scene, double radius) {
       AOConfiguration c;

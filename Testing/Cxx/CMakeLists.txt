@@ -34,6 +34,7 @@ set(math_tests
   TestAOProgressiveConverges
   TestBloomBandCoefficients
   TestBloomFusedIntoAO
+  TestBloomLuminanceBound
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint
   TestGBufferInputs

@@ -92,6 +92,9 @@ int TestBloomFusedIntoAO(int, char*[])
   renderer->SetPass(bloom);
   bloom->SetThreshold(5.0);
   bloom->SetKnee(0.0);
+  // The luminance bound would prove this dark on the CPU; this part is about
+  // the GPU's test (the bound: TestBloomLuminanceBound).
+  bloom->UseLuminanceBoundOff();
   window->Render(); // the last answer was bright: blooms (nothing), tests
   bloom->CollectStatistics();
   window->Render(); // the last answer: nothing bright

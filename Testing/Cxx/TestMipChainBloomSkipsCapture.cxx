@@ -31,6 +31,9 @@ int TestMipChainBloomSkipsCapture(int, char*[])
   vtkNew<vtkPostFXBloomPass> bloom;
   bloom->SetThreshold(5.0); // the lamp (4, 2.6, 1) is below: nothing blooms
   bloom->SetKnee(0.0);
+  // The luminance bound would prove this scene dark before any capture: this
+  // test is about the GPU's test (the bound: TestBloomLuminanceBound).
+  bloom->UseLuminanceBoundOff();
   bloom->SetDelegatePass(ao);
   bloom->FuseWithAOOff();
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 160, 120);

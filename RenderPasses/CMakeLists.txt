@@ -20,6 +20,7 @@ set(shaders
   vtkPostFXAOHalfResolutionReadFS
   vtkPostFXAORandomMapFS
   vtkPostFXAOUpsampleFS
+  vtkPostFXBloomBrightnessTestFS
   vtkPostFXBloomCompositeFS
   vtkPostFXBloomDownsampleFS
   vtkPostFXBloomPrefilterFS

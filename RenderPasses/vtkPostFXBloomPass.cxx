@@ -17,6 +17,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkPostFXBloomBrightnessTestFS.h"
 #include "vtkPostFXBloomCompositeFS.h"
 #include "vtkPostFXBloomDownsampleFS.h"
 #include "vtkPostFXBloomPrefilterFS.h"
@@ -55,6 +56,7 @@ void Texel(vtkTextureObject* tex, float texel[2])
 vtkPostFXBloomPass::vtkPostFXBloomPass()
   : SeedQuad(new vtkPostFXQuad)
   , PrefilterQuad(new vtkPostFXQuad)
+  , BrightnessTestQuad(new vtkPostFXQuad)
   , DownsampleQuad(new vtkPostFXQuad)
   , UpsampleQuad(new vtkPostFXQuad)
   , CompositeQuad(new vtkPostFXQuad)
@@ -94,8 +96,9 @@ void vtkPostFXBloomPass::PrintSelf(ostream& os, vtkIndent indent)
 int vtkPostFXBloomPass::GetNumberOfShaderBuilds() const
 {
   int builds = 0;
-  for (auto* quad : { this->SeedQuad.get(), this->PrefilterQuad.get(), this->DownsampleQuad.get(),
-         this->UpsampleQuad.get(), this->CompositeQuad.get() })
+  for (auto* quad : { this->SeedQuad.get(), this->PrefilterQuad.get(),
+         this->BrightnessTestQuad.get(), this->DownsampleQuad.get(), this->UpsampleQuad.get(),
+         this->CompositeQuad.get() })
   {
     builds += quad->GetNumberOfBuilds();
   }
@@ -277,7 +280,7 @@ void vtkPostFXBloomPass::RenderedWithoutCapture(const vtkRenderState* s)
   int size[2];
   scene->GetSize(size);
   this->AllocateChain(renWin, size[0], size[1], this->GetNumberOfLevels(size[0], size[1]));
-  this->Extract(renWin, scene->GetColorTexture());
+  this->TestBrightness(renWin, scene->GetColorTexture());
 }
 
 //------------------------------------------------------------------------------
@@ -330,6 +333,54 @@ void vtkPostFXBloomPass::Extract(
     }
     color->Deactivate();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXBloomPass::TestBrightness(
+  vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, vtkTextureObject* occlusion)
+{
+  vtkPostFXStageTimer::Scope stage("bloom.test");
+  // A fragment per 4x4 block, nothing written: a sixteenth of the fragments of
+  // the extraction, none of its clears or its writes (docs/benchmarks.md).
+  const int block = 4;
+  std::string source = vtkPostFXBloomBrightnessTestFS;
+  vtkShaderProgram::Substitute(source, "POSTFX_BLOCK", std::to_string(block));
+  vtkShaderProgram::Substitute(source, "POSTFX_DARKEN_BY_OCCLUSION", occlusion ? "1" : "0");
+  vtkShaderProgram* program = this->BrightnessTestQuad->Use(renWin, source.c_str(), this);
+  if (!program)
+  {
+    return;
+  }
+  color->Activate();
+  program->SetUniformi("sceneColor", color->GetTextureUnit());
+  if (occlusion)
+  {
+    occlusion->Activate();
+    program->SetUniformi("occlusionMap", occlusion->GetTextureUnit());
+  }
+  program->SetUniformf("kneeStart", static_cast<float>(this->Threshold * (1.0 - this->Knee)));
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  this->ChainFrameBuffer->Bind();
+  this->ChainFrameBuffer->AddColorAttachment(0, this->Down[0]); // bound, never written
+  this->ChainFrameBuffer->ActivateDrawBuffers(1);
+  {
+    vtkOpenGLState::ScopedglColorMask colorMaskSaver(ostate);
+    ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, this->BrightQuery);
+    // ceil(size / 4) fits the half-resolution level for any size of 2 or more.
+    this->BrightnessTestQuad->DrawWithoutTests(ostate,
+      (static_cast<int>(color->GetWidth()) + block - 1) / block,
+      (static_cast<int>(color->GetHeight()) + block - 1) / block);
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+  }
+  this->QueryPending = true;
+  ostate->PopFramebufferBindings();
+  if (occlusion)
+  {
+    occlusion->Deactivate();
+  }
+  color->Deactivate();
 }
 
 //------------------------------------------------------------------------------
@@ -451,11 +502,12 @@ vtkTextureObject* vtkPostFXBloomPass::RenderFusedChain(vtkOpenGLRenderWindow* re
   this->LastTestInputsTime = inputsTime;
   // As unfused: after a frame known to have nothing bright, only the test runs.
   const bool add = this->QueryPending || !this->NothingBrightLastFrame;
-  this->Extract(renWin, color, occlusion);
   if (!add)
   {
+    this->TestBrightness(renWin, color, occlusion);
     return nullptr;
   }
+  this->Extract(renWin, color, occlusion);
   this->RenderChain(renWin, levels);
   strength = this->Strength / levels;
   return levels > 1 ? this->Up[0] : this->Down[0];
@@ -464,8 +516,9 @@ vtkTextureObject* vtkPostFXBloomPass::RenderFusedChain(vtkOpenGLRenderWindow* re
 //------------------------------------------------------------------------------
 void vtkPostFXBloomPass::ReleaseEffectResources(vtkWindow* w)
 {
-  for (auto* quad : { this->SeedQuad.get(), this->PrefilterQuad.get(), this->DownsampleQuad.get(),
-         this->UpsampleQuad.get(), this->CompositeQuad.get() })
+  for (auto* quad : { this->SeedQuad.get(), this->PrefilterQuad.get(),
+         this->BrightnessTestQuad.get(), this->DownsampleQuad.get(), this->UpsampleQuad.get(),
+         this->CompositeQuad.get() })
   {
     quad->ReleaseGraphicsResources(w);
   }

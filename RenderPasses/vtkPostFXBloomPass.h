@@ -208,6 +208,9 @@ protected:
   void RenderedWithoutCapture(const vtkRenderState* s) override;
   void Extract(
     vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, vtkTextureObject* occlusion = nullptr);
+  // Only whether anything is bright (the query), for frames that add no bloom.
+  void TestBrightness(
+    vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, vtkTextureObject* occlusion = nullptr);
   void RenderChain(vtkOpenGLRenderWindow* renWin, int levels);
   void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
   const char* GetCaptureStageName() const override { return "bloom.capture"; }
@@ -227,6 +230,7 @@ protected:
 
   std::unique_ptr<vtkPostFXQuad> SeedQuad;
   std::unique_ptr<vtkPostFXQuad> PrefilterQuad;
+  std::unique_ptr<vtkPostFXQuad> BrightnessTestQuad;
   std::unique_ptr<vtkPostFXQuad> DownsampleQuad;
   std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
   std::unique_ptr<vtkPostFXQuad> CompositeQuad;

@@ -32,7 +32,7 @@ set(chain_ao-dark ${ao_stages})
 # Nothing bright: the luminance bound proves it on the CPU, bloom runs nothing;
 # without the bound, the GPU's brightness test runs and nothing more.
 set(chain_ao+bloom-dark ${ao_stages})
-set(chain_ao+bloom-dark-tested ${ao_stages} bloom.extract)
+set(chain_ao+bloom-dark-tested ${ao_stages} bloom.test)
 set(chain_ao-dark-reused scene ao.capture ao.composite total)
 foreach (chain ao horizon-high bloom ao+bloom ao+bloom-reused ao-dark ao+bloom-dark
     ao+bloom-dark-tested ao-dark-reused ao+bloom-dark-reused)

@@ -42,6 +42,18 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
   float radius2 = radius * radius;
   float inverseFalloff2 = 1.0 / max(2.0 * falloff * radius2, 1e-30);
   float inverseStepCount = 1.0 / float(stepCount);
+  // Quadratic spacing, denser near the centre where occluders matter most:
+  // the same distances on every slice and side.
+  float stepPixels[stepCount];
+  for (int i = 0; i < stepCount; ++i)
+  {
+    float t = (float(i) + stepNoise) * inverseStepCount;
+    stepPixels[i] = max(t * t * radiusPixels, 1.0);
+  }
+  // viewPosition() at texel p is (p * pixelToXY + xyOrigin) scaled by the
+  // depth (perspective): its per-pixel terms, out of the march.
+  vec2 pixelToXY = 2.0 / (gbufferPixels * projectionScaleDepth.xy);
+  vec2 xyOrigin = (1.0 / gbufferPixels - 1.0 + projectionCenter) / projectionScaleDepth.xy;
 
   // Ratio of sums: each slice's visibility over its unoccluded value. The
   // paper's plain mean of slices is unbiased only over all slice angles; with
@@ -92,9 +104,7 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
       float best = 1.0; // the tangent plane's own horizon
       for (int i = 0; i < stepCount; ++i)
       {
-        // Quadratic spacing: denser near the centre where occluders matter most.
-        float t = (float(i) + stepNoise) * inverseStepCount;
-        vec2 samplePixel = floor(centerPixel + sideSign * direction * max(t * t * radiusPixels, 1.0));
+        vec2 samplePixel = floor(centerPixel + sideSign * direction * stepPixels[i]);
         if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= gbufferPixels.x ||
           samplePixel.y >= gbufferPixels.y)
         {
@@ -105,7 +115,10 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
         {
           continue;
         }
-        vec3 toSample = viewPosition((samplePixel + 0.5) / gbufferPixels, sampleDepth) - position;
+        float sampleDistance = linearDepth(sampleDepth);
+        vec2 sampleXY = samplePixel * pixelToXY + xyOrigin;
+        vec3 toSample = vec3(projectionParallel == 1 ? sampleXY : sampleXY * sampleDistance,
+                          -sampleDistance) - position;
         float distance2 = dot(toSample, toSample);
         float up = dot(toSample, normal) * inverseProjectedLength;
         // Below, on, or (by rounding) just above the tangent plane: no horizon.

@@ -4,6 +4,8 @@
 #include "PostFXMeshReader.h"
 
 #include "vtkActor.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCubeSource.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -42,19 +44,47 @@ long PostFXBench::CountTriangles(vtkRenderer* renderer)
 }
 
 //------------------------------------------------------------------------------
+std::vector<std::string> PostFXBench::SceneNames()
+{
+  return { "default", "bunny", "horse", "human", "boxes" };
+}
+
+namespace
+{
+// Boxes on a floor: two that touch (concave vertical corners), a tall one, a
+// flat one, and a small one on top of the largest (a box base off the floor).
+vtkSmartPointer<vtkPolyData> Boxes()
+{
+  const double boxes[][6] = {
+    { -1.6, -0.4, 0.0, 0.9, -0.6, 0.6 },  // large
+    { -0.4, 0.3, 0.0, 0.6, 0.2, 0.9 },    // touching it: an L of walls
+    { 0.8, 1.2, 0.0, 1.6, -0.9, -0.5 },   // tall
+    { 0.6, 1.6, 0.0, 0.25, 0.4, 1.2 },    // flat
+    { -1.3, -0.8, 0.9, 1.3, -0.3, 0.2 },  // on the large one
+  };
+  vtkNew<vtkAppendPolyData> append;
+  for (const auto& b : boxes)
+  {
+    vtkNew<vtkCubeSource> cube; // per-face points: flat normals
+    cube->SetBounds(b[0], b[1], b[2], b[3], b[4], b[5]);
+    append->AddInputConnection(cube->GetOutputPort());
+  }
+  append->Update();
+  return append->GetOutput();
+}
+}
+
+//------------------------------------------------------------------------------
 std::vector<PostFXBench::Scene> PostFXBench::Scenes(const Settings& settings)
 {
-  std::vector<Scene> scenes;
+  std::vector<std::string> wanted = settings.OnlyScenes;
+  if (wanted.empty())
   {
-    Scene s;
-    s.Name = "default";
-    s.Renderer = vtkSmartPointer<vtkRenderer>::New();
-    s.Radius = PostFXDemo::BuildDefaultScene(s.Renderer);
-    scenes.push_back(s);
-  }
-  if (settings.Quick)
-  {
-    return scenes;
+    wanted = { "default" };
+    if (!settings.Quick)
+    {
+      wanted.insert(wanted.end(), { "bunny", "horse", "human" });
+    }
   }
   struct MeshScene
   {
@@ -62,21 +92,43 @@ std::vector<PostFXBench::Scene> PostFXBench::Scenes(const Settings& settings)
     const char* File;
     int Up;
   };
-  for (const MeshScene& m : { MeshScene{ "bunny", "meshes/bunny.ply", 1 },
-         MeshScene{ "horse", "meshes/horse.vtp", 2 }, MeshScene{ "human", "meshes/Human.vtp", 2 } })
+  const MeshScene meshes[] = { { "bunny", "meshes/bunny.ply", 1 },
+    { "horse", "meshes/horse.vtp", 2 }, { "human", "meshes/Human.vtp", 2 } };
+  std::vector<Scene> scenes;
+  for (const std::string& name : wanted)
   {
-    std::string problem;
-    vtkSmartPointer<vtkPolyData> mesh = PostFXDemo::ReadMesh(settings.Data + "/" + m.File, problem);
-    if (!mesh)
-    {
-      std::cerr << "postfx-bench: skipping " << m.Name << " (" << problem << ")\n";
-      continue;
-    }
     Scene s;
-    s.Name = m.Name;
+    s.Name = name;
     s.Renderer = vtkSmartPointer<vtkRenderer>::New();
-    s.Radius = PostFXDemo::BuildMeshScene(s.Renderer, mesh, m.Up);
-    scenes.push_back(s);
+    if (name == "default")
+    {
+      s.Radius = PostFXDemo::BuildDefaultScene(s.Renderer);
+    }
+    else if (name == "boxes")
+    {
+      s.Radius = PostFXDemo::BuildMeshScene(s.Renderer, Boxes(), 1);
+    }
+    for (const MeshScene& m : meshes)
+    {
+      if (name != m.Name)
+      {
+        continue;
+      }
+      std::string problem;
+      vtkSmartPointer<vtkPolyData> mesh =
+        PostFXDemo::ReadMesh(settings.Data + "/" + m.File, problem);
+      if (!mesh)
+      {
+        std::cerr << "postfx-bench: skipping " << m.Name << " (" << problem << ")\n";
+        s.Renderer = nullptr;
+        break;
+      }
+      s.Radius = PostFXDemo::BuildMeshScene(s.Renderer, mesh, m.Up);
+    }
+    if (s.Renderer)
+    {
+      scenes.push_back(s);
+    }
   }
   return scenes;
 }

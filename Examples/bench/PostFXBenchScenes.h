@@ -35,6 +35,14 @@ long CountTriangles(vtkRenderer* renderer);
 /** The default scene, and unless --quick the sample meshes that can be read. */
 std::vector<Scene> Scenes(const Settings& settings);
 
+/**
+ * The names --scenes accepts: the four benchmark scenes (default, bunny,
+ * horse, human) and "boxes", boxes on a floor (vertical walls, concave
+ * corners, a box on a box), held out of every default run: the scene the
+ * Horizon tuning never saw (docs/benchmarks.md).
+ */
+std::vector<std::string> SceneNames();
+
 /** A floor and one sphere of about `triangles` triangles, for the scaling sweep. */
 Scene TriangleScene(long triangles);
 }

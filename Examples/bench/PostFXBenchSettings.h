@@ -45,6 +45,9 @@ struct Settings
   // --methods: only these configurations ("Method Preset", comma-separated),
   // no triangle sweep and no effects: a quick look at a few methods.
   std::vector<std::string> OnlyMethods;
+  // --scenes: only these scenes (of SceneNames()), e.g. the held-out "boxes",
+  // which no default run includes; empty: the four benchmark scenes.
+  std::vector<std::string> OnlyScenes;
   int ProgressiveFrames = 32;
   int ProgressiveReferenceRays = 1024; // its own noise floor must sit below the curves
 };

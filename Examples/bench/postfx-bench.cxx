@@ -2,7 +2,8 @@
 // reference, with VTK's own vtkSSAOPass as the yardstick, all in one process.
 //
 //   postfx-bench [--quick] [--images] [--effects-only | --progressive-only | --profile |
-//                --methods 'Method Preset,...'] [--rounds N] --output DIR [--data DIR]
+//                --methods 'Method Preset,...'] [--scenes 'name,...'] [--rounds N]
+//                --output DIR [--data DIR]
 //   postfx-bench --list-methods | --help
 //
 // Writes DIR/results.csv and PNG charts: pareto-<scene>.png (AO time against
@@ -38,6 +39,7 @@
 #include "PostFXBenchEffects.h"
 #include "PostFXBenchPresetSearch.h"
 #include "PostFXBenchProfile.h"
+#include "PostFXBenchScenes.h"
 #include "PostFXBenchProgressive.h"
 #include "PostFXBenchSettings.h"
 #include "PostFXBenchSweep.h"
@@ -45,6 +47,8 @@
 #include "vtkNew.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderWindow.h"
+
+#include <algorithm>
 
 #include <cstdlib>
 #include <filesystem>
@@ -58,11 +62,13 @@ namespace
 const char* const UsageText =
   "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
   "                    --profile | --preset-search | --methods 'Method Preset,...']\n"
-  "                    [--rounds N] --output DIR [--data DIR]\n"
+  "                    [--scenes 'name,...'] [--rounds N] --output DIR [--data DIR]\n"
   "       postfx-bench --list-methods | --help\n"
   "  --rounds N  rounds of the sweep's AO timing: the configurations of a scene\n"
   "              and size take turns N times, 5 timed (plain, AO) pairs a turn\n"
-  "              (default 3; --quick: 1 round of 3 pairs)\n";
+  "              (default 3; --quick: 1 round of 3 pairs)\n"
+  "  --scenes L  only these scenes (comma-separated): default, bunny, horse,\n"
+  "              human (the four of a default run) and boxes (held out)\n";
 
 int Usage(const std::string& problem)
 {
@@ -121,6 +127,20 @@ int main(int argc, char* argv[])
       for (std::string name; std::getline(list, name, ',');)
       {
         settings.OnlyMethods.push_back(name);
+      }
+    }
+    else if (flag == "--scenes" && i + 1 < argc)
+    {
+      std::stringstream list(argv[++i]);
+      const std::vector<std::string> known = PostFXBench::SceneNames();
+      for (std::string name; std::getline(list, name, ',');)
+      {
+        if (std::find(known.begin(), known.end(), name) == known.end())
+        {
+          return Usage("--scenes: no scene '" + name +
+            "' (default, bunny, horse, human, boxes)");
+        }
+        settings.OnlyScenes.push_back(name);
       }
     }
     else if (flag == "--rounds" && i + 1 < argc)

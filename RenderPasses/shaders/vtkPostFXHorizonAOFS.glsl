@@ -6,9 +6,17 @@
 // then integrated in closed form (their eq. 10) about the normal projected
 // into the slice. The mean over slices estimates the same quantity as the
 // ray-traced reference (vtkPostFXReferenceAO): the cosine-weighted fraction of
-// the hemisphere seen within the radius. Samples beyond the radius fade toward
+// the hemisphere seen within the radius. Samples beyond the reach fade toward
 // the tangent plane instead of occluding, so distant geometry leaves no halo.
 uniform float falloff;       // fraction of the radius over which samples fade out
+// Two model terms tuned against the ray-traced reference on the training scenes
+// (default, bunny) and checked on held-out ones (horse, human, boxes):
+// docs/algorithms.md, "Horizon's tuned terms". The screen sees no hidden
+// geometry (a sphere's underside near its contact with the floor), so the
+// horizon is searched out to 1.3 R with the fade centred there; the steps are
+// spaced as t^1.5 (between the even and the quadratic spacing).
+const float reach = 1.3;
+const float stepExponent = 1.5;
 // Sample counts are compile-time (vtkPostFXSSAOPass::ComputeOcclusion): fixed
 // trip counts let the compiler unroll the loops.
 const int sliceCount = POSTFX_DIRECTION_COUNT;
@@ -39,16 +47,16 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
     float(frameIndex) * R2);
   float sliceNoise = noise.x;
   float stepNoise = noise.y;
-  float radius2 = radius * radius;
+  float radius2 = radius * radius * reach * reach;
   float inverseFalloff2 = 1.0 / max(2.0 * falloff * radius2, 1e-30);
   float inverseStepCount = 1.0 / float(stepCount);
-  // Quadratic spacing, denser near the centre where occluders matter most:
-  // the same distances on every slice and side.
+  // Denser near the centre, where occluders matter most: the same distances
+  // on every slice and side.
   float stepPixels[stepCount];
   for (int i = 0; i < stepCount; ++i)
   {
     float t = (float(i) + stepNoise) * inverseStepCount;
-    stepPixels[i] = max(t * t * radiusPixels, 1.0);
+    stepPixels[i] = max(pow(t, stepExponent) * reach * radiusPixels, 1.0);
   }
   // viewPosition() at texel p is (p * pixelToXY + xyOrigin) scaled by the
   // depth (perspective): its per-pixel terms, out of the march.
@@ -130,8 +138,8 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
         }
         float along = sideSign * dot(toSample, tangentPlus);
         float sampleCos = along * inversesqrt(along * along + up * up);
-        // Fade samples around the radius toward the tangent plane, linear in
-        // the squared distance (no square root): from 1 at 0.89 R to 0 at 1.1 R.
+        // Fade samples around the reach toward the tangent plane, linear in the
+        // squared distance (no square root): from 1 at 0.89 to 0 at 1.1 of it.
         float weight = clamp((radius2 - distance2) * inverseFalloff2 + 0.5, 0.0, 1.0);
         best = min(best, mix(1.0, sampleCos, weight));
       }

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(PostFXUnitTests
   TestPostFXBounds.cxx
   TestPostFXImageError.cxx
+  TestPostFXLuminanceBound.cxx
   TestPostFXMath.cxx
   TestPostFXParameters.cxx
   TestPostFXReferenceAO.cxx

@@ -215,6 +215,8 @@ TEST(PostFXParameters, BloomDefaultsAndClamps)
   EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 1.0);
   EXPECT_DOUBLE_EQ(bloom->GetKnee(), 0.5);
   EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.1);
+  EXPECT_TRUE(bloom->GetUseLuminanceBound());
+  EXPECT_EQ(bloom->GetNumberOfFramesDarkByBound(), 0);
   bloom->SetThreshold(-1.0);
   EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 0.0);
   bloom->SetKnee(2.0);

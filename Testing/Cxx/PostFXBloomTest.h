@@ -42,6 +42,20 @@ inline vtkSmartPointer<vtkImageData> BloomPattern(
 }
 
 /**
+ * The HDR color a PostFX pass captured in its last frame (RGBA floats, rows
+ * from the bottom): its G-buffer's color target read back.
+ */
+inline std::vector<float> CapturedColor(vtkPostFXEffectPass* pass)
+{
+  vtkTextureObject* color = pass->GetGBuffer()->GetColorTexture();
+  std::vector<float> pixels(static_cast<size_t>(color->GetWidth()) * color->GetHeight() * 4);
+  color->Activate();
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, pixels.data());
+  color->Deactivate();
+  return pixels;
+}
+
+/**
  * MipChain-bloom `pattern` (configured by `setup`) in a size x size window and
  * return the HDR result (RGBA floats), captured by an outer PostFX pass whose
  * G-buffer color target is RGBA16F (a seed bloom of strength 0, which always
@@ -67,11 +81,7 @@ inline std::vector<float> BloomPatternHDR(PatternPass* pattern, int size,
   capture->SetDelegatePass(bloom);
   renderer->SetPass(capture);
   window->Render();
-  std::vector<float> pixels(static_cast<size_t>(size) * size * 4);
-  vtkTextureObject* color = capture->GetGBuffer()->GetColorTexture();
-  color->Activate();
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, pixels.data());
-  color->Deactivate();
+  std::vector<float> pixels = CapturedColor(capture);
   bloom->CollectStatistics();
   glErrors = CountGLErrors(window, "after HDR bloom");
   renderer->SetPass(nullptr);

@@ -59,11 +59,7 @@ double BrightestCapturedLuminance(vtkRenderer* renderer)
   renderer->SetPass(capture);
   renderer->ResetCameraClippingRange();
   window->Render();
-  std::vector<float> pixels(static_cast<size_t>(Size) * Size * 4);
-  vtkTextureObject* color = capture->GetGBuffer()->GetColorTexture();
-  color->Activate();
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, pixels.data());
-  color->Deactivate();
+  const std::vector<float> pixels = PostFXTest::CapturedColor(capture);
   renderer->SetPass(nullptr);
   capture->ReleaseGraphicsResources(window);
   double brightest = 0.0;

@@ -229,7 +229,7 @@ double PostFXBench::NoiseRMS(vtkImageData* occlusion, const Comparison& c)
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkImageData> PostFXBench::ScreenSpaceLimit(
-  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays)
+  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays, double thickness)
 {
   // Any AO method that reads normals captures both targets.
   vtkNew<vtkPostFXSSAOPass> ao;
@@ -263,6 +263,7 @@ vtkSmartPointer<vtkImageData> PostFXBench::ScreenSpaceLimit(
     oracle->SetCamera(scene.Renderer->GetActiveCamera());
     oracle->SetRadius(scene.Radius);
     oracle->SetRaysPerPixel(rays);
+    oracle->SetThickness(thickness * scene.Radius);
     const auto start = std::chrono::steady_clock::now();
     oracle->Update();
     std::cout << "  screen-space limit " << dims[0] << "x" << dims[1] << " x " << rays

@@ -63,10 +63,11 @@ double NoiseRMS(vtkImageData* occlusion, const Comparison& c);
  * The screen-space limit of the scene at the error size: the AO that
  * vtkPostFXScreenSpaceReferenceAO integrates, with `rays` rays, over the
  * G-buffer of a PostFX AO pass (view depth and normals) rendered from the
- * scene's camera; the window must hold the scene's renderer at the error size.
+ * scene's camera, each patch solid `thickness` AO radii behind it (0: a
+ * shell); the window must hold the scene's renderer at the error size.
  */
 vtkSmartPointer<vtkImageData> ScreenSpaceLimit(
-  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays);
+  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays, double thickness);
 
 /**
  * Renders the scene plainly through `steps` (the window must hold the

@@ -35,6 +35,9 @@ struct Settings
   int ErrorWidth = 512;
   int ErrorHeight = 384;
   int ReferenceRays = 256;
+  // --limit-thickness: the screen-space limit's Thickness, in AO radii (0: what
+  // the G-buffer saw is a shell; vtkPostFXScreenSpaceReferenceAO).
+  double LimitThickness = 0.0;
   std::vector<long> TriangleCounts = { 10000, 100000, 1000000, 10000000 };
   bool Images = false;       // also write the AO images compared (PNG, white = open)
   bool EffectsOnly = false;  // only the effects and skipping measurements

@@ -31,7 +31,7 @@ void PostFXBench::MeasureErrors(vtkRenderWindow* window, Scene& scene,
   std::string imageError;
   // The best a single-layer screen-space method can do on this scene and size.
   vtkSmartPointer<vtkImageData> limit =
-    ScreenSpaceLimit(window, scene, steps, settings.ReferenceRays);
+    ScreenSpaceLimit(window, scene, steps, settings.ReferenceRays, settings.LimitThickness);
   const double limitRMSE = ErrorOf(limit, comparison)->GetRMSE();
   std::cout << "  screen-space limit rmse " << std::setprecision(4) << limitRMSE << "\n";
   if (settings.Images)

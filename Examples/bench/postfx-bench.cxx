@@ -62,13 +62,17 @@ namespace
 const char* const UsageText =
   "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
   "                    --profile | --preset-search | --methods 'Method Preset,...']\n"
-  "                    [--scenes 'name,...'] [--rounds N] --output DIR [--data DIR]\n"
+  "                    [--scenes 'name,...'] [--limit-thickness T] [--rounds N]\n"
+  "                    --output DIR [--data DIR]\n"
   "       postfx-bench --list-methods | --help\n"
   "  --rounds N  rounds of the sweep's AO timing: the configurations of a scene\n"
   "              and size take turns N times, 5 timed (plain, AO) pairs a turn\n"
   "              (default 3; --quick: 1 round of 3 pairs)\n"
   "  --scenes L  only these scenes (comma-separated): default, bunny, horse,\n"
-  "              human (the four of a default run) and boxes (held out)\n";
+  "              human (the four of a default run) and boxes (held out)\n"
+  "  --limit-thickness T  the screen-space limit (screen_limit_rmse) with each\n"
+  "              visible patch solid T AO radii behind it (default 0: a shell;\n"
+  "              'inf' for a height field)\n";
 
 int Usage(const std::string& problem)
 {
@@ -141,6 +145,16 @@ int main(int argc, char* argv[])
             "' (default, bunny, horse, human, boxes)");
         }
         settings.OnlyScenes.push_back(name);
+      }
+    }
+    else if (flag == "--limit-thickness" && i + 1 < argc)
+    {
+      char* end = nullptr;
+      settings.LimitThickness = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || !(settings.LimitThickness >= 0.0))
+      {
+        return Usage("--limit-thickness needs a thickness >= 0 in AO radii, not '" +
+          std::string(argv[i]) + "'");
       }
     }
     else if (flag == "--rounds" && i + 1 < argc)

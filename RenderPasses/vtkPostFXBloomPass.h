@@ -15,8 +15,10 @@
  *   to the scene as Strength times the mean of the levels. Both filters have
  *   unit weight, so the light added is Strength times the light that passed
  *   the threshold (energy-conserving). The spread is `Radius`, a fraction of
- *   the viewport, so the look does not depend on the window size. When no pixel
- *   passes the threshold, the chain is skipped on the GPU (an occlusion query
+ *   the viewport, so the look does not depend on the window size. Where the
+ *   lights, materials and background cannot reach the threshold (a bound
+ *   computed on the CPU, UseLuminanceBound), the pass does nothing at all. When
+ *   no pixel passes the threshold, the chain is skipped on the GPU (an occlusion query
  *   on the extraction drives conditional rendering; no CPU stall). Over another
  *   PostFX effect, a frame that follows a frame with nothing bright is not even
  *   captured: the delegate draws straight to the window and the threshold is

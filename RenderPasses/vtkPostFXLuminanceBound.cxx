@@ -190,7 +190,10 @@ double Actor2DBound(vtkActor2D* actor)
 //------------------------------------------------------------------------------
 double vtkPostFXLuminanceBound::Luminance(const double rgb[3])
 {
-  return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+  // Negative components count as 0, as the bloom shaders clamp them: a color
+  // such as (3, -1, 0) must not lower the bound of its red light.
+  return 0.2126 * std::max(rgb[0], 0.0) + 0.7152 * std::max(rgb[1], 0.0) +
+    0.0722 * std::max(rgb[2], 0.0);
 }
 
 //------------------------------------------------------------------------------
@@ -210,7 +213,8 @@ double vtkPostFXLuminanceBound::Compute(vtkRenderer* renderer, vtkProp** props, 
   {
     return Unbounded;
   }
-  // A scene ambient above 1 could only brighten the ambient terms.
+  // A scene ambient above 1 could only brighten the ambient terms; scaling the
+  // whole actor term by it is looser but still a bound.
   const double sceneAmbient = std::max(1.0, MaxComponent(renderer->GetAmbient()));
   for (int i = 0; i < count && bound < Unbounded; ++i)
   {

@@ -53,7 +53,10 @@ public:
    */
   static bool DrawsOnlyProps(vtkRenderPass* pass);
 
-  /** The same luminance weights as the bloom shaders. */
+  /**
+   * The same luminance weights as the bloom shaders, of the color with
+   * negative components taken as 0 (the shaders clamp them before the test).
+   */
   static double Luminance(const double rgb[3]);
 };
 

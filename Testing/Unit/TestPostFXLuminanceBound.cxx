@@ -75,6 +75,13 @@ TEST(PostFXLuminanceBound, PhongTermsTimesTheLights)
   actor->GetMapper()->ScalarVisibilityOn(); // mapped colors reach 1
   EXPECT_NEAR(Bound(renderer, { actor }), 0.1 + (0.8 + 0.5) * 2.0, 1e-12);
 
+  // A negative component does not lower the bound of the others (the shaders
+  // clamp it): unlit (2, -1, 0) is red light of luminance 0.2126 x 2.
+  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetColor(2.0, -1.0, 0.0);
+  actor->GetMapper()->ScalarVisibilityOff();
+  EXPECT_NEAR(Bound(renderer, { actor }), (0.1 + 0.8) * 0.2126 * 2.0, 1e-12);
+
   actor->SetVisibility(false);
   EXPECT_DOUBLE_EQ(Bound(renderer, { actor }), 0.0);
 }

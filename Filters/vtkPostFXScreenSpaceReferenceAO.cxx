@@ -133,7 +133,14 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
     deepest = std::isfinite(d) ? std::max(deepest, d) : deepest;
   }
   const double thickness = std::min(this->Thickness, deepest + 2.0 * this->Radius);
-  const bool solid = thickness > 0.0;
+  // A second depth layer, where given, says how deep each pixel's solid is.
+  vtkDataArray* secondDepths = input->GetPointData()->GetArray("SecondViewDepth");
+  if (secondDepths && secondDepths->GetNumberOfTuples() != pixels)
+  {
+    vtkWarningMacro("\"SecondViewDepth\" does not have one value per pixel: ignored.");
+    secondDepths = nullptr;
+  }
+  const bool solid = thickness > 0.0 || secondDepths;
   TriangleMesh mesh;
   mesh.Points.reserve((solid ? 8 : 4) * pixels);
   mesh.Triangles.reserve((solid ? 12 : 2) * pixels);
@@ -191,12 +198,14 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
       const std::uint32_t first = static_cast<std::uint32_t>(mesh.Points.size() - 4);
       mesh.Triangles.emplace_back(first, first + 1, first + 2);
       mesh.Triangles.emplace_back(first, first + 2, first + 3);
-      if (solid)
+      const double second = secondDepths ? secondDepths->GetComponent(pixel, 0) : 0.0;
+      const double depthBehind = second > d && std::isfinite(second) ? second - d : thickness;
+      if (solid && depthBehind > 0.0)
       {
-        // The prism: the patch moved `thickness` deeper, and the four sides.
+        // The prism: the patch moved `depthBehind` deeper, and the four sides.
         for (int c = 0; c < 4; ++c)
         {
-          mesh.Points.emplace_back(corners[c] + thickness * deeper[c]);
+          mesh.Points.emplace_back(corners[c] + depthBehind * deeper[c]);
         }
         const std::uint32_t back = first + 4;
         mesh.Triangles.emplace_back(back, back + 2, back + 1);

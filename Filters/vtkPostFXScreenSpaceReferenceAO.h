@@ -39,6 +39,11 @@
  *   nothing was drawn (what vtkPostFXGBufferPass::ReadViewDepth gives);
  * - "Normals" (3 components): the view-space unit normal, (0, 0, 0) where
  *   unknown (the G-buffer's normal target).
+ * - "SecondViewDepth" (1 component, optional): the distance in front of the
+ *   camera of the second surface along the pixel's ray (what
+ *   vtkPostFXGBufferPass::ReadSecondViewDepth gives), 0 where there is none.
+ *   Where it is given, the pixel's prism reaches back to it instead of
+ *   Thickness: the limit of a method that reads two depth layers.
  * The camera (SetCamera) gives the projection, at the image's aspect ratio,
  * exactly as the renderer used it; ViewDepth and the positions are in view
  * space, whose units are the world's (VTK's view transform is rigid).

@@ -14,9 +14,11 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
+#include "vtkOpaquePass.h"
 #include "vtkPointData.h"
 #include "vtkProp.h"
 #include "vtkRenderState.h"
+#include "vtkRenderer.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -99,8 +101,12 @@ vtkPostFXGBufferPass::vtkPostFXGBufferPass() = default;
 vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
 {
   this->SetDelegatePass(nullptr);
+  if (this->PeelPass)
+  {
+    this->PeelPass->Delete();
+  }
   if (this->FrameBuffer || this->ColorTexture || this->NormalTexture || this->ViewDepthTexture ||
-    this->DepthTexture)
+    this->DepthTexture || this->SecondViewDepthTexture || this->PeelDepthTexture)
   {
     vtkErrorMacro("vtkPostFXGBufferPass destroyed before ReleaseGraphicsResources() was called.");
   }
@@ -127,10 +133,14 @@ namespace
 {
 int NormalizedInputs(int inputs)
 {
-  // Positions are rebuilt from the view depth: normals alone are of no use.
-  return vtkPostFXGBufferPass::Color |
-    (inputs & vtkPostFXGBufferPass::Normals ? vtkPostFXGBufferPass::Geometry
-                                            : inputs & vtkPostFXGBufferPass::ViewDepth);
+  // Positions are rebuilt from the view depth: normals alone are of no use,
+  // and neither is a second layer.
+  using G = vtkPostFXGBufferPass;
+  const bool normals = (inputs & G::Normals) != 0;
+  const bool second = (inputs & G::SecondViewDepth) != 0;
+  const bool viewDepth = normals || second || (inputs & G::ViewDepth) != 0;
+  return G::Color | (normals ? G::Normals : 0) | (viewDepth ? G::ViewDepth : 0) |
+    (second ? G::SecondViewDepth : 0);
 }
 }
 
@@ -138,6 +148,11 @@ int NormalizedInputs(int inputs)
 const char* vtkPostFXGBufferPass::GetInputsAsString(int inputs)
 {
   inputs = NormalizedInputs(inputs);
+  if (inputs & SecondViewDepth)
+  {
+    return inputs & Normals ? "Color | Normals | ViewDepth | SecondViewDepth"
+                            : "Color | ViewDepth | SecondViewDepth";
+  }
   return inputs & Normals ? "Color | Normals | ViewDepth"
                           : (inputs & ViewDepth ? "Color | ViewDepth" : "Color");
 }
@@ -255,6 +270,27 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
     this->FrameBuffer->RemoveColorAttachment(2);
     vtkPostFXQuad::ReleaseAndDelete(this->ViewDepthTexture, renWin);
   }
+  if (this->CapturesSecondLayer() && !this->SecondViewDepthTexture)
+  {
+    this->SecondViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
+    ++this->NumberOfTargetCreations;
+  }
+  else if (!this->CapturesSecondLayer() && this->SecondViewDepthTexture)
+  {
+    vtkPostFXQuad::ReleaseAndDelete(this->SecondViewDepthTexture, renWin);
+    vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, renWin);
+  }
+  if (this->PeelDepthTexture && depthFormat != this->PeelDepthFormat)
+  {
+    vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, renWin);
+  }
+  if (this->CapturesSecondLayer() && !this->PeelDepthTexture)
+  {
+    this->PeelDepthTexture = NewTarget(renWin);
+    this->PeelDepthTexture->AllocateDepth(width, height, depthFormat);
+    this->PeelDepthFormat = depthFormat;
+    ++this->NumberOfTargetCreations;
+  }
   if (!this->DepthTexture)
   {
     this->DepthTexture = NewTarget(renWin);
@@ -273,8 +309,8 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   }
 
   // Resize() is a no-op when the size did not change.
-  for (vtkTextureObject* tex :
-    { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture, this->DepthTexture })
+  for (vtkTextureObject* tex : { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture,
+         this->DepthTexture, this->SecondViewDepthTexture, this->PeelDepthTexture })
   {
     if (tex)
     {
@@ -406,8 +442,20 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   {
     this->PreRender(&fboState);
   }
+  if (this->CapturesSecondLayer())
+  {
+    this->SecondViewDepthTexture->Activate(); // read by no one: see SetShaderParameters
+  }
   this->RenderDelegate(&fboState);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+  if (this->CapturesSecondLayer())
+  {
+    this->SecondViewDepthTexture->Deactivate();
+    if (!ren->GetSelector()) // hardware picking draws ids, not geometry
+    {
+      this->PeelSecondLayer(&fboState);
+    }
+  }
   if (this->WritesGeometryFromMappers())
   {
     this->PostRender(&fboState);
@@ -422,6 +470,45 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   this->Valid = true;
   ++this->NumberOfCaptures;
   vtkOpenGLCheckErrorMacro("failed after capturing the G-buffer");
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
+{
+  // The peel draws into its own view-depth and depth targets while the first
+  // layer's view depth is read (so it must not be attached): attachment 2 and
+  // the depth are swapped for the pass, and swapped back after it.
+  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
+  this->FrameBuffer->AddColorAttachment(2, this->SecondViewDepthTexture);
+  this->FrameBuffer->AddDepthAttachment(this->PeelDepthTexture);
+  {
+    vtkOpenGLState::ScopedglViewport vsaver(ostate);
+    vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+    ostate->vtkglDepthMask(GL_TRUE);
+    this->Peeling = true;
+    this->ActivateTargets(true); // the view depth alone
+    ostate->vtkglClearDepth(1.0);
+    ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
+    const float background[4] = { BackgroundDepthCode(this->CurrentParallel), 0.f, 0.f, 0.f };
+    glClearBufferfv(GL_COLOR, 2, background);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
+
+    if (!this->PeelPass)
+    {
+      this->PeelPass = vtkOpaquePass::New();
+    }
+    this->ViewDepthTexture->Activate();
+    this->PeelPass->Render(fboState);
+    this->ViewDepthTexture->Deactivate();
+    this->Peeling = false;
+  }
+  this->FrameBuffer->AddColorAttachment(2, this->ViewDepthTexture);
+  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
+  this->ActivateTargets(false);
 }
 
 //------------------------------------------------------------------------------
@@ -480,7 +567,19 @@ void vtkPostFXGBufferPass::AttachTargets()
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
 {
-  vtkTextureObject* depth = this->GetViewDepthTexture();
+  return this->ReadDepthCodes(this->ViewDepthTexture, "ViewDepth", image);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::ReadSecondViewDepth(vtkImageData* image)
+{
+  return this->ReadDepthCodes(this->SecondViewDepthTexture, "SecondViewDepth", image);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXGBufferPass::ReadDepthCodes(
+  vtkTextureObject* depth, const char* name, vtkImageData* image)
+{
   if (!image || !depth || !depth->GetContext() || !this->Valid)
   {
     return false;
@@ -488,7 +587,7 @@ bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
   depth->GetContext()->MakeCurrent();
   image->SetDimensions(this->Size[0], this->Size[1], 1);
   vtkNew<vtkFloatArray> values;
-  values->SetName("ViewDepth");
+  values->SetName(name);
   values->SetNumberOfTuples(static_cast<vtkIdType>(this->Size[0]) * this->Size[1]);
   depth->Activate();
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -501,7 +600,14 @@ bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
     const bool background = this->CurrentParallel ? !(code < 1e29f) : !(code > 0.f);
     values->SetValue(i, background ? 0.f : (this->CurrentParallel ? code : 1.f / code));
   }
-  image->GetPointData()->SetScalars(values);
+  if (depth == this->ViewDepthTexture)
+  {
+    image->GetPointData()->SetScalars(values);
+  }
+  else
+  {
+    image->GetPointData()->AddArray(values);
+  }
   return true;
 }
 
@@ -514,8 +620,9 @@ void vtkPostFXGBufferPass::ActivateTargets(bool geometry)
   // would leave garbage in them (seen with MIP volumes).
   // A geometry target that is not captured stays closed too.
   const unsigned int closed = GL_NONE;
-  unsigned int buffers[3] = { GL_COLOR_ATTACHMENT0,
-    geometry && this->NormalTexture ? GL_COLOR_ATTACHMENT1 : closed,
+  // The peel writes the (second) view depth alone.
+  unsigned int buffers[3] = { this->Peeling ? closed : GL_COLOR_ATTACHMENT0,
+    geometry && this->NormalTexture && !this->Peeling ? GL_COLOR_ATTACHMENT1 : closed,
     geometry && this->ViewDepthTexture ? GL_COLOR_ATTACHMENT2 : closed };
   vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
   ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
@@ -683,8 +790,12 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(
   vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION",
     hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)");
   vtkShaderProgram::Substitute(code, "POSTFX_CAPTURE_NORMALS", normals);
+  const bool peel = this->CapturesSecondLayer();
+  vtkShaderProgram::Substitute(code, "POSTFX_PEEL_SECOND_LAYER", peel ? "1" : "0");
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
-    std::string("//VTK::Output::Dec\n") + vtkPostFXGBufferDepthCodeFS, false);
+    std::string("//VTK::Output::Dec\n") + vtkPostFXGBufferDepthCodeFS +
+      (peel ? "uniform int postfxPeeling;\nuniform sampler2D postfxFirstLayer;\n" : ""),
+    false);
   vtkShaderProgram::Substitute(fragmentShader, GBufferTag, code, false);
   return true;
 }
@@ -726,6 +837,15 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
     this->BlendGeometryTargets(IsVolumeMapper(mapper));
     program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
     program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
+    if (program->IsUniformUsed("postfxPeeling"))
+    {
+      // Outside the peel the sampler still needs a 2D texture that is not
+      // drawn into: the second layer's, which the capture does not attach.
+      // (Render() activates it around the delegate.)
+      vtkTextureObject* read = this->Peeling ? this->ViewDepthTexture : this->SecondViewDepthTexture;
+      program->SetUniformi("postfxPeeling", this->Peeling ? 1 : 0);
+      program->SetUniformi("postfxFirstLayer", read->GetTextureUnit());
+    }
     if (IsVolumeMapper(mapper))
     {
       program->SetUniformf(
@@ -747,9 +867,14 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->FromDepthQuad->ReleaseGraphicsResources(w);
   }
+  if (this->PeelPass)
+  {
+    this->PeelPass->ReleaseGraphicsResources(w);
+  }
   vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
-  for (vtkTextureObject** tex :
-    { &this->ColorTexture, &this->NormalTexture, &this->ViewDepthTexture, &this->DepthTexture })
+  for (vtkTextureObject** tex : { &this->ColorTexture, &this->NormalTexture,
+         &this->ViewDepthTexture, &this->DepthTexture, &this->SecondViewDepthTexture,
+         &this->PeelDepthTexture })
   {
     vtkPostFXQuad::ReleaseAndDelete(*tex, w);
   }

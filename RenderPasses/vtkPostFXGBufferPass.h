@@ -13,6 +13,7 @@
  * | color 2    | R32F              | view depth code: 1/d (perspective), d (parallel) | ViewDepth |
  * | depth      | DEPTH_COMPONENT32 | window depth, for depth tests (32F under dual depth peeling) |
  * Color |
+ * | (peel)     | R32F + own depth  | view depth code of the second layer           | SecondViewDepth |
  *
  * Only the targets of the requested inputs (SetInputs) are allocated and
  * written: bloom asks for Color alone and gets no geometry target and no
@@ -32,6 +33,15 @@
  * rebuild them from the view depth and the projection (see vtkPostFXMath and
  * shaders/vtkPostFXGBufferReadFS.glsl).
  *
+ * The second depth layer (input SecondViewDepth, off unless an effect asks
+ * for it) is an experiment (docs/algorithms.md, "A second depth layer"):
+ * after the delegate, the opaque props are drawn once more, depth only, by a
+ * vtkOpaquePass whose mapper shaders discard every fragment not behind the
+ * first layer at its pixel (one depth peel). The nearest surface left is the
+ * second along each pixel's ray: for a closed mesh the back of the solid the
+ * first layer shows, so [first, second] is solid. Polydata mappers only;
+ * volumes and pixels with nothing behind hold the background code.
+ *
  * This pass draws nothing to the current framebuffer; the effect passes own
  * one and read its textures after Render().
  */
@@ -48,6 +58,7 @@ class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLRenderer;
+class vtkOpaquePass;
 class vtkPostFXQuad;
 class vtkTextureObject;
 
@@ -76,21 +87,22 @@ public:
     Color = 0x1,
     Normals = 0x2,
     ViewDepth = 0x4,
-    Geometry = Normals | ViewDepth
+    SecondViewDepth = 0x8,
+    Geometry = Normals | ViewDepth | SecondViewDepth
   };
 
   ///@{
   /**
    * The inputs (InputBits) the next Render() captures; the targets of the
    * others are released then. Color is always added, and ViewDepth with
-   * Normals. Default: Color | Normals | ViewDepth.
+   * Normals or SecondViewDepth. Default: Color | Normals | ViewDepth.
    */
   virtual void SetInputs(int inputs);
   vtkGetMacro(Inputs, int);
   ///@}
 
-  /** "Color", "Color | ViewDepth" or "Color | Normals | ViewDepth", as SetInputs() would store
-   * `inputs`. */
+  /** "Color", "Color | ViewDepth" or "Color | Normals | ViewDepth", with " | SecondViewDepth"
+   * where it is captured, as SetInputs() would store `inputs`. */
   static const char* GetInputsAsString(int inputs);
 
   ///@{
@@ -158,6 +170,8 @@ public:
   vtkTextureObject* GetNormalTexture() { return this->NormalTexture; }
   vtkTextureObject* GetViewDepthTexture() { return this->ViewDepthTexture; }
   vtkTextureObject* GetDepthTexture() { return this->DepthTexture; }
+  /** The second layer's view depth code (as the view depth's), or nullptr. */
+  vtkTextureObject* GetSecondViewDepthTexture() { return this->SecondViewDepthTexture; }
   ///@}
 
   /**
@@ -167,6 +181,14 @@ public:
    * Returns false without a capture or without ViewDepth in it.
    */
   bool ReadViewDepth(vtkImageData* image);
+
+  /**
+   * As ReadViewDepth, for the second depth layer: a float array
+   * "SecondViewDepth" added to `image`'s point data (the scalars are left
+   * alone), 0 where nothing lies behind the first layer. Returns false
+   * without a capture or without SecondViewDepth in it.
+   */
+  bool ReadSecondViewDepth(vtkImageData* image);
 
   /**
    * Size of the last G-buffer in pixels.
@@ -223,6 +245,12 @@ protected:
   void AttachTargets();
   bool CapturesGeometry() const { return (this->Inputs & Geometry) != 0; }
   bool CapturesNormals() const { return (this->Inputs & Normals) != 0; }
+  bool CapturesSecondLayer() const
+  {
+    return (this->Inputs & SecondViewDepth) != 0 && !this->ReconstructGeometryFromDepth;
+  }
+  void PeelSecondLayer(const vtkRenderState* fboState);
+  bool ReadDepthCodes(vtkTextureObject* codes, const char* name, vtkImageData* image);
   bool IsBoundForDrawing() const;
   void ClearTargets(int width, int height);
   void ActivateTargets(bool geometry);
@@ -244,6 +272,7 @@ protected:
   bool ReconstructGeometryFromDepth = false;
   std::unique_ptr<vtkPostFXQuad> FromDepthQuad; // RebuildGeometryFromDepth's program
   int DepthFormat = 0;             // a vtkTextureObject depth format, chosen in AllocateTargets
+  int PeelDepthFormat = 0;         // the same, for PeelDepthTexture
   bool CurrentParallel = false;    // camera projection of the frame being captured
   float CurrentDepthTerms[2] = {}; // its vtkPostFXMath::Projection DepthA, DepthB
   bool WarnedMultiVolume = false;
@@ -257,6 +286,10 @@ protected:
   vtkTextureObject* NormalTexture = nullptr;
   vtkTextureObject* ViewDepthTexture = nullptr;
   vtkTextureObject* DepthTexture = nullptr;
+  vtkTextureObject* SecondViewDepthTexture = nullptr; // the peel's color target
+  vtkTextureObject* PeelDepthTexture = nullptr;       // the peel's depth target
+  vtkOpaquePass* PeelPass = nullptr;                  // draws the opaque props for the peel
+  bool Peeling = false;                               // the peel is being drawn
 
 private:
   vtkPostFXGBufferPass(const vtkPostFXGBufferPass&) = delete;

@@ -191,6 +191,7 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Progressive: " << (this->Progressive ? "On" : "Off") << "\n";
   os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
+  os << indent << "SecondDepthLayer: " << (this->SecondDepthLayer ? "On" : "Off") << "\n";
   os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
   os << indent << "NumberOfAccumulatedFrames: " << this->NumberOfAccumulatedFrames << "\n";
   os << indent << "NumberOfOcclusionComputations: " << this->NumberOfOcclusionComputations << "\n";
@@ -225,7 +226,8 @@ void vtkPostFXSSAOPass::GetSampleCounts(int& directions, int& steps) const
 int vtkPostFXSSAOPass::GetInputs() const
 {
   return vtkPostFXGBufferPass::Color | vtkPostFXGBufferPass::ViewDepth |
-    (Methods[this->Method].ReadsNormals ? vtkPostFXGBufferPass::Normals : 0);
+    (Methods[this->Method].ReadsNormals ? vtkPostFXGBufferPass::Normals : 0) |
+    (this->ReadsSecondLayer() ? vtkPostFXGBufferPass::SecondViewDepth : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -516,6 +518,10 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
   this->GetSampleCounts(directions, steps);
   vtkShaderProgram::Substitute(source, "POSTFX_DIRECTION_COUNT", std::to_string(directions));
   vtkShaderProgram::Substitute(source, "POSTFX_STEP_COUNT", std::to_string(steps));
+  vtkTextureObject* second =
+    this->ReadsSecondLayer() ? this->GetSceneGBuffer()->GetSecondViewDepthTexture() : nullptr;
+  vtkShaderProgram::Substitute(source, "POSTFX_SECOND_LAYER_REACH", "1.0");
+  vtkShaderProgram::Substitute(source, "POSTFX_SECOND_LAYER", second ? "1" : "0");
   vtkPostFXStageTimer::Scope stage("ao.occlusion");
   vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source.c_str(), this);
   if (!program)
@@ -539,10 +545,19 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
     this->RandomMap->Activate();
     program->SetUniformi("randomMap", this->RandomMap->GetTextureUnit());
   }
+  if (second)
+  {
+    second->Activate();
+    program->SetUniformi("gbufferSecondDepth", second->GetTextureUnit());
+  }
   this->SetMethodUniforms(program);
 
   this->OcclusionQuad->DrawInto(this->EffectFrameBuffer, this->OcclusionTexture);
 
+  if (second)
+  {
+    second->Deactivate();
+  }
   if (randomMap)
   {
     this->RandomMap->Deactivate();

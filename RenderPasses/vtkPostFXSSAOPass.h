@@ -275,6 +275,20 @@ public:
 
   ///@{
   /**
+   * An experiment (docs/algorithms.md, "A second depth layer"): the G-buffer
+   * also captures a second depth layer (vtkPostFXGBufferPass::SecondViewDepth,
+   * one depth peel of the opaque meshes: a second geometry draw per frame),
+   * and Horizon takes each sample to be solid from the first layer back to
+   * the second instead of assuming a height field. Read by the Horizon method
+   * only; the others ignore it (and capture no second layer). Default off.
+   */
+  vtkSetMacro(SecondDepthLayer, bool);
+  vtkGetMacro(SecondDepthLayer, bool);
+  vtkBooleanMacro(SecondDepthLayer, bool);
+  ///@}
+
+  ///@{
+  /**
    * Frames averaged at most in progressive mode, after which a still view
    * costs what a reused frame costs. Default 64; clamped to [1, 65536].
    */
@@ -361,6 +375,7 @@ protected:
   // The AO steps read the full-resolution G-buffer; at half resolution they
   // compute every other pixel each way (occlusionCenterUV in the shaders).
   int OcclusionStride() const { return this->HalfResolution ? 2 : 1; }
+  bool ReadsSecondLayer() const { return this->SecondDepthLayer && this->Method == Horizon; }
   void GetOcclusionSize(int size[2]) const;
   void SetGBufferReadUniforms(vtkShaderProgram* program, vtkTextureObject* depth);
   void SetMethodUniforms(vtkShaderProgram* program);
@@ -399,6 +414,7 @@ protected:
   bool ReuseUnchangedOcclusion = true;
   bool Progressive = false;
   bool HalfResolution = false;
+  bool SecondDepthLayer = false;
   int MaximumAccumulatedFrames = 64;
   int NumberOfAccumulatedFrames = 0;
   int NumberOfOcclusionComputations = 0;

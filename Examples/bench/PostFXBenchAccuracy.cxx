@@ -229,11 +229,13 @@ double PostFXBench::NoiseRMS(vtkImageData* occlusion, const Comparison& c)
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkImageData> PostFXBench::ScreenSpaceLimit(
-  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays, double thickness)
+  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays, double thickness,
+  int layers)
 {
   // Any AO method that reads normals captures both targets.
   vtkNew<vtkPostFXSSAOPass> ao;
   ao->SetMethodToHorizon();
+  ao->SetSecondDepthLayer(layers == 2);
   ao->SetRadius(scene.Radius);
   ao->SetDelegatePass(steps);
   scene.Renderer->SetPass(ao);
@@ -257,6 +259,10 @@ vtkSmartPointer<vtkImageData> PostFXBench::ScreenSpaceLimit(
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGB, GL_FLOAT, normals->GetPointer(0));
     normalTexture->Deactivate();
     input->GetPointData()->AddArray(normals);
+    if (layers == 2 && !gbuffer->ReadSecondViewDepth(input))
+    {
+      std::cerr << "  no second depth layer: the limit is the single layer's\n";
+    }
 
     vtkNew<vtkPostFXScreenSpaceReferenceAO> oracle;
     oracle->SetInputData(input);

@@ -64,10 +64,13 @@ double NoiseRMS(vtkImageData* occlusion, const Comparison& c);
  * vtkPostFXScreenSpaceReferenceAO integrates, with `rays` rays, over the
  * G-buffer of a PostFX AO pass (view depth and normals) rendered from the
  * scene's camera, each patch solid `thickness` AO radii behind it (0: a
- * shell); the window must hold the scene's renderer at the error size.
+ * shell; with `layers` 2, solid back to the G-buffer's second depth layer,
+ * `thickness` where nothing lies behind); the window must hold the scene's
+ * renderer at the error size.
  */
 vtkSmartPointer<vtkImageData> ScreenSpaceLimit(
-  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays, double thickness);
+  vtkRenderWindow* window, Scene& scene, vtkRenderPass* steps, int rays, double thickness,
+  int layers = 1);
 
 /**
  * Renders the scene plainly through `steps` (the window must hold the

@@ -31,6 +31,10 @@ vtkSmartPointer<vtkPostFXSSAOPass> PostFXBench::MakeAO(
   {
     ao->SetHalfResolution(true);
   }
+  if (c.SecondDepthLayer)
+  {
+    ao->SetSecondDepthLayer(true);
+  }
   ao->SetRadius(radius);
   if (c.ProgressiveFrames > 0)
   {
@@ -128,6 +132,15 @@ std::vector<PostFXBench::Method> PostFXBench::Methods()
     c.HalfResolution = true;
     methods.push_back(AOMethod(
       quality == vtkPostFXSSAOPass::Low ? "Low-half" : "High-half", "half resolution;blur=1", c));
+  }
+  // The second-depth-layer experiment (docs/algorithms.md): Horizon High
+  // with a depth peel, each sample solid from the first layer to the second.
+  {
+    AOConfiguration c;
+    c.Method = vtkPostFXSSAOPass::Horizon;
+    c.Quality = vtkPostFXSSAOPass::High;
+    c.SecondDepthLayer = true;
+    methods.push_back(AOMethod("High-2layer", "second depth layer;blur=1", c));
   }
   for (int kernel : { 32, 64, 128, 256 })
   {

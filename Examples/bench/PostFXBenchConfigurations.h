@@ -44,6 +44,7 @@ struct AOConfiguration
   int Blur = -1;                 // -1: default, 0: off, 1: on
   int Directions = 0, Steps = 0; // custom sample counts when Directions > 0
   bool HalfResolution = false;
+  bool SecondDepthLayer = false; // the experiment: Horizon over two depth layers
   bool ComputeEveryFrame = true;
   int ProgressiveFrames = 0;
 };

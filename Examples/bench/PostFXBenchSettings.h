@@ -38,6 +38,9 @@ struct Settings
   // --limit-thickness: the screen-space limit's Thickness, in AO radii (0: what
   // the G-buffer saw is a shell; vtkPostFXScreenSpaceReferenceAO).
   double LimitThickness = 0.0;
+  // --limit-layers 2: the limit over two depth layers (each pixel solid back to
+  // the G-buffer's second layer; LimitThickness where nothing lies behind).
+  int LimitLayers = 1;
   std::vector<long> TriangleCounts = { 10000, 100000, 1000000, 10000000 };
   bool Images = false;       // also write the AO images compared (PNG, white = open)
   bool EffectsOnly = false;  // only the effects and skipping measurements

@@ -31,7 +31,8 @@ void PostFXBench::MeasureErrors(vtkRenderWindow* window, Scene& scene,
   std::string imageError;
   // The best a single-layer screen-space method can do on this scene and size.
   vtkSmartPointer<vtkImageData> limit =
-    ScreenSpaceLimit(window, scene, steps, settings.ReferenceRays, settings.LimitThickness);
+    ScreenSpaceLimit(
+      window, scene, steps, settings.ReferenceRays, settings.LimitThickness, settings.LimitLayers);
   const double limitRMSE = ErrorOf(limit, comparison)->GetRMSE();
   std::cout << "  screen-space limit rmse " << std::setprecision(4) << limitRMSE << "\n";
   if (settings.Images)

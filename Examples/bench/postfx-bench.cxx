@@ -62,7 +62,8 @@ namespace
 const char* const UsageText =
   "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
   "                    --profile | --preset-search | --methods 'Method Preset,...']\n"
-  "                    [--scenes 'name,...'] [--limit-thickness T] [--rounds N]\n"
+  "                    [--scenes 'name,...'] [--limit-thickness T] [--limit-layers 1|2]\n"
+  "                    [--rounds N]\n"
   "                    --output DIR [--data DIR]\n"
   "       postfx-bench --list-methods | --help\n"
   "  --rounds N  rounds of the sweep's AO timing: the configurations of a scene\n"
@@ -72,7 +73,9 @@ const char* const UsageText =
   "              human (the four of a default run) and boxes (held out)\n"
   "  --limit-thickness T  the screen-space limit (screen_limit_rmse) with each\n"
   "              visible patch solid T AO radii behind it (default 0: a shell;\n"
-  "              'inf' for a height field)\n";
+  "              'inf' for a height field)\n"
+  "  --limit-layers 2  the screen-space limit over two depth layers: each pixel\n"
+  "              solid back to the second layer (T where nothing is behind)\n";
 
 int Usage(const std::string& problem)
 {
@@ -156,6 +159,15 @@ int main(int argc, char* argv[])
         return Usage("--limit-thickness needs a thickness >= 0 in AO radii, not '" +
           std::string(argv[i]) + "'");
       }
+    }
+    else if (flag == "--limit-layers" && i + 1 < argc)
+    {
+      const std::string layers = argv[++i];
+      if (layers != "1" && layers != "2")
+      {
+        return Usage("--limit-layers needs 1 or 2, not '" + layers + "'");
+      }
+      settings.LimitLayers = layers == "2" ? 2 : 1;
     }
     else if (flag == "--rounds" && i + 1 < argc)
     {

@@ -15,13 +15,56 @@ uniform float falloff;       // fraction of the radius over which samples fade o
 // geometry (a sphere's underside near its contact with the floor), so the
 // horizon is searched out to 1.3 R with the fade centred there; the steps are
 // spaced as t^1.5 (between the even and the quadratic spacing).
-const float reach = 1.3;
 const float stepExponent = 1.5;
+#if POSTFX_SECOND_LAYER
+// With a second depth layer (vtkPostFXSSAOPass::SecondDepthLayer, an
+// experiment: docs/algorithms.md, "A second depth layer") what lies behind a
+// sample is known: each sample is the solid segment of its pixel's ray from
+// the first layer back to the second, and a slice keeps a visibility bitmask
+// (Therrien et al. 2023, "Screen Space Indirect Lighting with Visibility
+// Bitmask") of the sectors those segments cover, instead of one horizon per
+// side. Where nothing lies behind (open surfaces, volumes) the segment is
+// fallbackThickness radii long.
+uniform sampler2D gbufferSecondDepth;
+const float reach = POSTFX_SECOND_LAYER_REACH;
+const float fallbackThickness = 1.0;
+const int sectorCount = 32;
+#else
+const float reach = 1.3;
+#endif
 // Sample counts are compile-time (vtkPostFXSSAOPass::ComputeOcclusion): fixed
 // trip counts let the compiler unroll the loops.
 const int sliceCount = POSTFX_DIRECTION_COUNT;
 const int stepCount = POSTFX_STEP_COUNT;
 uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
+
+#if POSTFX_SECOND_LAYER
+// Where across the slice's hemisphere a point at offset v from the centre
+// lies, `up` its height over the tangent plane (>= 0): x = (1 - cos(phi)) / 2
+// for phi its angle from the tangent on the + side, so 0 along that tangent,
+// 1/2 along the (projected) normal, 1 along the tangent on the - side. The
+// sectors are even in x (no arc tangent per sample); their weights follow.
+float hemisphereX(vec3 v, float up, vec3 tangentPlus)
+{
+  float along = dot(v, tangentPlus);
+  float cosPhi = up > 0.0 ? along * inversesqrt(along * along + up * up) : sign(along);
+  return 0.5 - 0.5 * cosPhi;
+}
+
+// Sectors whose centres lie in [a, b] (x in [0, 1]) as bits.
+uint sectorBits(float a, float b)
+{
+  int first = int(ceil(a * float(sectorCount) - 0.5));
+  int last = int(floor(b * float(sectorCount) - 0.5));
+  if (last < first)
+  {
+    return 0u;
+  }
+  uint upToLast = last >= sectorCount - 1 ? 0xFFFFFFFFu : (1u << uint(last + 1)) - 1u;
+  uint belowFirst = first <= 0 ? 0u : (1u << uint(first)) - 1u;
+  return upToLast & ~belowFirst;
+}
+#endif
 
 float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
 {
@@ -105,6 +148,112 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
     // false occlusion). cos(e) is tracked: it falls as the horizon rises.
     vec3 tangentPlus = cosN * ortho - sinN * toEye;
     float inverseProjectedLength = 1.0 / projectedLength;
+#if POSTFX_SECOND_LAYER
+    uint occupied = 0u;
+    for (int side = 0; side < 2; ++side)
+    {
+      float sideSign = side == 0 ? 1.0 : -1.0;
+      // The previous sample's segment: where consecutive segments overlap in
+      // depth they are taken as one solid, and the sectors between them fill
+      // (sparse steps would leave gaps between the chords of one object).
+      bool previous = false;
+      vec2 previousX = vec2(0.0);
+      vec2 previousDepth = vec2(0.0);
+      for (int i = 0; i < stepCount; ++i)
+      {
+        vec2 samplePixel = floor(centerPixel + sideSign * direction * stepPixels[i]);
+        if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= gbufferPixels.x ||
+          samplePixel.y >= gbufferPixels.y)
+        {
+          break;
+        }
+        float sampleDepth = texelFetch(gbufferDepth, ivec2(samplePixel), 0).r;
+        bool wasPrevious = previous;
+        previous = false;
+        if (isBackground(sampleDepth))
+        {
+          continue;
+        }
+        float frontDistance = linearDepth(sampleDepth);
+        float backCode = texelFetch(gbufferSecondDepth, ivec2(samplePixel), 0).r;
+        float backDistance = isBackground(backCode) ? frontDistance + fallbackThickness * radius
+                                                    : linearDepth(backCode);
+        // The pixel's ray: position(d) = ray * d (perspective) or rayOrigin - d z.
+        vec2 sampleXY = samplePixel * pixelToXY + xyOrigin;
+        vec3 front = vec3(projectionParallel == 1 ? sampleXY : sampleXY * frontDistance,
+                       -frontDistance) - position;
+        vec3 back = vec3(projectionParallel == 1 ? sampleXY : sampleXY * backDistance,
+                      -backDistance) - position;
+        // Only the part within the reach occludes: cut the segment to the ball
+        // |front + t (back - front)| <= reach R, t in [0, 1]. (A chord whose
+        // front is beyond the reach may still pass through it: a floor point
+        // beside a sphere sees the sphere's flank, not its camera-facing side.)
+        vec3 span = back - front;
+        float a = max(dot(span, span), 1e-30);
+        float b = dot(front, span);
+        float discriminant = b * b - a * (dot(front, front) - radius2);
+        if (!(discriminant > 0.0))
+        {
+          continue;
+        }
+        float root = sqrt(discriminant);
+        vec2 t = clamp(vec2(-b - root, -b + root) / a, 0.0, 1.0);
+        if (!(t.y > t.x))
+        {
+          continue;
+        }
+        back = front + t.y * span;
+        front = front + t.x * span;
+        // Only the part above the tangent plane occludes: cut the segment
+        // where it crosses the plane (the crossing's angle is 0 or pi).
+        float upFront = dot(front, normal) * inverseProjectedLength;
+        float upBack = dot(back, normal) * inverseProjectedLength;
+        if (!(upFront > 0.0 || upBack > 0.0))
+        {
+          continue;
+        }
+        vec3 crossing = front + (upFront / (upFront - upBack)) * (back - front);
+        if (upFront < 0.0)
+        {
+          front = crossing;
+          upFront = 0.0;
+        }
+        else if (upBack < 0.0)
+        {
+          back = crossing;
+          upBack = 0.0;
+        }
+        float xFront = hemisphereX(front, upFront, tangentPlus);
+        float xBack = hemisphereX(back, upBack, tangentPlus);
+        vec2 x = vec2(min(xFront, xBack), max(xFront, xBack));
+        vec2 depthRange = vec2(frontDistance, backDistance);
+        vec2 filled = x;
+        if (wasPrevious && depthRange.x <= previousDepth.y && previousDepth.x <= depthRange.y)
+        {
+          filled = vec2(min(x.x, previousX.x), max(x.y, previousX.y));
+        }
+        occupied |= sectorBits(filled.x, filled.y);
+        previous = true;
+        previousX = x;
+        previousDepth = depthRange;
+      }
+    }
+    // Cosine-weighted visibility of the open sectors, in the same measure as
+    // the whole hemisphere: GTAO's slice integrand sin(phi) |cos(phi - n)| dphi
+    // is |cos(phi - n)| d(cos phi), evenly spaced in x, at each sector's centre.
+    float sliceOpen = 0.0;
+    float sliceVisible = 0.0;
+    for (int k = 0; k < sectorCount; ++k)
+    {
+      float cosPhi = 1.0 - 2.0 * (float(k) + 0.5) / float(sectorCount);
+      float weight = abs(cosPhi * cosN + sqrt(1.0 - cosPhi * cosPhi) * sinN);
+      sliceOpen += weight;
+      sliceVisible += (occupied & (1u << uint(k))) == 0u ? weight : 0.0;
+    }
+    visibility += projectedLength * sliceVisible;
+    openVisibility += projectedLength * sliceOpen;
+  }
+#else
     float horizonCos[2];
     for (int side = 0; side < 2; ++side)
     {
@@ -159,6 +308,7 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
     visibility += projectedLength * 0.25 * (arc0 + arc1);
     openVisibility += projectedLength * (cosN + n * sinN); // the same with both horizons open
   }
+#endif
   visibility = openVisibility > 0.0 ? visibility / openVisibility : 1.0;
   return 1.0 - visibility;
 }

@@ -30,6 +30,7 @@ set(shaders
   vtkPostFXGBufferDepthCodeFS
   vtkPostFXGBufferFromDepthFS
   vtkPostFXGBufferMeshFS
+  vtkPostFXGBufferPeelFS
   vtkPostFXGBufferReadFS
   vtkPostFXGBufferVolumeExitFS
   vtkPostFXGBufferVolumeRayFS

@@ -29,10 +29,12 @@
 #include "vtkPostFXGBufferDepthCodeFS.h"
 #include "vtkPostFXGBufferFromDepthFS.h"
 #include "vtkPostFXGBufferMeshFS.h"
+#include "vtkPostFXGBufferPeelFS.h"
 #include "vtkPostFXGBufferVolumeExitFS.h"
 #include "vtkPostFXGBufferVolumeRayFS.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXQuad.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkVersionMacros.h"
 #include "vtkVolumeMapper.h"
 
@@ -49,6 +51,9 @@ namespace
 const char* const GBufferTag = "//PostFX::GBuffer::Impl";
 // Marks a volume shader that PreReplaceShaderValues prepared for the capture.
 const char* const VolumeTag = "//PostFX::GBuffer::Volume";
+// Inserted before the mapper's clipping (early in main, before any lighting)
+// where the second layer is captured; filled in by PostReplaceShaderValues.
+const char* const PeelTag = "//PostFX::GBuffer::Peel";
 
 // Background of the view-depth target: "infinitely far" in each encoding.
 float BackgroundDepthCode(bool parallel)
@@ -475,9 +480,12 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
 {
-  // The peel draws into its own view-depth and depth targets while the first
-  // layer's view depth is read (so it must not be attached): attachment 2 and
-  // the depth are swapped for the pass, and swapped back after it.
+  // The opaque props again into the peel's own view-depth and depth targets
+  // (attachment 2 and the depth are swapped for the pass), while the first
+  // layer's view depth is read (so it is not attached): the mapper shaders
+  // discard what is not behind it (vtkPostFXGBufferPeelFS.glsl), before
+  // their lighting. No shader variant: postfxPeeling is 1 for this pass only.
+  vtkPostFXStageTimer::Scope stage("gbuffer.peel");
   vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
   this->FrameBuffer->AddColorAttachment(2, this->SecondViewDepthTexture);
   this->FrameBuffer->AddDepthAttachment(this->PeelDepthTexture);
@@ -689,6 +697,11 @@ bool vtkPostFXGBufferPass::PreReplaceShaderValues(
     // After lighting, where the mapper has its final view-space normal.
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
       std::string("//VTK::Light::Impl\n  ") + GBufferTag + "\n", false);
+    if (this->CapturesSecondLayer())
+    {
+      vtkShaderProgram::Substitute(fragmentShader, "//VTK::Clip::Impl",
+        std::string(PeelTag) + "\n  //VTK::Clip::Impl", false);
+    }
   }
   else if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) == std::string::npos)
   {
@@ -790,8 +803,14 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(
   vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION",
     hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)");
   vtkShaderProgram::Substitute(code, "POSTFX_CAPTURE_NORMALS", normals);
-  const bool peel = this->CapturesSecondLayer();
-  vtkShaderProgram::Substitute(code, "POSTFX_PEEL_SECOND_LAYER", peel ? "1" : "0");
+  const bool peel = fragmentShader.find(PeelTag) != std::string::npos;
+  if (peel)
+  {
+    std::string peelCode = vtkPostFXGBufferPeelFS;
+    vtkShaderProgram::Substitute(peelCode, "POSTFX_DEPTH_EXPRESSION",
+      hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)");
+    vtkShaderProgram::Substitute(fragmentShader, PeelTag, peelCode, false);
+  }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
     std::string("//VTK::Output::Dec\n") + vtkPostFXGBufferDepthCodeFS +
       (peel ? "uniform int postfxPeeling;\nuniform sampler2D postfxFirstLayer;\n" : ""),
@@ -840,8 +859,8 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
     if (program->IsUniformUsed("postfxPeeling"))
     {
       // Outside the peel the sampler still needs a 2D texture that is not
-      // drawn into: the second layer's, which the capture does not attach.
-      // (Render() activates it around the delegate.)
+      // drawn into: the second layer's, which the capture does not attach
+      // (Render() activates it around the delegate).
       vtkTextureObject* read = this->Peeling ? this->ViewDepthTexture : this->SecondViewDepthTexture;
       program->SetUniformi("postfxPeeling", this->Peeling ? 1 : 0);
       program->SetUniformi("postfxFirstLayer", read->GetTextureUnit());

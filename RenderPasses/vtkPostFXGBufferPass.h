@@ -35,11 +35,13 @@
  *
  * The second depth layer (input SecondViewDepth, off unless an effect asks
  * for it) is an experiment (docs/algorithms.md, "A second depth layer"):
- * after the delegate, the opaque props are drawn once more, depth only, by a
- * vtkOpaquePass whose mapper shaders discard every fragment not behind the
- * first layer at its pixel (one depth peel). The nearest surface left is the
- * second along each pixel's ray: for a closed mesh the back of the solid the
- * first layer shows, so [first, second] is solid. Polydata mappers only;
+ * after the delegate, the opaque props are drawn once more, view depth only,
+ * by a vtkOpaquePass whose mapper shaders discard every fragment not behind
+ * the first layer at its pixel (one depth peel). The nearest surface left is
+ * the second along each pixel's ray: for a closed mesh the back of the solid
+ * the first layer shows, so [first, second] is solid, whatever the winding.
+ * (Keeping back faces instead, with no texture read, was tried: the bunny's
+ * faces are wound inward and it got no second layer.) Polydata mappers only;
  * volumes and pixels with nothing behind hold the background code.
  *
  * This pass draws nothing to the current framebuffer; the effect passes own

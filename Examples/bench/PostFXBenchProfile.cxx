@@ -85,6 +85,15 @@ std::vector<Chain> Chains()
       c.Quality = vtkPostFXSSAOPass::High;
       return vtkSmartPointer<vtkRenderPass>(MakeAO(c, scene, radius).Get());
     } });
+  chains.push_back({ "horizon-high-2layer",
+    "vtkPostFXSSAOPass Horizon High over two depth layers (the experiment), recomputed", false,
+    [](vtkRenderPass* scene, double radius) {
+      AOConfiguration c;
+      c.Method = vtkPostFXSSAOPass::Horizon;
+      c.Quality = vtkPostFXSSAOPass::High;
+      c.SecondDepthLayer = true;
+      return vtkSmartPointer<vtkRenderPass>(MakeAO(c, scene, radius).Get());
+    } });
   chains.push_back({ "bloom", "vtkPostFXBloomPass defaults (MipChain) alone", false,
     [](vtkRenderPass* scene, double) {
       vtkNew<vtkPostFXBloomPass> bloom;

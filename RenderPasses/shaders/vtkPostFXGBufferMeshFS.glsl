@@ -6,23 +6,6 @@
   // GL_NONE): VTK declares the outputs gl_FragData[0..n] only up to the first
   // index a shader does not write.
   {
-#if POSTFX_PEEL_SECOND_LAYER
-    // Second depth layer (vtkPostFXGBufferPass::SecondViewDepth): the peel
-    // keeps only fragments behind the first layer's surface at this pixel, so
-    // the nearest one left is the next surface along the ray (for a closed
-    // mesh, the back of the first solid). The relative margin is far above
-    // float rounding of the same fragment's depth and far below any mesh's
-    // thickness; the first layer's background (code 0 or 1e30) peels all.
-    if (postfxPeeling == 1)
-    {
-      float postfxFirst = texelFetch(postfxFirstLayer, ivec2(gl_FragCoord.xy), 0).r;
-      float postfxFirstDepth = postfxParallel == 1 ? postfxFirst : 1.0 / max(postfxFirst, 1e-38);
-      if (!(POSTFX_DEPTH_EXPRESSION > postfxFirstDepth * (1.0 + 1e-5)))
-      {
-        discard;
-      }
-    }
-#endif
 #if POSTFX_CAPTURE_NORMALS
     vec3 postfxNormal = POSTFX_NORMAL_EXPRESSION;
     // Derivative normals have no fixed orientation: make them face the viewer.

@@ -176,8 +176,11 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
         }
         float frontDistance = linearDepth(sampleDepth);
         float backCode = texelFetch(gbufferSecondDepth, ivec2(samplePixel), 0).r;
-        float backDistance = isBackground(backCode) ? frontDistance + fallbackThickness * radius
-                                                    : linearDepth(backCode);
+        // No back face behind the front one (open surfaces, volumes): unknown.
+        float backDistance = isBackground(backCode) ? 0.0 : linearDepth(backCode);
+        backDistance = backDistance > frontDistance * (1.0 + 1e-5)
+          ? backDistance
+          : frontDistance + fallbackThickness * radius;
         // The pixel's ray: position(d) = ray * d (perspective) or rayOrigin - d z.
         vec2 sampleXY = samplePixel * pixelToXY + xyOrigin;
         vec3 front = vec3(projectionParallel == 1 ? sampleXY : sampleXY * frontDistance,

@@ -133,14 +133,16 @@ std::vector<PostFXBench::Method> PostFXBench::Methods()
     methods.push_back(AOMethod(
       quality == vtkPostFXSSAOPass::Low ? "Low-half" : "High-half", "half resolution;blur=1", c));
   }
-  // The second-depth-layer experiment (docs/algorithms.md): Horizon High
-  // with a depth peel, each sample solid from the first layer to the second.
+  // The second-depth-layer experiment (docs/algorithms.md): Horizon with a
+  // depth peel, each sample solid from the first layer to the second.
+  for (int quality : { vtkPostFXSSAOPass::Low, vtkPostFXSSAOPass::Medium, vtkPostFXSSAOPass::High })
   {
+    static const char* const names[] = { "Low-2layer", "Medium-2layer", "High-2layer" };
     AOConfiguration c;
     c.Method = vtkPostFXSSAOPass::Horizon;
-    c.Quality = vtkPostFXSSAOPass::High;
+    c.Quality = quality;
     c.SecondDepthLayer = true;
-    methods.push_back(AOMethod("High-2layer", "second depth layer;blur=1", c));
+    methods.push_back(AOMethod(names[quality], "second depth layer;blur=1", c));
   }
   for (int kernel : { 32, 64, 128, 256 })
   {

@@ -187,45 +187,32 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
                        -frontDistance) - position;
         vec3 back = vec3(projectionParallel == 1 ? sampleXY : sampleXY * backDistance,
                       -backDistance) - position;
-        // Only the part within the reach occludes: cut the segment to the ball
-        // |front + t (back - front)| <= reach R, t in [0, 1]. (A chord whose
-        // front is beyond the reach may still pass through it: a floor point
-        // beside a sphere sees the sphere's flank, not its camera-facing side.)
+        // The occluding part of the segment front + t (back - front), t in
+        // [0, 1]: within the reach (|.| <= reach R; a chord whose front is
+        // beyond the reach may still pass through it: a floor point beside a
+        // sphere sees the sphere's flank, not its camera-facing side) and above
+        // the tangent plane. Intervals of t, intersected without branches.
         vec3 span = back - front;
         float a = max(dot(span, span), 1e-30);
         float b = dot(front, span);
         float discriminant = b * b - a * (dot(front, front) - radius2);
-        if (!(discriminant > 0.0))
-        {
-          continue;
-        }
-        float root = sqrt(discriminant);
-        vec2 t = clamp(vec2(-b - root, -b + root) / a, 0.0, 1.0);
-        if (!(t.y > t.x))
+        float root = sqrt(max(discriminant, 0.0));
+        vec2 t = vec2(max((-b - root) / a, 0.0), min((-b + root) / a, 1.0));
+        float upFront = dot(front, normal) * inverseProjectedLength;
+        float upBack = dot(back, normal) * inverseProjectedLength;
+        float upSpan = upBack - upFront;
+        float tPlane = -upFront / (abs(upSpan) > 1e-30 ? upSpan : 1e-30);
+        t.x = upFront < 0.0 ? max(t.x, tPlane) : t.x;
+        t.y = upBack < 0.0 ? min(t.y, tPlane) : t.y;
+        if (!(discriminant > 0.0 && t.y > t.x && (upFront > 0.0 || upBack > 0.0)))
         {
           continue;
         }
         back = front + t.y * span;
         front = front + t.x * span;
-        // Only the part above the tangent plane occludes: cut the segment
-        // where it crosses the plane (the crossing's angle is 0 or pi).
-        float upFront = dot(front, normal) * inverseProjectedLength;
-        float upBack = dot(back, normal) * inverseProjectedLength;
-        if (!(upFront > 0.0 || upBack > 0.0))
-        {
-          continue;
-        }
-        vec3 crossing = front + (upFront / (upFront - upBack)) * (back - front);
-        if (upFront < 0.0)
-        {
-          front = crossing;
-          upFront = 0.0;
-        }
-        else if (upBack < 0.0)
-        {
-          back = crossing;
-          upBack = 0.0;
-        }
+        vec2 up = max(vec2(upFront) + t * upSpan, 0.0);
+        upFront = up.x;
+        upBack = up.y;
         float xFront = hemisphereX(front, upFront, tangentPlus);
         float xBack = hemisphereX(back, upBack, tangentPlus);
         vec2 x = vec2(min(xFront, xBack), max(xFront, xBack));

@@ -38,6 +38,7 @@ set(math_tests
   TestBloomBlackStaysBlack
   TestBloomSinglePixelFootprint
   TestGBufferInputs
+  TestHorizonSecondDepthLayer
   TestMipChainBloomEnergy
   TestMipChainBloomHotPixel
   TestMipChainBloomSameLookAtTwoSizes
@@ -82,7 +83,7 @@ target_include_directories(PostFXCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing
 target_link_libraries(PostFXCxxTests PRIVATE
   PostFX::RenderPasses PostFX::Filters PostFXDemoScene
   VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
-  VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl VTK::InteractionStyle)
+  VTK::FiltersCore VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS PostFXCxxTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 

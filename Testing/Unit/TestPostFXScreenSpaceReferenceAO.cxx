@@ -456,3 +456,81 @@ TEST(PostFXScreenSpaceReferenceAO, BadInputGivesErrors)
   oracle->Print(print);
   EXPECT_NE(print.str().find("RaysPerPixel: 1"), std::string::npos);
 }
+
+// The same floating box with a second depth layer (issue #15's experiment):
+// behind the box's top the next surface along each ray is its bottom, so the
+// pixel's solid is exactly the box (gap included), and the screen-space limit
+// over two layers finds the reference's occlusion beside it, closer than the
+// height field does; floor pixels have nothing behind them (0: a shell).
+TEST(PostFXScreenSpaceReferenceAO, SecondLayerRecoversHiddenBox)
+{
+  Scene s;
+  const double radius = 1.0, gap = 0.05, height = 1.0;
+  s.Add({ -4, -4, 0 }, { 8, 0, 0 }, { 0, 8, 0 }); // floor
+  const Vec lo(-0.5, -0.5, gap), hi(0.5, 0.5, gap + height);
+  s.Add({ lo.x, lo.y, hi.z }, { 1, 0, 0 }, { 0, 1, 0 }); // top
+  s.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 1, 0 }); // bottom
+  s.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 0, height });
+  s.Add({ lo.x, hi.y, lo.z }, { 1, 0, 0 }, { 0, 0, height });
+  s.Add({ lo.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, height });
+  s.Add({ hi.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, height });
+  vtkCamera* camera = s.Camera();
+  camera->SetPosition(0, 0, 10);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(2.0);
+  camera->SetClippingRange(1.0, 20.0);
+  const int size = 64, rays = 256;
+  vtkSmartPointer<vtkImageData> gbuffer = s.GBuffer(size, size);
+  vtkDataArray* first = gbuffer->GetPointData()->GetArray("ViewDepth");
+  vtkNew<vtkFloatArray> second;
+  second->SetName("SecondViewDepth");
+  second->SetNumberOfTuples(first->GetNumberOfTuples());
+  int topPixels = 0;
+  for (vtkIdType i = 0; i < first->GetNumberOfTuples(); ++i)
+  {
+    const bool top = std::abs(first->GetComponent(i, 0) - (10.0 - hi.z)) < 1e-4;
+    second->SetValue(i, top ? static_cast<float>(10.0 - lo.z) : 0.f);
+    topPixels += top ? 1 : 0;
+  }
+  ASSERT_GT(topPixels, 100);
+  gbuffer->GetPointData()->AddArray(second);
+
+  vtkNew<vtkPostFXScreenSpaceReferenceAO> oracle;
+  oracle->SetInputData(gbuffer);
+  oracle->SetCamera(camera);
+  oracle->SetRadius(radius);
+  oracle->SetRaysPerPixel(rays);
+  ASSERT_TRUE(oracle->GetExecutive()->Update());
+  const AOImage twoLayers = Read(oracle->GetOutput());
+  const AOImage heightField = ScreenSpace(s, size, size, radius, rays);
+  const AOImage reference = RayTraced(s, size, size, radius, rays);
+  double twoLayerSum = 0.0, referenceSum = 0.0, heightFieldSum = 0.0;
+  int count = 0;
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      const double x = (i + 0.5) / size * 4.0 - 2.0, y = (j + 0.5) / size * 4.0 - 2.0;
+      const double dx = std::max(std::abs(x) - 0.5, 0.0), dy = std::max(std::abs(y) - 0.5, 0.0);
+      const double d = std::hypot(dx, dy);
+      if (d > 0.03 && d < 0.5)
+      {
+        twoLayerSum += twoLayers.At(i, j);
+        referenceSum += reference.At(i, j);
+        heightFieldSum += heightField.At(i, j);
+        ++count;
+      }
+    }
+  }
+  std::cout << count << " floor pixels beside the box: mean AO over two layers "
+            << twoLayerSum / count << ", ray-traced " << referenceSum / count
+            << ", as a height field " << heightFieldSum / count << "\n";
+  ASSERT_GT(count, 500);
+  EXPECT_GT(twoLayerSum / count, 0.1) << "the box behind its top occludes";
+  EXPECT_NEAR(twoLayerSum / count, referenceSum / count, 0.01)
+    << "the two layers bound the box exactly";
+  EXPECT_LT(std::abs(twoLayerSum - referenceSum), std::abs(heightFieldSum - referenceSum))
+    << "closer than the height field, which fills the gap below the box";
+}

@@ -279,6 +279,7 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   {
     this->SecondViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
     ++this->NumberOfTargetCreations;
+    this->PeelValid = false;
   }
   else if (!this->CapturesSecondLayer() && this->SecondViewDepthTexture)
   {
@@ -311,6 +312,7 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   if (this->Size[0] != width || this->Size[1] != height)
   {
     ++this->NumberOfTargetResizes;
+    this->PeelValid = false; // a resized target's content is gone
   }
 
   // Resize() is a no-op when the size did not change.
@@ -385,6 +387,8 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   this->Valid = false;
+  const bool keepPeel = this->KeepPeelOnce;
+  this->KeepPeelOnce = false;
 
   if (!this->DelegatePass)
   {
@@ -456,9 +460,13 @@ void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
   if (this->CapturesSecondLayer())
   {
     this->SecondViewDepthTexture->Deactivate();
-    if (!ren->GetSelector()) // hardware picking draws ids, not geometry
+    // Hardware picking draws ids, not geometry; a reader that reuses its
+    // result does not need a new layer (the texture keeps the last one).
+    if (!ren->GetSelector() && !(keepPeel && this->PeelValid))
     {
       this->PeelSecondLayer(&fboState);
+      this->PeelValid = true;
+      ++this->NumberOfPeels;
     }
   }
   if (this->WritesGeometryFromMappers())

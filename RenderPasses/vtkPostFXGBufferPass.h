@@ -215,6 +215,17 @@ public:
   vtkGetMacro(NumberOfCaptures, int);
 
   /**
+   * The next Render() keeps the last second depth layer instead of peeling
+   * again, where it holds one of the current size: for a reader that knows
+   * the scene and camera did not change (vtkPostFXSSAOPass). Cleared by
+   * Render(); not a setting (no Modified()).
+   */
+  void KeepSecondLayerOnce() { this->KeepPeelOnce = true; }
+
+  /** Second depth layers peeled so far (SecondViewDepth captures). */
+  vtkGetMacro(NumberOfPeels, int);
+
+  /**
    * Region {x, y, width, height} that a pass rendering for state `s` covers in
    * the framebuffer bound by its caller: the renderer's tiled viewport for the
    * window, or the whole FBO when the state carries one (nested passes).
@@ -292,6 +303,9 @@ protected:
   vtkTextureObject* PeelDepthTexture = nullptr;       // the peel's depth target
   vtkOpaquePass* PeelPass = nullptr;                  // draws the opaque props for the peel
   bool Peeling = false;                               // the peel is being drawn
+  bool KeepPeelOnce = false;                          // KeepSecondLayerOnce()
+  bool PeelValid = false;                             // the peel target holds a layer
+  int NumberOfPeels = 0;
 
 private:
   vtkPostFXGBufferPass(const vtkPostFXGBufferPass&) = delete;

@@ -276,10 +276,29 @@ void vtkPostFXSSAOPass::WarnAboutVolumesWithoutSurface(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+bool vtkPostFXSSAOPass::IsUnchangedFrame(const vtkRenderState* s)
+{
+  // RenderEffect's test, before the capture (which gives the G-buffer the
+  // region's size).
+  Signature signature = this->CurrentSignature(s);
+  int region[4];
+  vtkPostFXGBufferPass::GetTargetRegion(s, region);
+  signature.Size[0] = region[2];
+  signature.Size[1] = region[3];
+  return this->OcclusionValid && signature == this->LastSignature;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPostFXSSAOPass::NeedsCapture(const vtkRenderState* s)
 {
   this->SkippedFrameSize[0] = this->SkippedFrameSize[1] = 0;
   this->WarnAboutVolumesWithoutSurface(s);
+  if (this->ReadsSecondLayer() && this->IsUnchangedFrame(s))
+  {
+    // Same scene, camera and size as the last frame: so is the second layer
+    // (reused or refined occlusion alike).
+    this->GetSceneGBuffer()->KeepSecondLayerOnce();
+  }
   if (this->OutputMode == OcclusionOnly)
   {
     return true; // the view must show the (empty) occlusion, not the scene

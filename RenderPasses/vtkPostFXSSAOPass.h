@@ -398,6 +398,7 @@ protected:
     }
   };
   Signature CurrentSignature(const vtkRenderState* s);
+  bool IsUnchangedFrame(const vtkRenderState* s);
 
   int Method = Crytek;
   int Quality = High;

@@ -8,8 +8,10 @@
 // 2. The same sphere wound inward (vtkReverseSense): the peel compares depths,
 //    not faces, so the second layer is unchanged (keeping back faces instead
 //    gave the bunny, whose faces are wound inward, no second layer at all).
-// 3. Off again: the target is released and ReadSecondViewDepth() says so.
-// 4. Horizon High on the default scene (320x240) against the ray-traced
+// 3. An unchanged frame peels nothing (the occlusion is reused, and the last
+//    layer still holds); a moved camera peels again.
+// 4. Off again: the target is released and ReadSecondViewDepth() says so.
+// 5. Horizon High on the default scene (320x240) against the ray-traced
 //    reference (256 rays): over two layers the RMSE is at most 0.9x the
 //    single layer's (measured 0.0426 against 0.0538 at 512x384: the spheres'
 //    undersides are known instead of guessed), values finite in [0, 1].
@@ -133,6 +135,18 @@ int TestHorizonSecondDepthLayer(int, char*[])
     ok &= ReadLayers(ao, two) && SphereLayersRight(two, "outward sphere");
     ok &= PostFXTest::Check(PostFXTest::MaxAbsDifference(two.Image, single.Image) == 0.0,
       "the first layer is the same with the peel");
+
+    vtkPostFXGBufferPass* gbuffer = ao->GetSceneGBuffer();
+    const int peels = gbuffer->GetNumberOfPeels();
+    const int reused = ao->GetNumberOfReusedOcclusions();
+    view.Window->Render();
+    ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels &&
+        ao->GetNumberOfReusedOcclusions() == reused + 1,
+      "an unchanged frame reuses the occlusion and peels nothing");
+    camera->Azimuth(1.0);
+    view.Window->Render();
+    ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels + 1, "a moved camera peels again");
+    camera->Azimuth(-1.0);
 
     mapper->SetInputConnection(inward->GetOutputPort());
     view.Window->Render();

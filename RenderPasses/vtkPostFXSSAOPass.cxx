@@ -293,10 +293,11 @@ bool vtkPostFXSSAOPass::NeedsCapture(const vtkRenderState* s)
 {
   this->SkippedFrameSize[0] = this->SkippedFrameSize[1] = 0;
   this->WarnAboutVolumesWithoutSurface(s);
-  if (this->ReadsSecondLayer() && this->IsUnchangedFrame(s))
+  if (this->ReadsSecondLayer() && this->ReuseUnchangedOcclusion && this->IsUnchangedFrame(s))
   {
     // Same scene, camera and size as the last frame: so is the second layer
-    // (reused or refined occlusion alike).
+    // (reused or refined occlusion alike). With reuse off every frame is
+    // computed as if it changed (what the benchmarks time): peel it too.
     this->GetSceneGBuffer()->KeepSecondLayerOnce();
   }
   if (this->OutputMode == OcclusionOnly)

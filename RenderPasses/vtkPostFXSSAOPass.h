@@ -279,8 +279,10 @@ public:
    * also captures a second depth layer (vtkPostFXGBufferPass::SecondViewDepth,
    * one depth peel of the opaque meshes: a second geometry draw per frame),
    * and Horizon takes each sample to be solid from the first layer back to
-   * the second instead of assuming a height field. Read by the Horizon method
-   * only; the others ignore it (and capture no second layer). Default off.
+   * the second instead of assuming a height field. On unchanged frames (the
+   * ReuseUnchangedOcclusion test, with it on) the last layer is kept, not
+   * peeled again. Read by the Horizon method only; the others ignore it (and
+   * capture no second layer). Default off.
    */
   vtkSetMacro(SecondDepthLayer, bool);
   vtkGetMacro(SecondDepthLayer, bool);

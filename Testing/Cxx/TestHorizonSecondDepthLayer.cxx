@@ -9,7 +9,8 @@
 //    not faces, so the second layer is unchanged (keeping back faces instead
 //    gave the bunny, whose faces are wound inward, no second layer at all).
 // 3. An unchanged frame peels nothing (the occlusion is reused, and the last
-//    layer still holds); a moved camera peels again.
+//    layer still holds); a moved camera peels again, and so does an unchanged
+//    frame with ReuseUnchangedOcclusion off (every frame computed afresh).
 // 4. Off again: the target is released and ReadSecondViewDepth() says so.
 // 5. Horizon High on the default scene (320x240) against the ray-traced
 //    reference (256 rays): over two layers the RMSE is at most 0.9x the
@@ -147,6 +148,13 @@ int TestHorizonSecondDepthLayer(int, char*[])
     view.Window->Render();
     ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels + 1, "a moved camera peels again");
     camera->Azimuth(-1.0);
+    view.Window->Render();
+    ao->ReuseUnchangedOcclusionOff();
+    view.Window->Render();
+    view.Window->Render();
+    ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels + 4,
+      "without reuse, every frame peels");
+    ao->ReuseUnchangedOcclusionOn();
 
     mapper->SetInputConnection(inward->GetOutputPort());
     view.Window->Render();

@@ -38,6 +38,12 @@ const int sliceCount = POSTFX_DIRECTION_COUNT;
 const int stepCount = POSTFX_STEP_COUNT;
 uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
 
+// True for a texel of the G-buffer (the march stops at the image's edge).
+bool insideImage(vec2 texel, vec2 gbufferPixels)
+{
+  return all(greaterThanEqual(texel, vec2(0.0))) && all(lessThan(texel, gbufferPixels));
+}
+
 #if POSTFX_SECOND_LAYER
 // Where across the slice's hemisphere a point at offset v from the centre
 // lies, `up` its height over the tangent plane (>= 0): x = (1 - cos(phi)) / 2
@@ -162,8 +168,7 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
       for (int i = 0; i < stepCount; ++i)
       {
         vec2 samplePixel = floor(centerPixel + sideSign * direction * stepPixels[i]);
-        if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= gbufferPixels.x ||
-          samplePixel.y >= gbufferPixels.y)
+        if (!insideImage(samplePixel, gbufferPixels))
         {
           break;
         }
@@ -252,8 +257,7 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
       for (int i = 0; i < stepCount; ++i)
       {
         vec2 samplePixel = floor(centerPixel + sideSign * direction * stepPixels[i]);
-        if (samplePixel.x < 0.0 || samplePixel.y < 0.0 || samplePixel.x >= gbufferPixels.x ||
-          samplePixel.y >= gbufferPixels.y)
+        if (!insideImage(samplePixel, gbufferPixels))
         {
           break;
         }

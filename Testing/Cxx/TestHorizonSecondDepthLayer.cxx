@@ -11,7 +11,8 @@
 // 3. An unchanged frame peels nothing (the occlusion is reused, and the last
 //    layer still holds); a moved camera peels again, and so does an unchanged
 //    frame with ReuseUnchangedOcclusion off (every frame computed afresh).
-// 4. Off again: the target is released and ReadSecondViewDepth() says so.
+// 4. Another method ignores the option (no peel, no target), and off again
+//    the target is released and ReadSecondViewDepth() says so.
 // 5. Horizon High on the default scene (320x240) against the ray-traced
 //    reference (256 rays): over two layers the RMSE is at most 0.9x the
 //    single layer's (measured 0.0426 against 0.0538 at 512x384: the spheres'
@@ -161,6 +162,14 @@ int TestHorizonSecondDepthLayer(int, char*[])
     Layers reversed;
     ok &= ReadLayers(ao, reversed) && SphereLayersRight(reversed, "inward sphere");
 
+    ao->SetMethodToCrytek();
+    view.Window->Render();
+    ok &= PostFXTest::Check(ao->GetSceneGBuffer()->GetSecondViewDepthTexture() == nullptr,
+      "Crytek reads no second layer: none is captured");
+    ao->SetMethodToHorizon();
+    view.Window->Render();
+    ok &= PostFXTest::Check(ao->GetSceneGBuffer()->GetSecondViewDepthTexture() != nullptr,
+      "back to Horizon: captured again");
     ao->SecondDepthLayerOff();
     view.Window->Render();
     ok &= PostFXTest::Check(ao->GetSceneGBuffer()->GetSecondViewDepthTexture() == nullptr,

@@ -321,6 +321,44 @@ INSTANTIATE_TEST_SUITE_P(PostFXScreenSpaceReferenceAO, VisibleWall,
                              : std::string("HeightField");
   });
 
+// The floating box of the two tests below: a unit box 0.05 radii above a
+// floor, seen from straight above by a parallel camera (4 x 4 world units).
+struct FloatingBox
+{
+  static constexpr double Radius = 1.0, Gap = 0.05, Height = 1.0;
+  static constexpr int Size = 64, Rays = 256;
+  Scene S;
+  FloatingBox()
+  {
+    this->S.Add({ -4, -4, 0 }, { 8, 0, 0 }, { 0, 8, 0 }); // floor
+    const Vec lo(-0.5, -0.5, Gap), hi(0.5, 0.5, Gap + Height);
+    this->S.Add({ lo.x, lo.y, hi.z }, { 1, 0, 0 }, { 0, 1, 0 }); // top
+    this->S.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 1, 0 }); // bottom
+    this->S.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 0, Height });
+    this->S.Add({ lo.x, hi.y, lo.z }, { 1, 0, 0 }, { 0, 0, Height });
+    this->S.Add({ lo.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, Height });
+    this->S.Add({ hi.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, Height });
+    vtkCamera* camera = this->S.Camera();
+    camera->SetPosition(0, 0, 10);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 1, 0);
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(2.0);
+    camera->SetClippingRange(1.0, 20.0);
+  }
+  // View depths of the box's top and bottom (the camera is 10 above the floor).
+  static double TopDepth() { return 10.0 - (Gap + Height); }
+  static double BottomDepth() { return 10.0 - Gap; }
+  // Floor pixel (i, j) within half a radius of the box's footprint.
+  static bool Beside(int i, int j)
+  {
+    const double x = (i + 0.5) / Size * 4.0 - 2.0, y = (j + 0.5) / Size * 4.0 - 2.0;
+    const double dx = std::max(std::abs(x) - 0.5, 0.0), dy = std::max(std::abs(y) - 0.5, 0.0);
+    const double d = std::hypot(dx, dy);
+    return d > 0.03 && d < 0.5;
+  }
+};
+
 // The occluders hidden: a box floating above the floor, seen from straight
 // above. Its sides are edge-on and its bottom lies behind its top, so only the
 // top (1.05 radii above the floor, beyond the radius) is in the G-buffer. With
@@ -330,24 +368,10 @@ INSTANTIATE_TEST_SUITE_P(PostFXScreenSpaceReferenceAO, VisibleWall,
 // down to the floor, a little more than the real box with its gap below.
 TEST(PostFXScreenSpaceReferenceAO, HiddenOccluderMakesItLighter)
 {
-  Scene s;
-  const double radius = 1.0, gap = 0.05, height = 1.0;
-  s.Add({ -4, -4, 0 }, { 8, 0, 0 }, { 0, 8, 0 }); // floor
-  const Vec lo(-0.5, -0.5, gap), hi(0.5, 0.5, gap + height);
-  s.Add({ lo.x, lo.y, hi.z }, { 1, 0, 0 }, { 0, 1, 0 }); // top
-  s.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 1, 0 }); // bottom
-  s.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 0, height });
-  s.Add({ lo.x, hi.y, lo.z }, { 1, 0, 0 }, { 0, 0, height });
-  s.Add({ lo.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, height });
-  s.Add({ hi.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, height });
-  vtkCamera* camera = s.Camera();
-  camera->SetPosition(0, 0, 10);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(2.0);
-  camera->SetClippingRange(1.0, 20.0);
-  const int size = 64, rays = 256;
+  FloatingBox box;
+  Scene& s = box.S;
+  const int size = FloatingBox::Size, rays = FloatingBox::Rays;
+  const double radius = FloatingBox::Radius;
   const AOImage oracle = ScreenSpace(s, size, size, radius, rays, 0.0);
   const AOImage heightField = ScreenSpace(s, size, size, radius, rays);
   const AOImage reference = RayTraced(s, size, size, radius, rays);
@@ -358,10 +382,7 @@ TEST(PostFXScreenSpaceReferenceAO, HiddenOccluderMakesItLighter)
   {
     for (int i = 0; i < size; ++i)
     {
-      const double x = (i + 0.5) / size * 4.0 - 2.0, y = (j + 0.5) / size * 4.0 - 2.0;
-      const double dx = std::max(std::abs(x) - 0.5, 0.0), dy = std::max(std::abs(y) - 0.5, 0.0);
-      const double d = std::hypot(dx, dy);
-      if (d > 0.03 && d < 0.5)
+      if (FloatingBox::Beside(i, j))
       {
         oracleSum += oracle.At(i, j);
         referenceSum += reference.At(i, j);
@@ -464,24 +485,10 @@ TEST(PostFXScreenSpaceReferenceAO, BadInputGivesErrors)
 // height field does; floor pixels have nothing behind them (0: a shell).
 TEST(PostFXScreenSpaceReferenceAO, SecondLayerRecoversHiddenBox)
 {
-  Scene s;
-  const double radius = 1.0, gap = 0.05, height = 1.0;
-  s.Add({ -4, -4, 0 }, { 8, 0, 0 }, { 0, 8, 0 }); // floor
-  const Vec lo(-0.5, -0.5, gap), hi(0.5, 0.5, gap + height);
-  s.Add({ lo.x, lo.y, hi.z }, { 1, 0, 0 }, { 0, 1, 0 }); // top
-  s.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 1, 0 }); // bottom
-  s.Add({ lo.x, lo.y, lo.z }, { 1, 0, 0 }, { 0, 0, height });
-  s.Add({ lo.x, hi.y, lo.z }, { 1, 0, 0 }, { 0, 0, height });
-  s.Add({ lo.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, height });
-  s.Add({ hi.x, lo.y, lo.z }, { 0, 1, 0 }, { 0, 0, height });
-  vtkCamera* camera = s.Camera();
-  camera->SetPosition(0, 0, 10);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(2.0);
-  camera->SetClippingRange(1.0, 20.0);
-  const int size = 64, rays = 256;
+  FloatingBox box;
+  Scene& s = box.S;
+  const int size = FloatingBox::Size, rays = FloatingBox::Rays;
+  const double radius = FloatingBox::Radius;
   vtkSmartPointer<vtkImageData> gbuffer = s.GBuffer(size, size);
   vtkDataArray* first = gbuffer->GetPointData()->GetArray("ViewDepth");
   vtkNew<vtkFloatArray> second;
@@ -490,8 +497,8 @@ TEST(PostFXScreenSpaceReferenceAO, SecondLayerRecoversHiddenBox)
   int topPixels = 0;
   for (vtkIdType i = 0; i < first->GetNumberOfTuples(); ++i)
   {
-    const bool top = std::abs(first->GetComponent(i, 0) - (10.0 - hi.z)) < 1e-4;
-    second->SetValue(i, top ? static_cast<float>(10.0 - lo.z) : 0.f);
+    const bool top = std::abs(first->GetComponent(i, 0) - FloatingBox::TopDepth()) < 1e-4;
+    second->SetValue(i, top ? static_cast<float>(FloatingBox::BottomDepth()) : 0.f);
     topPixels += top ? 1 : 0;
   }
   ASSERT_GT(topPixels, 100);
@@ -499,7 +506,7 @@ TEST(PostFXScreenSpaceReferenceAO, SecondLayerRecoversHiddenBox)
 
   vtkNew<vtkPostFXScreenSpaceReferenceAO> oracle;
   oracle->SetInputData(gbuffer);
-  oracle->SetCamera(camera);
+  oracle->SetCamera(s.Camera());
   oracle->SetRadius(radius);
   oracle->SetRaysPerPixel(rays);
   ASSERT_TRUE(oracle->GetExecutive()->Update());
@@ -512,10 +519,7 @@ TEST(PostFXScreenSpaceReferenceAO, SecondLayerRecoversHiddenBox)
   {
     for (int i = 0; i < size; ++i)
     {
-      const double x = (i + 0.5) / size * 4.0 - 2.0, y = (j + 0.5) / size * 4.0 - 2.0;
-      const double dx = std::max(std::abs(x) - 0.5, 0.0), dy = std::max(std::abs(y) - 0.5, 0.0);
-      const double d = std::hypot(dx, dy);
-      if (d > 0.03 && d < 0.5)
+      if (FloatingBox::Beside(i, j))
       {
         twoLayerSum += twoLayers.At(i, j);
         referenceSum += reference.At(i, j);

@@ -42,7 +42,9 @@
  * the first layer shows, so [first, second] is solid, whatever the winding.
  * (Keeping back faces instead, with no texture read, was tried: the bunny's
  * faces are wound inward and it got no second layer.) Polydata mappers only;
- * volumes and pixels with nothing behind hold the background code.
+ * volumes and pixels with nothing behind hold the background code; nothing
+ * is peeled with ReconstructGeometryFromDepth (the delegate is drawn
+ * unmodified there) or while picking.
  *
  * This pass draws nothing to the current framebuffer; the effect passes own
  * one and read its textures after Render().

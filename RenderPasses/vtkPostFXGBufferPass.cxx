@@ -501,6 +501,8 @@ void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
     vtkOpenGLState::ScopedglViewport vsaver(ostate);
     vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
     vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
     ostate->vtkglDisable(GL_SCISSOR_TEST);
     ostate->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
     ostate->vtkglDepthMask(GL_TRUE);

@@ -540,7 +540,6 @@ void vtkPostFXSSAOPass::ComputeOcclusion(vtkOpenGLRenderWindow* renWin)
   vtkShaderProgram::Substitute(source, "POSTFX_STEP_COUNT", std::to_string(steps));
   vtkTextureObject* second =
     this->ReadsSecondLayer() ? this->GetSceneGBuffer()->GetSecondViewDepthTexture() : nullptr;
-  vtkShaderProgram::Substitute(source, "POSTFX_SECOND_LAYER_REACH", "1.0");
   vtkShaderProgram::Substitute(source, "POSTFX_SECOND_LAYER", second ? "1" : "0");
   vtkPostFXStageTimer::Scope stage("ao.occlusion");
   vtkShaderProgram* program = this->OcclusionQuad->Use(renWin, source.c_str(), this);

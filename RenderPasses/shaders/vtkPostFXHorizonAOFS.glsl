@@ -24,9 +24,11 @@ const float stepExponent = 1.5;
 // (Therrien et al. 2023, "Screen Space Indirect Lighting with Visibility
 // Bitmask") of the sectors those segments cover, instead of one horizon per
 // side. Where nothing lies behind (open surfaces, volumes) the segment is
-// fallbackThickness radii long.
+// fallbackThickness radii long. The reach, 1.15 R, is the training optimum
+// (default and bunny scenes; 1.0 R and 1.3 R: 15-16% more error), tuned
+// after the segment model as the single layer's was (docs/algorithms.md).
 uniform sampler2D gbufferSecondDepth;
-const float reach = POSTFX_SECOND_LAYER_REACH;
+const float reach = 1.15;
 const float fallbackThickness = 1.0;
 const int sectorCount = 32;
 #else

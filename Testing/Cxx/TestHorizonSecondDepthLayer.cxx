@@ -14,9 +14,10 @@
 // 4. Another method ignores the option (no peel, no target), and off again
 //    the target is released and ReadSecondViewDepth() says so.
 // 5. Horizon High on the default scene (320x240) against the ray-traced
-//    reference (256 rays): over two layers the RMSE is at most 0.9x the
-//    single layer's (measured 0.0426 against 0.0538 at 512x384: the spheres'
-//    undersides are known instead of guessed), values finite in [0, 1].
+//    reference (256 rays): over two layers the RMSE is at most 0.8x the
+//    single layer's (measured here 0.0390 against 0.0535, 0.73x; 0.0383
+//    against 0.0538 at 512x384: the spheres' undersides are known instead
+//    of guessed), values finite in [0, 1].
 // No GL error anywhere.
 #include "PostFXTestUtilities.h"
 
@@ -200,7 +201,7 @@ int TestHorizonSecondDepthLayer(int, char*[])
     }
     std::cout << "default scene, Horizon High RMSE: one layer " << rmse[0] << ", two layers "
               << rmse[1] << " (" << rmse[1] / rmse[0] << "x)\n";
-    ok &= PostFXTest::Check(rmse[1] <= 0.9 * rmse[0], "two layers: at most 0.9x the error");
+    ok &= PostFXTest::Check(rmse[1] <= 0.8 * rmse[0], "two layers: at most 0.8x the error");
     ok &= PostFXTest::CountGLErrors(scene.Window, "the default scene") == 0;
     ao->ReleaseGraphicsResources(scene.Window);
   }

@@ -15,7 +15,11 @@ failed=0
 for test in $("$build/bin/PostFXCxxTests" 2>&1 | grep -oE 'Test[A-Za-z]+'); do
   log=$(ASAN_OPTIONS=detect_leaks=1 eval "$xvfb" "$build/bin/PostFXCxxTests" "$test" \
     -D Testing/Data -T "$build" -V "Testing/Data/Baseline/$test.png" 2>&1 || true)
-  if grep -qE '^\s+#[0-9]+ .*(vtk|PostFX)' <<<"$(grep -A30 'leak of' <<<"$log")"; then
+  # A frame of ours or VTK's is a symbolized function ("#3 0x... in vtkFoo::Bar").
+  # Not a bare "(module+offset)": llvmpipe's leaked JIT blocks were allocated
+  # from code since unloaded, and the symbolizer names whatever is mapped at that
+  # address now (seen: the test binary itself, libopenvdb).
+  if grep -qE '^\s+#[0-9]+ 0x[0-9a-f]+ in [^ ]*(vtk|PostFX)' <<<"$(grep -A30 'leak of' <<<"$log")"; then
     echo "LEAK in $test:"; grep -A30 'leak of' <<<"$log" | head -40
     failed=1
   fi

@@ -810,15 +810,15 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(
   vtkShaderProgram::Substitute(
     code, "POSTFX_POSITION_EXPRESSION", hasPosition ? "vertexVC.xyz" : "vec3(0.0, 0.0, -1.0)");
   vtkShaderProgram::Substitute(code, "POSTFX_FLIP_TO_VIEWER", hasNormal ? "false" : "true");
-  vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION",
-    hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)");
+  const char* const depthExpression =
+    hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)";
+  vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION", depthExpression);
   vtkShaderProgram::Substitute(code, "POSTFX_CAPTURE_NORMALS", normals);
   const bool peel = fragmentShader.find(PeelTag) != std::string::npos;
   if (peel)
   {
     std::string peelCode = vtkPostFXGBufferPeelFS;
-    vtkShaderProgram::Substitute(peelCode, "POSTFX_DEPTH_EXPRESSION",
-      hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)");
+    vtkShaderProgram::Substitute(peelCode, "POSTFX_DEPTH_EXPRESSION", depthExpression);
     vtkShaderProgram::Substitute(fragmentShader, PeelTag, peelCode, false);
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",

@@ -40,6 +40,13 @@ const int sliceCount = POSTFX_DIRECTION_COUNT;
 const int stepCount = POSTFX_STEP_COUNT;
 uniform vec2 viewportPixels; // the AO target size (noise per target pixel)
 
+// Offset from the centre `position` of the point at view depth `distance` on
+// the ray of the texel whose viewPosition() terms (see occlusionAt) are `xy`.
+vec3 offsetOnRay(vec2 xy, float distance, vec3 position)
+{
+  return vec3(projectionParallel == 1 ? xy : xy * distance, -distance) - position;
+}
+
 // True for a texel of the G-buffer (the march stops at the image's edge).
 bool insideImage(vec2 texel, vec2 gbufferPixels)
 {
@@ -188,12 +195,9 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
         backDistance = backDistance > frontDistance * (1.0 + 1e-5)
           ? backDistance
           : frontDistance + fallbackThickness * radius;
-        // The pixel's ray: position(d) = ray * d (perspective) or rayOrigin - d z.
         vec2 sampleXY = samplePixel * pixelToXY + xyOrigin;
-        vec3 front = vec3(projectionParallel == 1 ? sampleXY : sampleXY * frontDistance,
-                       -frontDistance) - position;
-        vec3 back = vec3(projectionParallel == 1 ? sampleXY : sampleXY * backDistance,
-                      -backDistance) - position;
+        vec3 front = offsetOnRay(sampleXY, frontDistance, position);
+        vec3 back = offsetOnRay(sampleXY, backDistance, position);
         // The occluding part of the segment front + t (back - front), t in
         // [0, 1]: within the reach (|.| <= reach R; a chord whose front is
         // beyond the reach may still pass through it: a floor point beside a
@@ -217,11 +221,9 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
         }
         back = front + t.y * span;
         front = front + t.x * span;
-        vec2 up = max(vec2(upFront) + t * upSpan, 0.0);
-        upFront = up.x;
-        upBack = up.y;
-        float xFront = hemisphereX(front, upFront, tangentPlus);
-        float xBack = hemisphereX(back, upBack, tangentPlus);
+        vec2 up = max(vec2(upFront) + t * upSpan, 0.0); // at the cut ends
+        float xFront = hemisphereX(front, up.x, tangentPlus);
+        float xBack = hemisphereX(back, up.y, tangentPlus);
         vec2 x = vec2(min(xFront, xBack), max(xFront, xBack));
         vec2 depthRange = vec2(frontDistance, backDistance);
         vec2 filled = x;
@@ -270,8 +272,7 @@ float occlusionAt(vec2 outputUV, vec2 centerUV, vec3 position, vec3 normal)
         }
         float sampleDistance = linearDepth(sampleDepth);
         vec2 sampleXY = samplePixel * pixelToXY + xyOrigin;
-        vec3 toSample = vec3(projectionParallel == 1 ? sampleXY : sampleXY * sampleDistance,
-                          -sampleDistance) - position;
+        vec3 toSample = offsetOnRay(sampleXY, sampleDistance, position);
         float distance2 = dot(toSample, toSample);
         float up = dot(toSample, normal) * inverseProjectedLength;
         // Below, on, or (by rounding) just above the tangent plane: no horizon.

@@ -16,6 +16,12 @@ add_test(NAME PostFX.DownstreamFindPackage
     -P ${CMAKE_CURRENT_SOURCE_DIR}/Downstream/RunDownstream.cmake)
 set_tests_properties(PostFX.DownstreamFindPackage PROPERTIES LABELS "install" TIMEOUT 600)
 
+# scripts/install-deps.sh, as root and with sudo, on Debian 12 and 13, against
+# stub package tools: the install path a fresh machine takes and CI never does.
+add_test(NAME PostFX.Scripts.InstallDeps
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/TestInstallDeps.sh")
+set_tests_properties(PostFX.Scripts.InstallDeps PROPERTIES LABELS "setup")
+
 # The Python package works: the chain built and read back from Python.
 if (POSTFX_WRAP_PYTHON)
   add_test(NAME PostFX.Python.TestPostFXFromPython

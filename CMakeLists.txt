@@ -46,7 +46,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   TestingCore TestingRendering
   glew opengl)
 find_package(glm REQUIRED)
-find_package(embree 3 REQUIRED)
+# Embree 4 (Debian 13) or 3 (Debian 12): the reference AO handles both
+# (Filters/vtkPostFXAOTracing.h).
+find_package(embree 4 QUIET)
+if (NOT embree_FOUND)
+  find_package(embree 3 REQUIRED)
+endif ()
 # OpenImageIO: Debian's exported OpenImageIOConfig lists /usr/include/opencv4 as
 # an include directory, which only exists with libopencv-dev installed; finding
 # the header and libraries directly avoids pulling in OpenCV.

@@ -11,3 +11,4 @@ vtk_module_add_module(PostFX::Filters
 # GLM (header-only) is used in the sources only: BUILD_INTERFACE keeps it out of
 # the exported targets, static builds included.
 vtk_module_link(PostFX::Filters PRIVATE embree "$<BUILD_INTERFACE:glm::glm>")
+vtk_module_definitions(PostFX::Filters PRIVATE "POSTFX_EMBREE_MAJOR=${embree_VERSION_MAJOR}")

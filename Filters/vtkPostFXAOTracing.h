@@ -19,7 +19,13 @@
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
+// Embree 3 or 4, whichever CMake found (POSTFX_EMBREE_MAJOR): the include
+// folder and the context argument of the ray queries differ (TraceRay below).
+#if POSTFX_EMBREE_MAJOR >= 4
+#include <embree4/rtcore.h>
+#else
 #include <embree3/rtcore.h>
+#endif
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -234,6 +240,30 @@ inline void SetRay(RTCRay& ray, const dvec3& origin, const dvec3& direction, dou
   ray.flags = 0;
 }
 
+/// The nearest hit along `rayHit.ray` (Embree 4 dropped the context argument).
+inline void Intersect(RTCScene scene, RTCRayHit& rayHit)
+{
+#if POSTFX_EMBREE_MAJOR >= 4
+  rtcIntersect1(scene, &rayHit);
+#else
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(scene, &context, &rayHit);
+#endif
+}
+
+/// Whether anything lies along `ray`: Embree sets its tfar to -inf if so.
+inline void Occluded(RTCScene scene, RTCRay& ray)
+{
+#if POSTFX_EMBREE_MAJOR >= 4
+  rtcOccluded1(scene, &ray);
+#else
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcOccluded1(scene, &context, &ray);
+#endif
+}
+
 /**
  * The occlusion rays of one point: `rays` cosine-distributed directions about
  * the unit `normal` from `start` (already lifted off the surface), each
@@ -243,8 +273,6 @@ inline void SetRay(RTCRay& ray, const dvec3& origin, const dvec3& direction, dou
 inline int CountOccludingRays(RTCScene scene, const dvec3& start, const dvec3& normal,
   double radius, int rays, unsigned int seed, vtkIdType pixel)
 {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
   const glm::dmat3 frame = TangentFrame(normal);
   SplitMix64 random(SplitMix64::Mix(SplitMix64::Mix(seed) + static_cast<std::uint64_t>(pixel)));
   int hits = 0;
@@ -259,7 +287,7 @@ inline int CountOccludingRays(RTCScene scene, const dvec3& start, const dvec3& n
     const dvec3 w = frame * dvec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(1.0 - u1));
     RTCRay ray;
     SetRay(ray, start, w, radius);
-    rtcOccluded1(scene, &context, &ray);
+    Occluded(scene, ray);
     hits += ray.tfar < 0.0f; // Embree sets tfar to -inf when something is hit
   }
   return hits;

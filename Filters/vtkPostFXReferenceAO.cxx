@@ -29,7 +29,6 @@
 
 #include "vtkPostFXAOTracing.h"
 
-#include <embree3/rtcore.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -120,13 +119,11 @@ struct PixelTracer
     }
     const dvec3 direction = glm::normalize(segment);
 
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
     RTCRayHit primary;
     SetRay(primary.ray, origin, direction, length);
     primary.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     primary.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(this->Scene, &context, &primary);
+    Intersect(this->Scene, primary);
     if (primary.hit.geomID == RTC_INVALID_GEOMETRY_ID)
     {
       return;

@@ -35,7 +35,6 @@
 #include "vtkPostFXMath.h"
 #include "vtkPostFXQuad.h"
 #include "vtkPostFXStageTimer.h"
-#include "vtkVersionMacros.h"
 #include "vtkVolumeMapper.h"
 
 #include <functional>
@@ -180,24 +179,21 @@ void vtkPostFXGBufferPass::SetInputs(int inputs)
 }
 
 //------------------------------------------------------------------------------
-int vtkPostFXGBufferPass::GetDelegateDepthFormat(bool dualDepthPeeling)
+int vtkPostFXGBufferPass::GetDelegateDepthFormat(vtkRenderWindow* window, bool dualDepthPeeling)
 {
   // The depth format must equal that of the depth copies VTK's passes blit
-  // from the bound framebuffer (a blit between formats fails, and what they
-  // draw vanishes): vtkDualDepthPeelingPass copies into DEPTH_COMPONENT32F;
-  // VTK 9.1's vtkOpenGLGPUVolumeRayCastMapper into DEPTH_COMPONENT32 (which
-  // also resolves window depth near 1 256 times finer than float), the VTK
-  // 9.2 that ParaView 5.11 bundles into a 24-bit depth (measured: with 32 bits
-  // every volume vanished, with a GL error).
+  // from the bound framebuffer (a blit between formats fails with
+  // GL_INVALID_OPERATION, and what they draw vanishes). vtkDualDepthPeelingPass
+  // copies into DEPTH_COMPONENT32F. vtkOpenGLGPUVolumeRayCastMapper (VTK 9.1
+  // to 9.3 alike) copies into DEPTH24_STENCIL8 when the window is stencil
+  // capable (ParaView's are), else into DEPTH_COMPONENT32, which also resolves
+  // window depth near 1 256 times finer than float.
   if (dualDepthPeeling)
   {
     return vtkTextureObject::Float32;
   }
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
-  return vtkTextureObject::Fixed24;
-#else
-  return vtkTextureObject::Fixed32;
-#endif
+  return window && window->GetStencilCapable() ? vtkTextureObject::Fixed24
+                                               : vtkTextureObject::Fixed32;
 }
 
 //------------------------------------------------------------------------------
@@ -231,7 +227,7 @@ void vtkPostFXGBufferPass::GetTargetRegion(const vtkRenderState* s, int region[4
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
-  const int depthFormat = GetDelegateDepthFormat(this->DelegateUsesDualDepthPeeling());
+  const int depthFormat = GetDelegateDepthFormat(renWin, this->DelegateUsesDualDepthPeeling());
   if (this->DepthTexture && depthFormat != this->DepthFormat)
   {
     this->FrameBuffer->RemoveDepthAttachment();

@@ -62,6 +62,7 @@ class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLRenderer;
+class vtkRenderWindow;
 class vtkOpaquePass;
 class vtkPostFXQuad;
 class vtkTextureObject;
@@ -236,10 +237,11 @@ public:
 
   /**
    * The depth format (vtkTextureObject::DepthTextureFormats) of a target that
-   * VTK's passes render into: the one their own depth copies use, so that
-   * their blits from it work (volumes; dual depth peeling if `dualDepthPeeling`).
+   * VTK's passes render into for `window`: the one their own depth copies
+   * use, so that their blits from it work (volumes; dual depth peeling if
+   * `dualDepthPeeling`).
    */
-  static int GetDelegateDepthFormat(bool dualDepthPeeling);
+  static int GetDelegateDepthFormat(vtkRenderWindow* window, bool dualDepthPeeling);
 
   bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;

@@ -72,7 +72,7 @@ void vtkPostFXEightBitColorPass::Render(const vtkRenderState* s)
     this->Depth->SetContext(renWin);
     // The format VTK's volume mapper blits the bound depth into.
     this->Depth->AllocateDepth(
-      region[2], region[3], vtkPostFXGBufferPass::GetDelegateDepthFormat(false));
+      region[2], region[3], vtkPostFXGBufferPass::GetDelegateDepthFormat(renWin, false));
   }
   this->Color->Resize(region[2], region[3]);
   this->Depth->Resize(region[2], region[3]);

@@ -23,6 +23,8 @@
 #include "vtkSphereSource.h"
 
 #include <fcntl.h>
+#include <linux/capability.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -62,7 +64,7 @@ struct Case
   std::string Input; // what --input gets
   Expect Outcome = Expect::Refused;
   std::string Named;     // must appear in the message (default: Input)
-  bool AsNobody = false; // run as an unprivileged user (the unreadable-file case, as root)
+  bool WithoutFileOverride = false; // root's power to read any file dropped (the unreadable-file case)
 };
 
 struct Settings
@@ -670,12 +672,13 @@ void GenericCases(Generator& g)
     fs::create_directories(g.Path(name));
     g.Add(name, g.Path(name), Expect::Refused);
   }
-  // Unreadable: mode 000. Root opens it anyway, so as root postfx-view runs
-  // as nobody for this case (skipped, and said so, when that is not allowed).
+  // Unreadable: mode 000. Root opens it anyway, so postfx-view runs without
+  // the capabilities that let it (skipped, and said so, when they cannot be
+  // dropped). Switching to another user instead fails in a private checkout.
   Write(g.Path("unreadable.ply"), TetraAsciiPly);
   ::chmod(g.Path("unreadable.ply").c_str(), 0);
   g.Add("unreadable.ply", g.Path("unreadable.ply"), Expect::Refused);
-  g.Cases.back().AsNobody = true;
+  g.Cases.back().WithoutFileOverride = true;
 }
 
 //------------------------------------------------------------------------------
@@ -688,7 +691,7 @@ struct Result
   std::string Output;
 };
 
-// The exit code of a child that could not become nobody.
+// The exit code of a child that could not drop its file-override capabilities.
 const int SkippedCode = 125;
 
 pid_t Launch(const Settings& s, const Case& c, const std::string& log)
@@ -705,7 +708,11 @@ pid_t Launch(const Settings& s, const Case& c, const std::string& log)
   ::dup2(fd, 1);
   ::dup2(fd, 2);
   ::close(fd);
-  if (c.AsNobody && ::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0))
+  // Out of the bounding set, root's capabilities to bypass file permissions
+  // are not given back by execv; the uid stays, so the build folder stays reachable.
+  if (c.WithoutFileOverride && ::geteuid() == 0 &&
+    (::prctl(PR_CAPBSET_DROP, CAP_DAC_OVERRIDE, 0, 0, 0) != 0 ||
+      ::prctl(PR_CAPBSET_DROP, CAP_DAC_READ_SEARCH, 0, 0, 0) != 0))
   {
     ::_exit(SkippedCode);
   }
@@ -785,11 +792,11 @@ std::string Judge(const Case& c, const Result& r)
       strsignal(WTERMSIG(r.Status)) + ")";
   }
   const int code = WIFEXITED(r.Status) ? WEXITSTATUS(r.Status) : -1;
-  if (c.AsNobody && code == SkippedCode)
+  if (c.WithoutFileOverride && code == SkippedCode)
   {
-    std::cout
-      << "SKIP " << c.Name
-      << ": running as root and cannot switch to user nobody, so a mode-000 file is readable\n";
+    std::cout << "SKIP " << c.Name
+              << ": running as root and cannot drop CAP_DAC_OVERRIDE, so a mode-000 file is "
+                 "readable\n";
     return "";
   }
   if (code == SkippedCode || code == 127)

@@ -19,7 +19,7 @@ if (POSTFX_ENABLE_ASAN)
 endif ()
 
 # The ParaView plugin is its own build (another VTK): see ParaView/CMakeLists.txt.
-option(POSTFX_BUILD_PARAVIEW_PLUGIN "Build only the ParaView 5.11 plugin (against ParaView's VTK)" OFF)
+option(POSTFX_BUILD_PARAVIEW_PLUGIN "Build only the ParaView (5.11, 5.13) plugin, against ParaView's VTK" OFF)
 if (POSTFX_BUILD_PARAVIEW_PLUGIN)
   find_package(MPI COMPONENTS C)
   add_subdirectory(ParaView)

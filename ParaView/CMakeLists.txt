@@ -1,13 +1,30 @@
-# The PostFX ParaView plugin (PostFXParaView), built against ParaView 5.11 and
-# the VTK it bundles (9.2), from the same RenderPasses sources as the VTK 9.1
-# build. Configured from the top-level CMakeLists.txt with
+# The PostFX ParaView plugin (PostFXParaView), built against ParaView 5.11 or
+# 5.13 and the VTK it bundles (9.2, 9.3), from the same RenderPasses sources
+# as the VTK build. Configured from the top-level CMakeLists.txt with
 # -DPOSTFX_BUILD_PARAVIEW_PLUGIN=ON (scripts/build-paraview-plugin.sh), which
 # then builds nothing else: one CMake project cannot hold two VTKs.
 # ParaView's VTK exports VTK::Python, which links Python3::Module.
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 # Only what the plugin links: finding all of ParaView would also need Qt's CMake files.
-find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
-find_package(glm REQUIRED)
+# No version in the call: ParaView's version file accepts only its own minor.
+find_package(ParaView REQUIRED COMPONENTS RemotingViews)
+if (ParaView_VERSION VERSION_LESS 5.11)
+  message(FATAL_ERROR "PostFXParaView needs ParaView 5.11 or later, found ${ParaView_VERSION}")
+endif ()
+message(STATUS "PostFXParaView: ParaView ${ParaView_VERSION}")
+# Debian 13's ParaView 5.13 exports its VTK's hdf5 and netcdf modules linking
+# hdf5::hdf5 and NetCDF::NetCDF, names its CMake files never define. The
+# plugin calls neither library, and ParaView's libraries already link the
+# builds they need (HDF5's MPI flavour): empty names satisfy CMake without
+# linking a second HDF5 into the plugin.
+foreach (vtk_module_and_name IN ITEMS "VTK::hdf5|hdf5::hdf5" "VTK::netcdf|NetCDF::NetCDF")
+  string(REPLACE "|" ";" vtk_module_and_name "${vtk_module_and_name}")
+  list(GET vtk_module_and_name 0 vtk_module)
+  list(GET vtk_module_and_name 1 name)
+  if (TARGET ${vtk_module} AND NOT TARGET ${name})
+    add_library(${name} INTERFACE IMPORTED)
+  endif ()
+endforeach ()
 # ParaView's VTK ships the same shader-embedding helper as VTK 9.1.
 include("${ParaView_DIR}/vtk/vtkEncodeString.cmake")
 
@@ -20,5 +37,5 @@ paraview_plugin_build(
   PLUGINS              ${postfx_plugins}
   RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
   AUTOLOAD             PostFXParaView)

@@ -47,9 +47,9 @@ if (POSTFX_BUILD_EXAMPLES)
 endif ()
 
 # The ParaView plugin's tests (label "paraview"): they run Debian's ParaView
-# 5.11 (pvbatch, pvserver, pvpython) with the plugin that
+# 5.11 or 5.13 (pvbatch, pvserver, pvpython) with the plugin that
 # scripts/build-paraview-plugin.sh builds (scripts/test.sh does, first).
-find_program(POSTFX_PVBATCH pvbatch3.11)
+find_program(POSTFX_PVBATCH NAMES pvbatch${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR} pvbatch)
 if (POSTFX_PVBATCH)
   foreach (mode IN ITEMS ranks client-server properties volume)
     add_test(NAME PostFX.ParaView.${mode}

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the PostFX ParaView plugin (PostFXParaView) in ./build-paraview against
-# Debian's ParaView 5.11 (paraview-dev, installed by scripts/setup.sh), from
+# Debian's ParaView (5.11 or 5.13: paraview-dev, installed by scripts/setup.sh), from
 # the same sources as the VTK build. Prints the plugin's path.
 set -euo pipefail
 source "$(dirname "$0")/paraview-env.sh"

@@ -31,12 +31,6 @@ packages=(
 # its recommends: python3-paraview conflicts with python3-vtk9, so it is
 # extracted, not installed (scripts/paraview-env.sh).
 paraview_packages=(paraview paraview-dev)
-if [ "$debian_version" = 13 ]; then
-  # ParaView 5.13's VTK targets link hdf5::hdf5 and NetCDF::NetCDF, which
-  # only these packages' CMake files define (ParaView/CMakeLists.txt).
-  paraview_packages+=(libhdf5-dev libnetcdf-dev)
-fi
-
 not_installed() {
   for package in "$@"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||

@@ -1,5 +1,6 @@
-# Sourced by the ParaView scripts: where Debian's ParaView 5.11 pieces are and
-# how to run what needs its Python modules. Not a script of its own.
+# Sourced by the ParaView scripts: where Debian's ParaView pieces are (5.11 on
+# Debian 12, 5.13 on 13) and how to run what needs its Python modules. Not a
+# script of its own.
 #
 # python3-paraview cannot be installed beside python3-vtk9 (both ship
 # dist-packages/vtkmodules), so its files are extracted into the build folder
@@ -16,7 +17,16 @@ postfx_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 postfx_pv_build="${POSTFX_PARAVIEW_BUILD:-$postfx_root/build-paraview}"
 postfx_pv_python_root="$postfx_pv_build/python3-paraview"
 postfx_pv_site="$postfx_pv_python_root/usr/lib/python3/dist-packages"
-postfx_pv_plugin="$postfx_pv_build/lib/paraview-5.11/plugins/PostFXParaView/PostFXParaView.so"
+# major.minor of the installed paraview package, and of the Python it is built for.
+postfx_pv_version="$(dpkg-query -W -f='${Version}' paraview 2>/dev/null | sed -E 's/^([0-9]+[.][0-9]+).*/\1/')"
+postfx_pv_plugin="$postfx_pv_build/lib/paraview-$postfx_pv_version/plugins/PostFXParaView/PostFXParaView.so"
+postfx_python_version="$(/usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')"
+# Debian names the programs after the Python version (pvbatch3.11), or not.
+postfx_pv_program() {
+  command -v "$1$postfx_python_version" 2>/dev/null || command -v "$1" 2>/dev/null || echo "$1"
+}
+postfx_pv_pvbatch="$(postfx_pv_program pvbatch)"
+postfx_pv_pvpython="$(postfx_pv_program pvpython)"
 
 # Extract python3-paraview (the version that matches the installed paraview).
 postfx_pv_python() {
@@ -34,6 +44,13 @@ postfx_pv_python() {
   mkdir -p "$postfx_pv_python_root"
   dpkg -x "$tmp"/python3-paraview_*.deb "$postfx_pv_python_root"
   rm -rf "$tmp"
+  # ParaView's CMake files check for vtkCommonCore.so and the like, but 5.13's
+  # package ships only the ABI-tagged names (vtkCommonCore.cpython-313-x86_64-linux-gnu.so):
+  # give each tagged module its plain name too.
+  local module
+  while IFS= read -r module; do
+    [ -e "${module%%.cpython-*}.so" ] || ln -s "$(basename "$module")" "${module%%.cpython-*}.so"
+  done < <(find "$postfx_pv_site" -name '*.cpython-*.so')
 }
 
 # Run "$@" as if python3-paraview were installed, in a private mount namespace

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Usage: scripts/pvbatch.sh [-np N] SCRIPT.py [ARGS...]
 #
-# Runs Debian's pvbatch (ParaView 5.11) with the PostFX plugin loaded at
+# Runs Debian's pvbatch (ParaView 5.11 or 5.13) with the PostFX plugin loaded at
 # start-up, so SCRIPT.py can CreateView('PostFXRenderView') without
 # LoadPlugin; with N > 1, under mpiexec on N ranks (IceT compositing). Builds
 # the plugin first if it is missing. Renders on the current DISPLAY (run it
@@ -25,7 +25,7 @@ export PYTHONPATH="$postfx_pv_site${PYTHONPATH:+:$PYTHONPATH}"
 # --plugins option did not, measured with 5.11).
 export PV_PLUGIN_PATH="$(dirname "$postfx_pv_plugin")${PV_PLUGIN_PATH:+:$PV_PLUGIN_PATH}"
 
-pvbatch=(pvbatch3.11)
+pvbatch=("$postfx_pv_pvbatch")
 if [ "$ranks" -le 1 ]; then
   exec "${pvbatch[@]}" "$@"
 fi

@@ -59,7 +59,6 @@ for uid in 0 1000; do
     run "$uid" "$version"
     [ "$status" -eq 0 ] || { fail "exit $status: $(cat "$work/out")"; continue; }
     paraview="paraview paraview-dev"
-    [ "$version" = 13 ] && paraview+=" libhdf5-dev libnetcdf-dev"
     expect_line "apt-get update [DEBIAN_FRONTEND=noninteractive]"
     expect_line "apt-get install -y $base [DEBIAN_FRONTEND=noninteractive]"
     expect_line "apt-get install -y --no-install-recommends $paraview [DEBIAN_FRONTEND=noninteractive]"

@@ -51,7 +51,7 @@ endif ()
 # scripts/build-paraview-plugin.sh builds (scripts/test.sh does, first).
 find_program(POSTFX_PVBATCH NAMES pvbatch${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR} pvbatch)
 if (POSTFX_PVBATCH)
-  foreach (mode IN ITEMS ranks client-server properties volume)
+  foreach (mode IN ITEMS ranks background client-server properties volume)
     add_test(NAME PostFX.ParaView.${mode}
       COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/ParaView/run_paraview_tests.sh" ${mode}
               "${CMAKE_BINARY_DIR}/Testing/ParaView")

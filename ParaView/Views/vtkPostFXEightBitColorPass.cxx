@@ -13,6 +13,9 @@
 
 #include "vtkPostFXEightBitColorFS.h"
 
+#include <algorithm>
+#include <cmath>
+
 vtkStandardNewMacro(vtkPostFXEightBitColorPass);
 vtkCxxSetObjectMacro(vtkPostFXEightBitColorPass, DelegatePass, vtkRenderPass);
 
@@ -41,6 +44,19 @@ void vtkPostFXEightBitColorPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BackgroundMode: " << this->BackgroundMode << "\n";
   os << indent << "Background: " << this->Background[0] << ", " << this->Background[1] << ", "
      << this->Background[2] << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEightBitColorPass::QuantizeBackground(const double color[3], float quantized[3])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    // NaN (never a valid color) reads as 0. The clear color reaches GL as a
+    // float (glClearColor), rounded to the nearest level there.
+    const double c = std::isnan(color[i]) ? 0.0 : std::min(std::max(color[i], 0.0), 1.0);
+    const double level = std::round(static_cast<double>(static_cast<float>(c)) * 255.0);
+    quantized[i] = static_cast<float>(level / 255.0);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -101,8 +117,8 @@ void vtkPostFXEightBitColorPass::Render(const vtkRenderState* s)
   program->SetUniformi("sceneColor", this->Color->GetTextureUnit());
   program->SetUniformi("sceneDepth", this->Depth->GetTextureUnit());
   program->SetUniformi("backgroundMode", this->BackgroundMode);
-  float background[3] = { static_cast<float>(this->Background[0]),
-    static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]) };
+  float background[3];
+  vtkPostFXEightBitColorPass::QuantizeBackground(this->Background, background);
   program->SetUniform3f("background", background);
   this->Quad->DrawOutput(s);
   this->Depth->Deactivate();

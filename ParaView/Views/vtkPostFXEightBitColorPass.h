@@ -46,6 +46,14 @@ public:
    * image already holds the background (one rank). OverBackground: the image
    * is over black; put it over SetBackground's color (N ranks). Only for a
    * flat background color.
+   *
+   * In Opaque and OverBackground, a pixel nothing was drawn at (its depth at
+   * the far plane: the renderer's clear, or IceT's background, which it
+   * pastes with the composited depth) is written as SetBackground's color
+   * rounded to 8 bits (QuantizeBackground) in both modes: the background is
+   * then the same to the bit on any number of ranks, and is the level the
+   * renderer's own clear shows. (Over black in float, 0.1 became 25 levels on
+   * N ranks where one rank's clear gave 26.)
    */
   enum BackgroundMode
   {
@@ -57,6 +65,14 @@ public:
   vtkGetMacro(BackgroundMode, int);
   vtkSetVector3Macro(Background, double);
   vtkGetVector3Macro(Background, double);
+
+  /**
+   * `color` as an 8-bit target holds it, back in [0, 1]: round(c * 255) / 255
+   * per channel, c clamped to [0, 1] and taken as the float the renderer's
+   * clear gets (so 0.1 is 26 levels, 0.33 is 84, 0.77 is 196). The
+   * background the shader writes.
+   */
+  static void QuantizeBackground(const double color[3], float quantized[3]);
 
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;

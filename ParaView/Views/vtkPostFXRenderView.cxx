@@ -175,7 +175,13 @@ void vtkPostFXRenderView::UpdateBackground(bool ordered)
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const bool composited = controller && controller->GetNumberOfProcesses() > 1;
   // Opaque over the flat background, the same on 1 and N ranks: then FXAA
-  // (drawn last by the PostFX chain) sees the same silhouettes. Otherwise
+  // (drawn last by the PostFX chain) sees the same silhouettes. In both modes
+  // the scene pass writes every pixel nothing was drawn at as this color
+  // rounded to 8 bits, so the background is the same to the bit (the 0.5
+  // level that one rank's clear and N ranks' blend over black in float
+  // rounded apart is gone). A transparent-background screenshot renders
+  // here twice, over white and over black (vtkSMViewProxy), both exact in 8
+  // bits. Otherwise
   // (gradient, image or sky box backgrounds; ordered compositing) the image
   // stays as captured and FXAA is not applied.
   this->FXAAApplicable = mode == vtkPVRenderView::DEFAULT && !ordered;

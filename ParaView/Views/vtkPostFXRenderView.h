@@ -19,6 +19,9 @@
  * opaque over the flat background color (ParaView's FXAA, which runs before
  * the image-processing pass, stays off: its edges changed with the number of
  * ranks). With a gradient, image or sky-box background no FXAA is applied.
+ * A flat background (the view's Background, or the palette's) is drawn as
+ * that color rounded to 8 bits per channel, identical to the bit on any
+ * number of ranks (vtkPostFXEightBitColorPass::QuantizeBackground).
  *
  * Settings out of range are clamped with a warning; NaN is ignored with a
  * warning (the setting keeps its value).

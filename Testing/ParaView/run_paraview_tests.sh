@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: run_paraview_tests.sh ranks|client-server|properties|volume OUTPUT_DIR
+# Usage: run_paraview_tests.sh ranks|background|client-server|properties|volume OUTPUT_DIR
 # The ParaView tests (ctest label "paraview"); see Testing/ParaView/*.py.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -17,6 +17,11 @@ ranks)
   # The regression image: the view on one rank against its baseline.
   compare --baseline "$root/Testing/Data/Baseline/ParaView/PostFXRenderView.png" \
     "$out/np1-postfx.png"
+  ;;
+background)
+  # --dr: the script sets the palette; pvbatch would save it in the user's settings.
+  for n in 1 2 4; do pvbatch -np "$n" --dr "$here/render_background.py" "$out"; done
+  compare --background "$out" 2 4
   ;;
 client-server)
   [ -f "$out/np1-postfx.png" ] || pvbatch "$here/render_ranks.py" "$out"

@@ -7,8 +7,12 @@ uniform sampler2D sceneDepth;
 // How to make the image opaque (vtkPostFXEightBitColorPass::BackgroundMode):
 // 0 leave it, 1 it is already over the background (one rank: the renderer
 // cleared to it), 2 it is over black (IceT's composite): put it over
-// `background`.
+// `background`. In modes 1 and 2 a pixel nothing was drawn at (depth at the
+// far plane) is `background` itself, on any number of ranks.
 uniform int backgroundMode;
+// The background color as 8 bits hold it (rounded on the CPU, what the
+// renderer's clear writes), so that the caller's float target and its final
+// 8-bit output give back exactly those levels.
 uniform vec3 background;
 
 //VTK::Output::Dec
@@ -17,7 +21,12 @@ void main()
 {
   ivec2 texel = ivec2(texCoord * vec2(textureSize(sceneColor, 0)));
   vec4 color = texelFetch(sceneColor, texel, 0);
-  if (backgroundMode == 1)
+  float depth = texelFetch(sceneDepth, texel, 0).r;
+  if (backgroundMode != 0 && depth == 1.0)
+  {
+    color = vec4(background, 1.0);
+  }
+  else if (backgroundMode == 1)
   {
     color = vec4(color.rgb, 1.0);
   }
@@ -26,5 +35,5 @@ void main()
     color = vec4(color.rgb + (1.0 - color.a) * background, 1.0);
   }
   gl_FragData[0] = color;
-  gl_FragDepth = texelFetch(sceneDepth, texel, 0).r;
+  gl_FragDepth = depth;
 }

@@ -12,6 +12,7 @@ if (ParaView_VERSION VERSION_LESS 5.11)
   message(FATAL_ERROR "PostFXParaView needs ParaView 5.11 or later, found ${ParaView_VERSION}")
 endif ()
 message(STATUS "PostFXParaView: ParaView ${ParaView_VERSION}")
+find_package(glm REQUIRED)
 # Debian 13's ParaView 5.13 exports its VTK's hdf5 and netcdf modules linking
 # hdf5::hdf5 and NetCDF::NetCDF, names its CMake files never define. The
 # plugin calls neither library, and ParaView's libraries already link the

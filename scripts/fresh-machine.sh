@@ -7,6 +7,7 @@
 # command failed.
 #
 #   bash scripts/fresh-machine.sh 12|13 [--user] [--keep]
+#   bash scripts/fresh-machine.sh 12|13 --run COMMAND   (in a system kept by --keep)
 #
 # Everything runs in a private mount namespace whose root is the new system
 # (pivot_root, so that user namespaces work there as on a real machine): the
@@ -28,12 +29,15 @@ esac
 shift
 as_user=0
 keep=0
-for arg in "$@"; do
-  case "$arg" in
+run_command=""
+while [ $# -gt 0 ]; do
+  case "$1" in
     --user) as_user=1 ;;
     --keep) keep=1 ;;
-    *) echo "usage: $0 12|13 [--user] [--keep]" >&2 && exit 2 ;;
+    --run) run_command="${2:?--run needs a command}"; keep=1; shift ;;
+    *) echo "usage: $0 12|13 [--user] [--keep] | --run COMMAND" >&2 && exit 2 ;;
   esac
+  shift
 done
 [ "$(id -u)" -eq 0 ] || { echo "fresh-machine: run as root (debootstrap, mounts)" >&2; exit 2; }
 
@@ -68,6 +72,33 @@ cleanup() {
   [ "$keep" -eq 1 ] || remove_root || true
 }
 trap cleanup EXIT
+
+# run_in_machine COMMAND: COMMAND under bash -l in the new system, in the clone.
+run_in_machine() {
+  unshare --mount --propagation private --fork bash -c '
+    set -e
+    root="$1"; shift
+    mount --bind "$root" "$root"
+    mount -t proc proc "$root/proc"
+    mount --rbind /dev "$root/dev"
+    mount --rbind /sys "$root/sys"
+    mount -t tmpfs tmpfs "$root/dev/shm"
+    mkdir -p "$root/.old-root"
+    cd "$root"
+    pivot_root . .old-root
+    umount -l /.old-root
+    rmdir /.old-root
+    cd /
+    exec env -i PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb LANG=C.UTF-8 \
+      bash -c "$1"' fresh-machine "$root" "$1"
+}
+
+
+if [ -n "$run_command" ]; then
+  [ -d "$root/root" ] || { echo "fresh-machine: no system kept in $root (--keep)" >&2; exit 2; }
+  run_in_machine "$run_command"
+  exit
+fi
 
 command -v debootstrap >/dev/null || {
   apt-get update >/dev/null
@@ -109,26 +140,6 @@ else
   run_as='exec env HOME=/root'
 fi
 
-# run_in_machine COMMAND: COMMAND under bash -l in the new system, in the clone.
-run_in_machine() {
-  unshare --mount --propagation private --fork bash -c '
-    set -e
-    root="$1"; shift
-    mount --bind "$root" "$root"
-    mount -t proc proc "$root/proc"
-    mount --rbind /dev "$root/dev"
-    mount --rbind /sys "$root/sys"
-    mount -t tmpfs tmpfs "$root/dev/shm"
-    mkdir -p "$root/.old-root"
-    cd "$root"
-    pivot_root . .old-root
-    umount -l /.old-root
-    rmdir /.old-root
-    cd /
-    exec env -i PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb LANG=C.UTF-8 \
-      bash -c "$1"' fresh-machine "$root" "$1"
-}
-
 run_in_machine "$setup_user" >>"$log" 2>&1 || { echo "fresh-machine: could not set up the user" >&2; exit 1; }
 
 status=0
@@ -152,6 +163,8 @@ step test "${commands[1]}"
 
 echo "== fresh Debian $version ($codename), $([ "$as_user" -eq 1 ] && echo "as a user with sudo" || echo "as root")"
 printf '%s\n' "${results[@]}"
-echo "ctest: $(grep -E 'tests passed|tests failed' "$work/debian-$version-test.log" | tail -1 || echo 'no summary')"
 grep -A40 'The following tests FAILED' "$work/debian-$version-test.log" || true
+# ctest's summary line last, as ctest prints it.
+grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed' "$work/debian-$version-test.log" | tail -1 ||
+  echo "fresh-machine: ctest printed no summary"
 exit "$status"

@@ -165,6 +165,6 @@ echo "== fresh Debian $version ($codename), $([ "$as_user" -eq 1 ] && echo "as a
 printf '%s\n' "${results[@]}"
 grep -A40 'The following tests FAILED' "$work/debian-$version-test.log" || true
 # ctest's summary line last, as ctest prints it.
-grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed' "$work/debian-$version-test.log" | tail -1 ||
+grep -E '^[0-9]+% tests passed(, [0-9]+ tests? failed)? out of' "$work/debian-$version-test.log" | tail -1 ||
   echo "fresh-machine: ctest printed no summary"
 exit "$status"

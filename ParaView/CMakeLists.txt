@@ -14,16 +14,18 @@ endif ()
 message(STATUS "PostFXParaView: ParaView ${ParaView_VERSION}")
 find_package(glm REQUIRED)
 # Debian 13's ParaView 5.13 exports its VTK's hdf5 and netcdf modules linking
-# hdf5::hdf5 and NetCDF::NetCDF, names its CMake files never define. The
-# plugin calls neither library, and ParaView's libraries already link the
-# builds they need (HDF5's MPI flavour): empty names satisfy CMake without
-# linking a second HDF5 into the plugin.
-foreach (vtk_module_and_name IN ITEMS "VTK::hdf5|hdf5::hdf5" "VTK::netcdf|NetCDF::NetCDF")
-  string(REPLACE "|" ";" vtk_module_and_name "${vtk_module_and_name}")
-  list(GET vtk_module_and_name 0 vtk_module)
-  list(GET vtk_module_and_name 1 name)
-  if (TARGET ${vtk_module} AND NOT TARGET ${name})
-    add_library(${name} INTERFACE IMPORTED)
+# names that its CMake files never define (hdf5::hdf5, hdf5::hdf5_hl,
+# NetCDF::NetCDF). The plugin calls neither library, and ParaView's libraries
+# already link the builds they need (HDF5's MPI flavour): empty targets of
+# those names satisfy CMake without linking a second HDF5 into the plugin.
+foreach (vtk_module IN ITEMS VTK::hdf5 VTK::netcdf)
+  if (TARGET ${vtk_module})
+    get_target_property(links ${vtk_module} INTERFACE_LINK_LIBRARIES)
+    foreach (name IN LISTS links)
+      if (name MATCHES "^[A-Za-z0-9_]+::[A-Za-z0-9_]+$" AND NOT TARGET ${name})
+        add_library(${name} INTERFACE IMPORTED)
+      endif ()
+    endforeach ()
   endif ()
 endforeach ()
 # ParaView's VTK ships the same shader-embedding helper as VTK 9.1.

@@ -26,7 +26,8 @@ postfx_pv_program() {
   command -v "$1$postfx_python_version" 2>/dev/null || command -v "$1" 2>/dev/null || echo "$1"
 }
 postfx_pv_pvbatch="$(postfx_pv_program pvbatch)"
-postfx_pv_pvpython="$(postfx_pv_program pvpython)"
+# pvpython comes with python3-paraview: it runs inside postfx_pv_namespace only.
+postfx_pv_pvpython="pvpython$postfx_python_version"
 
 # Extract python3-paraview (the version that matches the installed paraview).
 postfx_pv_python() {

@@ -33,7 +33,7 @@ client-server)
   server=$!
   trap 'kill $server 2>/dev/null || true' EXIT
   for _ in $(seq 50); do grep -q "Accepting connection" "$out/pvserver.log" && break; sleep 0.2; done
-  postfx_pv_namespace pvpython3.11 "$here/client_server.py" "$port" "$postfx_pv_plugin" \
+  postfx_pv_namespace "$postfx_pv_pvpython" "$here/client_server.py" "$port" "$postfx_pv_plugin" \
     "$out/client-server.png"
   compare --against "$out/np1-postfx.png" "$out/client-server.png"
   ;;

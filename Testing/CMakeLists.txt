@@ -21,6 +21,10 @@ set_tests_properties(PostFX.DownstreamFindPackage PROPERTIES LABELS "install" TI
 add_test(NAME PostFX.Scripts.InstallDeps
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/TestInstallDeps.sh")
 set_tests_properties(PostFX.Scripts.InstallDeps PROPERTIES LABELS "setup")
+# scripts/with-xvfb.sh, which the README's commands render under.
+add_test(NAME PostFX.Scripts.WithXvfb
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/TestWithXvfb.sh")
+set_tests_properties(PostFX.Scripts.WithXvfb PROPERTIES LABELS "setup")
 
 # The Python package works: the chain built and read back from Python.
 if (POSTFX_WRAP_PYTHON)

@@ -9,7 +9,7 @@ bash scripts/setup.sh >/dev/null
 build=build-asan
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOSTFX_ENABLE_ASAN=ON -DPOSTFX_WRAP_PYTHON=OFF
 cmake --build "$build" --parallel "$(nproc)"
-xvfb="xvfb-run -a -s '-screen 0 1920x1080x24 -noreset'"
+xvfb="bash $(cd "$(dirname "$0")" && pwd)/with-xvfb.sh"
 (cd "$build" && ASAN_OPTIONS=detect_leaks=0 eval "$xvfb" ctest -L "'render|unit'" --output-on-failure)
 failed=0
 for test in $("$build/bin/PostFXCxxTests" 2>&1 | grep -oE 'Test[A-Za-z]+'); do

@@ -118,6 +118,9 @@ else
   tar -C "$root" -xf "$base"
 fi
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# dpkg without fsync: a throw-away system need not survive a power cut, and
+# unpacking a thousand packages is otherwise bound by the disk's flushes.
+echo force-unsafe-io >"$root/etc/dpkg/dpkg.cfg.d/fresh-machine-unsafe-io"
 
 # The clone: HEAD of this repository, nothing beside it, in a home folder
 # that only its owner can read (as on a new machine).

@@ -8,5 +8,5 @@ output="${1:-build/postfx-default.png}"
 if [ -n "${DISPLAY:-}" ]; then
   build/bin/postfx-view --output "$output"
 else
-  xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" build/bin/postfx-view --output "$output"
+  bash scripts/with-xvfb.sh build/bin/postfx-view --output "$output"
 fi

@@ -8,9 +8,6 @@ bash scripts/setup.sh
 # "paraview" tests.
 bash scripts/build-paraview-plugin.sh
 cd build
-# -noreset: by default Xvfb resets itself when its last client disconnects, and
-# a client that connects during that reset is dropped: XOpenDisplay returns
-# NULL and VTK 9.1 aborts the test. Tests run one after another, each opening
-# the display right after the previous one closed it, so without -noreset about
-# one test in a few hundred failed at random (docs/stability.md).
-xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --output-on-failure --timeout 600 "$@"
+# On a new Xvfb (scripts/with-xvfb.sh: -noreset, a display number no other X
+# server on this machine holds, not even one in a chroot or container).
+bash ../scripts/with-xvfb.sh ctest --output-on-failure --timeout 600 "$@"

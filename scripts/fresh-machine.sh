@@ -9,11 +9,11 @@
 #   bash scripts/fresh-machine.sh 12|13 [--user] [--keep]
 #   bash scripts/fresh-machine.sh 12|13 --run COMMAND   (in a system kept by --keep)
 #
-# Everything runs in a private mount namespace whose root is the new system
-# (pivot_root, so that user namespaces work there as on a real machine): the
-# /proc, /dev and /sys mounted into it are never visible outside it and
-# vanish with it, even when a command fails or the script is killed, before
-# anything is deleted. --keep leaves the system in place for a look inside.
+# Everything runs in private mount and PID namespaces whose root is the new
+# system (pivot_root, so that user namespaces work there as on a real
+# machine): the /proc, /dev and /sys mounted into it are never visible outside
+# it and vanish with it, even when a command fails or the script is killed,
+# and its processes are ended before anything is deleted. --keep leaves the system in place for a look inside.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 
@@ -68,14 +68,24 @@ remove_root() {
   fi
   rm -rf --one-file-system "$root"
 }
+# The machine's processes live in a PID namespace of their own: killing its
+# unshare (which ignores TERM while it waits) takes its child, the namespace's
+# init, with it (--kill-child), and so every process in there, before
+# anything is deleted.
+machine=""
 cleanup() {
+  if [ -n "$machine" ]; then
+    kill -KILL "$machine" 2>/dev/null || true
+    wait "$machine" 2>/dev/null || true
+  fi
   [ "$keep" -eq 1 ] || remove_root || true
 }
 trap cleanup EXIT
+trap 'exit 130' INT TERM
 
 # run_in_machine COMMAND: COMMAND under bash -l in the new system, in the clone.
 run_in_machine() {
-  unshare --mount --propagation private --fork bash -c '
+  unshare --mount --propagation private --pid --fork --kill-child bash -c '
     set -e
     root="$1"; shift
     mount --bind "$root" "$root"
@@ -90,7 +100,12 @@ run_in_machine() {
     rmdir /.old-root
     cd /
     exec env -i PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin TERM=dumb LANG=C.UTF-8 \
-      bash -c "$1"' fresh-machine "$root" "$1"
+      bash -c "$1"' fresh-machine "$root" "$1" &
+  machine=$!
+  local status=0
+  wait "$machine" || status=$?
+  machine=""
+  return "$status"
 }
 
 

@@ -1,8 +1,9 @@
 """The rank-independence scene of the ParaView tests (render_ranks.py,
 client_server.py): a voxel-block surface (Wavelet > Threshold > ExtractSurface:
 flat faces meeting in concave and convex creases), redistributed across the
-ranks with RedistributeDataSet, so that partition boundaries cut creases."""
+ranks (distribute()), so that partition boundaries cut creases."""
 from paraview.simple import *
+from paraview import servermanager
 
 SIZE = [480, 360]
 
@@ -12,9 +13,21 @@ def build():
     blocks = Threshold(Input=wavelet, Scalars=['POINTS', 'RTData'],
                        LowerThreshold=150, UpperThreshold=400)
     surface = ExtractSurface(Input=blocks)
-    distributed = RedistributeDataSet(Input=surface)
+    distributed = distribute(surface)
     distributed.UpdatePipeline()
     return distributed
+
+
+def distribute(source):
+    """Spatial pieces of `source` across the ranks. ParaView 5.11's
+    RedistributeDataSet sends them as XML with raw appended data, which its VTK
+    9.2 cannot parse under an expat with reparse deferral (Debian 12's
+    2.5.0-1+deb12u2, the CVE-2023-52425 fix: "not well-formed (invalid
+    token)" on every rank); D3 sends VTK's legacy format."""
+    manager = servermanager.vtkSMProxyManager
+    if (manager.GetVersionMajor(), manager.GetVersionMinor()) < (5, 12):
+        return D3(Input=source)
+    return RedistributeDataSet(Input=source)
 
 
 def setup(view, source):

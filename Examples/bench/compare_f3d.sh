@@ -29,17 +29,21 @@ postfx_run() {
 seconds() {
   local start end
   start=$(date +%s.%N)
-  "$@"
+  "$@" || { echo "compare_f3d: $1 failed (run it by hand to see why)" >&2; return 1; }
   end=$(date +%s.%N)
   echo "$end - $start" | bc -l
 }
 
 csv="$out/f3d-vs-postfx.csv"
 echo "program,round,seconds" >"$csv"
+# F3D keeps a cache under $XDG_CACHE_HOME or $HOME and refuses to run without one.
+export XDG_CACHE_HOME="${XDG_CACHE_HOME:-$out/cache}"
 f3d_run && postfx_run # warm the file cache and the shader caches once
 for round in $(seq "$rounds"); do
-  echo "f3d,$round,$(seconds f3d_run)" >>"$csv"
-  echo "postfx-view,$round,$(seconds postfx_run)" >>"$csv"
+  f3d_seconds=$(seconds f3d_run)
+  postfx_seconds=$(seconds postfx_run)
+  echo "f3d,$round,$f3d_seconds" >>"$csv"
+  echo "postfx-view,$round,$postfx_seconds" >>"$csv"
 done
 for program in f3d postfx-view; do
   median=$(grep "^$program," "$csv" | cut -d, -f3 | sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}')

@@ -47,7 +47,7 @@ if (POSTFX_BUILD_EXAMPLES)
     COMMAND "${CMAKE_COMMAND}" "-DBENCH=$<TARGET_FILE:postfx-bench>"
       "-DOUT=${CMAKE_BINARY_DIR}/Testing/Temporary/bench-profile-quick"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/RunBenchProfileQuick.cmake")
-  set_tests_properties(PostFX.BenchProfileQuick PROPERTIES LABELS "bench" TIMEOUT 300)
+  set_tests_properties(PostFX.BenchProfileQuick PROPERTIES LABELS "bench" TIMEOUT 600)
 endif ()
 
 # The ParaView plugin's tests (label "paraview"): they run Debian's ParaView
@@ -61,6 +61,6 @@ if (POSTFX_PVBATCH)
               "${CMAKE_BINARY_DIR}/Testing/ParaView")
     # One at a time: they share the output folder and up to 4 MPI ranks.
     set_tests_properties(PostFX.ParaView.${mode} PROPERTIES
-      LABELS paraview TIMEOUT 300 RESOURCE_LOCK paraview)
+      LABELS paraview TIMEOUT 900 RESOURCE_LOCK paraview)
   endforeach ()
 endif ()

@@ -62,5 +62,7 @@ target_link_libraries(postfx-damaged-files PRIVATE
   VTK::CommonCore VTK::FiltersSources VTK::IOGeometry VTK::IOLegacy VTK::IOPLY)
 add_test(NAME PostFX.Viewer.DamagedFiles
   COMMAND postfx-damaged-files --viewer "$<TARGET_FILE:postfx-view>" --data "${data}"
-    --work "${out}/damaged-files" --jobs 2 --timeout 20)
-set_tests_properties(PostFX.Viewer.DamagedFiles PROPERTIES LABELS "stress;viewer" TIMEOUT 400)
+    --work "${out}/damaged-files" --jobs 2 --timeout 90)
+# The limits catch hangs, not slowness: 150 s on an idle 2-core machine, more
+# than 400 s while CI's fresh Debian 13 and two other builds shared its cores.
+set_tests_properties(PostFX.Viewer.DamagedFiles PROPERTIES LABELS "stress;viewer" TIMEOUT 1800)

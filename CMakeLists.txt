@@ -35,16 +35,23 @@ endif ()
 
 # Debian's VTK exports targets that link MPI::MPI_C; find it first.
 find_package(MPI COMPONENTS C)
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonMath CommonTransforms
-  FiltersCore FiltersSources FiltersGeneral FiltersGeometry FiltersModeling
-  ImagingCore ImagingHybrid
-  IOGeometry IOPLY IOXML IOLegacy IOImage
-  InteractionStyle
-  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
-  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  TestingCore TestingRendering
-  glew opengl)
+# The modules need the first list; the tests and examples the second (a VTK wheel
+# SDK has only the first). The OpenGL loader is glew before VTK 9.4, glad after.
+set(postfx_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMath FiltersCore
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2)
+if (POSTFX_BUILD_TESTING OR POSTFX_BUILD_EXAMPLES)
+  list(APPEND postfx_vtk_components
+    CommonTransforms
+    FiltersSources FiltersGeneral FiltersGeometry FiltersModeling
+    ImagingCore ImagingHybrid
+    IOGeometry IOPLY IOXML IOLegacy IOImage
+    InteractionStyle
+    ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
+    TestingCore TestingRendering)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${postfx_vtk_components}
+  OPTIONAL_COMPONENTS glew glad opengl)
 find_package(glm REQUIRED)
 # Embree 4 (Debian 13) or 3 (Debian 12): the reference AO handles both
 # (Filters/vtkPostFXAOTracing.h).
@@ -55,12 +62,15 @@ endif ()
 # OpenImageIO: Debian's exported OpenImageIOConfig lists /usr/include/opencv4 as
 # an include directory, which only exists with libopencv-dev installed; finding
 # the header and libraries directly avoids pulling in OpenCV.
-find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
-find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
-find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
-add_library(PostFX_OpenImageIO INTERFACE)
-target_include_directories(PostFX_OpenImageIO INTERFACE "${OIIO_INCLUDE_DIR}")
-target_link_libraries(PostFX_OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OIIO_UTIL_LIBRARY}")
+# Only the examples and tests write images.
+if (POSTFX_BUILD_TESTING OR POSTFX_BUILD_EXAMPLES)
+  find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+  find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+  find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+  add_library(PostFX_OpenImageIO INTERFACE)
+  target_include_directories(PostFX_OpenImageIO INTERFACE "${OIIO_INCLUDE_DIR}")
+  target_link_libraries(PostFX_OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OIIO_UTIL_LIBRARY}")
+endif ()
 
 # Shaders live in .glsl files and are embedded as C strings at build time.
 include("${VTK_DIR}/vtkEncodeString.cmake")
@@ -75,6 +85,15 @@ file(RELATIVE_PATH postfx_lib_from_bin
 file(RELATIVE_PATH postfx_lib_from_python
   "${CMAKE_INSTALL_PREFIX}/${POSTFX_PYTHON_DESTINATION}/postfx" "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/${postfx_lib_from_bin}" "$ORIGIN" "$ORIGIN/${postfx_lib_from_python}")
+# In a wheel (pyproject.toml) VTK's libraries are the vtk wheel's, in vtkmodules/.
+option(POSTFX_PYTHON_WHEEL "Build for the wheel vtk-postfx, beside the vtk wheel" OFF)
+if (POSTFX_PYTHON_WHEEL)
+  list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/../vtkmodules")
+  # The manylinux vtk wheels are built with libstdc++'s pre-C++11 string ABI.
+  if (CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    add_compile_definitions(_GLIBCXX_USE_CXX11_ABI=0)
+  endif ()
+endif ()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
@@ -87,6 +106,11 @@ vtk_module_scan(
   PROVIDES_MODULES  postfx_modules
   ENABLE_TESTS      OFF)
 
+set(postfx_library_version VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
+if (POSTFX_PYTHON_WHEEL)
+  # A wheel keeps no symbolic links: one unversioned file per library, as VTK's.
+  set(postfx_library_version)
+endif ()
 vtk_module_build(
   MODULES              ${postfx_modules}
   INSTALL_EXPORT       PostFX
@@ -95,8 +119,7 @@ vtk_module_build(
   RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
   HEADERS_DESTINATION  "${CMAKE_INSTALL_INCLUDEDIR}/PostFX"
   CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/PostFX"
-  VERSION              "${PROJECT_VERSION}"
-  SOVERSION            "${PROJECT_VERSION_MAJOR}")
+  ${postfx_library_version})
 
 if (POSTFX_WRAP_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)

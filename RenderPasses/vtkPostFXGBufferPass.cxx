@@ -23,7 +23,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkPostFXOpenGL.h"
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPostFXGBufferDepthCodeFS.h"

@@ -4,7 +4,6 @@
 #include "vtkActor2D.h"
 #include "vtkCameraPass.h"
 #include "vtkCollectionIterator.h"
-#include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -20,6 +19,17 @@
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTexture.h"
+#include "vtkVersionMacros.h"
+
+// From VTK 9.3 on vtkCompositePolyDataMapper is the base of the (later removed)
+// vtkCompositePolyDataMapper2 and holds the per-block attributes.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+#include "vtkCompositePolyDataMapper.h"
+using vtkPostFXCompositeMapper = vtkCompositePolyDataMapper;
+#else
+#include "vtkCompositePolyDataMapper2.h"
+using vtkPostFXCompositeMapper = vtkCompositePolyDataMapper2;
+#endif
 
 #include <algorithm>
 #include <cstring>
@@ -155,7 +165,7 @@ double ActorBound(vtkActor* actor, double lights)
     return Unbounded;
   }
   vtkMapper* mapper = actor->GetMapper();
-  auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(mapper);
+  auto* composite = vtkPostFXCompositeMapper::SafeDownCast(mapper);
   if (!mapper || (composite && composite->GetCompositeDataDisplayAttributes()))
   {
     return Unbounded;

@@ -13,7 +13,7 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkPostFXOpenGL.h"
 
 #include "vtkPostFXAOHalfResolutionReadFS.h"
 #include "vtkPostFXAORandomMapFS.h"

@@ -21,7 +21,7 @@
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
-#include "vtk_glew.h"
+#include "vtkPostFXOpenGL.h"
 
 #include <algorithm>
 #include <cctype>

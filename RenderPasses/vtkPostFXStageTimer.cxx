@@ -1,7 +1,7 @@
 // VTK-HeaderTest-Exclude: vtkPostFXStageTimer.h
 #include "vtkPostFXStageTimer.h"
 
-#include "vtk_glew.h"
+#include "vtkPostFXOpenGL.h"
 
 #include <chrono>
 

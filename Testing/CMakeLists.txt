@@ -22,6 +22,14 @@ add_test(NAME PostFX.Scripts.InstallDeps
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/TestInstallDeps.sh")
 set_tests_properties(PostFX.Scripts.InstallDeps PROPERTIES LABELS "setup")
 
+# The pip distribution vtk-postfx and postfx.pyvista: a fresh venv, pip install of
+# this tree, pytest (docs/python.md). Skipped (77) without PyPI or a VTK wheel SDK.
+add_test(NAME PostFX.Python.pip
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Python/pip/run-pip-tests.sh"
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/pip")
+set_tests_properties(PostFX.Python.pip PROPERTIES
+  LABELS "python" SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL ON)
+
 # The Python package works: the chain built and read back from Python.
 if (POSTFX_WRAP_PYTHON)
   add_test(NAME PostFX.Python.TestPostFXFromPython

@@ -6,7 +6,8 @@
 // VTK's GPU ray caster (a) without PostFX, (b) through the G-buffer capture
 // only (the geometry targets written by the volume shader, then one
 // full-screen copy to the window: PostFXFloorPass) and (c) with Horizon AO
-// (High). Frames interleave the configurations and turn the camera a little
+// (High), and with VTK >= 9.4 (d) VTK's vtkSSAOPass, which gives volumes AO
+// from that version on (VolumeOpacityThreshold), same radius. Frames interleave the configurations and turn the camera a little
 // each time (nothing may be reused), each timed between glFinish() calls
 // around the renderer's pass. Writes volume.csv (one row per configuration and
 // run: median and min frame ms, ratio to (a)) and volume.png (a chart).
@@ -26,8 +27,17 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkSmartVolumeMapper.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
+
+// vtkSSAOPass occludes volumes from VTK 9.4 on: the other volume AO to time.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+#define POSTFX_VTK_VOLUME_SSAO 1
+#include "vtkSSAOPass.h"
+#else
+#define POSTFX_VTK_VOLUME_SSAO 0
+#endif
 
 #include <algorithm>
 #include <cstdio>
@@ -159,6 +169,13 @@ int main(int argc, char* argv[])
   };
   std::vector<Configuration> configurations = { { "volume", steps, {} },
     { "volume+capture", capture, {} }, { "volume+capture+horizon_ao", ao, {} } };
+#if POSTFX_VTK_VOLUME_SSAO
+  vtkNew<vtkSSAOPass> vtkAO;
+  vtkAO->SetRadius(radius);
+  vtkAO->SetVolumeOpacityThreshold(0.9); // VTK's default, stated: where the volume's surface is
+  vtkAO->SetDelegatePass(steps);
+  configurations.push_back({ "volume+vtkssaopass", vtkAO, {} });
+#endif
 
   vtkNew<PostFXTimedPass> timed;
   renderer->SetPass(timed);
@@ -209,12 +226,19 @@ int main(int argc, char* argv[])
   timed->SetDelegatePass(nullptr);
   capture->ReleaseGraphicsResources(window);
   ao->ReleaseGraphicsResources(window);
+#if POSTFX_VTK_VOLUME_SSAO
+  vtkAO->ReleaseGraphicsResources(window);
+#endif
   steps->ReleaseGraphicsResources(window);
 
   PostFXBench::ChartSpec spec;
   spec.Title = "CT head volume, " + std::to_string(settings.Width) + "x" +
     std::to_string(settings.Height) + ": frame time / plain volume frame (median per run)";
   spec.XLabel = "0 = volume, 1 = + G-buffer capture, 2 = + Horizon AO (High)";
+  if (POSTFX_VTK_VOLUME_SSAO)
+  {
+    spec.XLabel += ", 3 = vtkSSAOPass";
+  }
   spec.YLabel = "ratio to the volume alone";
   if (!PostFXBench::WriteChart(settings.Output + "/volume.png", spec, series, problem))
   {

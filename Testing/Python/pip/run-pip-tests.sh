@@ -20,16 +20,17 @@ if ! timeout 120 "$python" -m pip index versions vtk > /dev/null 2>&1; then
 fi
 vtk_pin=$(grep -o '"vtk==[0-9.]*"' "$src/pyproject.toml" | tr -d '"')
 
+if [ -z "${POSTFX_VTK_SDK:-}" ] && [ -z "${POSTFX_VTK_SOURCE:-}" ]; then
+  skip "no VTK wheel SDK for $vtk_pin here (PyPI's vtk-sdk ships none for Linux):" \
+    "set POSTFX_VTK_SDK, or POSTFX_VTK_SOURCE to VTK's sources at tag v${vtk_pin#vtk==}"
+fi
+
 "$python" -m venv --clear "$work/venv"
 venv_python=$work/venv/bin/python
 "$venv_python" -m pip install -q "$vtk_pin" "pyvista>=0.44" pytest
 
 sdk=${POSTFX_VTK_SDK:-}
 if [ -z "$sdk" ]; then
-  if [ -z "${POSTFX_VTK_SOURCE:-}" ]; then
-    skip "no VTK wheel SDK for $vtk_pin here (PyPI's vtk-sdk ships none for Linux):" \
-      "set POSTFX_VTK_SDK, or POSTFX_VTK_SOURCE to VTK's sources at tag v${vtk_pin#vtk==}"
-  fi
   "$venv_python" "$src/Wrapping/Python/make-wheel-sdk.py" --vtk-source "$POSTFX_VTK_SOURCE" \
     --sdk-dir "$work/vtk-wheel-sdk" --python "$venv_python" | tee "$work/make-wheel-sdk.log"
   sdk=$(sed -n 's/.*VTK_DIR=//p' "$work/make-wheel-sdk.log" | tail -1)

@@ -27,7 +27,7 @@ except ImportError as error:  # pragma: no cover - depends on the environment
 
 from . import vtkPostFXBloomPass, vtkPostFXSSAOPass
 
-__all__ = ["enable_postfx", "disable_postfx", "RADIUS_FRACTION"]
+__all__ = ["enable_postfx", "disable_postfx", "visible_diagonal", "RADIUS_FRACTION"]
 
 # radius=None: this fraction of the diagonal of the renderer's visible bounds.
 RADIUS_FRACTION = 0.05

@@ -5,8 +5,7 @@
 # Exits 77 (ctest: skipped) when pip cannot reach PyPI, or when this platform has
 # no VTK wheel SDK and none can be made (see docs/python.md).
 # POSTFX_PIP_PYTHON: the interpreter for the venv (default: python3 on PATH).
-# POSTFX_VTK_SDK: a VTK wheel SDK's VTK_DIR; else POSTFX_VTK_SOURCE, VTK's sources
-# at the wheel's tag, to make one in WORK_DIR with Wrapping/Python/make-wheel-sdk.py.
+# POSTFX_VTK_SDK: the VTK_DIR of a VTK wheel SDK for the pinned vtk (docs/python.md).
 set -euo pipefail
 src=$(cd "$1" && pwd)
 work=$2
@@ -20,23 +19,16 @@ if ! timeout 120 "$python" -m pip index versions vtk > /dev/null 2>&1; then
 fi
 vtk_pin=$(grep -o '"vtk==[0-9.]*"' "$src/pyproject.toml" | tr -d '"')
 
-if [ -z "${POSTFX_VTK_SDK:-}" ] && [ -z "${POSTFX_VTK_SOURCE:-}" ]; then
+if [ -z "${POSTFX_VTK_SDK:-}" ]; then
   skip "no VTK wheel SDK for $vtk_pin here (PyPI's vtk-sdk ships none for Linux):" \
-    "set POSTFX_VTK_SDK, or POSTFX_VTK_SOURCE to VTK's sources at tag v${vtk_pin#vtk==}"
+    "set POSTFX_VTK_SDK to the VTK_DIR of one (docs/python.md)"
 fi
 
 "$python" -m venv --clear "$work/venv"
 venv_python=$work/venv/bin/python
 "$venv_python" -m pip install -q "$vtk_pin" "pyvista>=0.44" pytest
 
-sdk=${POSTFX_VTK_SDK:-}
-if [ -z "$sdk" ]; then
-  "$venv_python" "$src/Wrapping/Python/make-wheel-sdk.py" --vtk-source "$POSTFX_VTK_SOURCE" \
-    --sdk-dir "$work/vtk-wheel-sdk" --python "$venv_python" | tee "$work/make-wheel-sdk.log"
-  sdk=$(sed -n 's/.*VTK_DIR=//p' "$work/make-wheel-sdk.log" | tail -1)
-fi
-
-POSTFX_VTK_SDK=$sdk CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} \
+CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-2} \
   "$venv_python" -m pip install -q "$src"
 # From WORK_DIR, so that nothing imports from the source tree.
 cd "$work"

@@ -66,7 +66,7 @@ vtk_module_autoinit(TARGETS postfx-bench MODULES
 install(TARGETS postfx-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # postfx-volume-bench: the price of PostFX on a volume (CT head): plain, G-buffer
-# capture, Horizon AO. A program, not a test: see docs/benchmarks.md.
+# capture, Horizon AO. A program, not a test: see docs/benchmarks/volumes.md.
 add_executable(postfx-volume-bench
   bench/postfx-volume-bench.cxx
   bench/PostFXCharts.cxx

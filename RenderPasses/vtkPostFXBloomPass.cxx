@@ -341,7 +341,7 @@ void vtkPostFXBloomPass::TestBrightness(
 {
   vtkPostFXStageTimer::Scope stage("bloom.test");
   // A fragment per 4x4 block, nothing written: a sixteenth of the fragments of
-  // the extraction, none of its clears or its writes (docs/benchmarks.md).
+  // the extraction, none of its clears or its writes (docs/benchmarks/profiles.md).
   const int block = 4;
   std::string source = vtkPostFXBloomBrightnessTestFS;
   vtkShaderProgram::Substitute(source, "POSTFX_BLOCK", std::to_string(block));

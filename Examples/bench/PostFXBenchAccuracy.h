@@ -39,7 +39,7 @@ struct Comparison
   vtkSmartPointer<vtkFloatArray> Plain;
   // Where the reference is smooth (noise_rms is measured there): every pixel of
   // the 7x7 window is compared, and the reference blurred by the 7x7 Gaussian
-  // varies by at most SmoothRange over the window (docs/benchmarks.md).
+  // varies by at most SmoothRange over the window (docs/benchmarks/ao-accuracy.md).
   std::vector<unsigned char> Smooth;
   int Width = 0, Height = 0;
 };

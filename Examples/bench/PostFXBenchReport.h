@@ -1,6 +1,6 @@
 /**
  * postfx-bench: what the modes write. The rows of results.csv,
- * progressive.csv and effects.csv (columns as docs/benchmarks.md lists them),
+ * progressive.csv and effects.csv (columns as docs/benchmarks/ao-accuracy.md lists them),
  * and the PNG charts drawn from them.
  */
 #ifndef PostFXBenchReport_h

@@ -39,7 +39,7 @@ std::vector<Scene> Scenes(const Settings& settings);
  * The names --scenes accepts: the four benchmark scenes (default, bunny,
  * horse, human) and "boxes", boxes on a floor (vertical walls, concave
  * corners, a box on a box), held out of every default run: the scene the
- * Horizon tuning never saw (docs/benchmarks.md).
+ * Horizon tuning never saw (docs/benchmarks/targets.md).
  */
 std::vector<std::string> SceneNames();
 

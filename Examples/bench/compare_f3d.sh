@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # F3D against postfx-view on the same mesh: whole-process time (median of
-# ROUNDS runs each, alternating) and both images, for docs/benchmarks.md.
+# ROUNDS runs each, alternating) and both images, for docs/benchmarks/debian13.md.
 #
 #   bash Examples/bench/compare_f3d.sh MESH OUTPUT_DIR [ROUNDS] [WxH]
 #

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Turn postfx-bench's results.csv and effects.csv (and progressive.csv, from
---progressive-only) into the Markdown tables of docs/benchmarks.md:
+--progressive-only) into the Markdown tables of docs/benchmarks/*.md:
 python3 Examples/bench/summarize.py DIR"""
 import csv
 import math

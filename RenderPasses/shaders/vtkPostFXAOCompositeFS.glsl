@@ -7,7 +7,7 @@
 // The options are compile-time (vtkPostFXSSAOPass::CompositeOutput puts 0 or 1
 // in place of each POSTFX_ name), not uniforms: Mesa's llvmpipe runs both sides
 // of a branch, so an untaken upsample would cost a third of this pass (measured
-// in docs/benchmarks.md, "Branches llvmpipe pays for").
+// in docs/benchmarks/profiles.md, "Branches llvmpipe pays for").
 in vec2 texCoord;
 //VTK::Output::Dec
 //PostFX::GBufferRead::Dec

@@ -15,7 +15,7 @@
 // The quality issue asks for <= 0.5x the single-frame error *against the
 // reference* within 16 frames. That is printed, not asserted: it is not met
 // (measured here: 1.00x with Blur on, 0.65-0.85x with Blur off against its
-// noisier first frame; docs/benchmarks.md), since
+// noisier first frame; docs/benchmarks/progressive.md), since
 // the single-frame error is almost all bias (what a depth buffer cannot see,
 // the finite steps), which averaging frames does not remove.
 #include "PostFXDemoScene.h"

@@ -1,5 +1,5 @@
 """Bar chart of bench_views.py's CSV: frame time per view at each rank count,
-as a ratio to RenderView on the same ranks (docs/benchmarks.md).
+as a ratio to RenderView on the same ranks (docs/benchmarks/paraview-views.md).
 
 Usage: /usr/bin/python3 plot_views.py VIEWS.csv OUTPUT.png   (needs python3-matplotlib)
 """

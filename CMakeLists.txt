@@ -42,7 +42,7 @@ set(postfx_vtk_components
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2)
 if (POSTFX_BUILD_TESTING OR POSTFX_BUILD_EXAMPLES)
   list(APPEND postfx_vtk_components
-    CommonTransforms
+    CommonMisc CommonTransforms
     FiltersSources FiltersGeneral FiltersGeometry FiltersModeling
     ImagingCore ImagingHybrid
     IOGeometry IOPLY IOXML IOLegacy IOImage
@@ -149,11 +149,20 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/PostFXConfigVersion.cmake"
 install(FILES "${CMAKE_BINARY_DIR}/PostFXConfig.cmake" "${CMAKE_BINARY_DIR}/PostFXConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PostFX")
 
+# Before DataFiles/, whose tests sit beside its sources.
+if (POSTFX_BUILD_TESTING)
+  enable_testing()
+endif ()
+
+# The sample-data readers and their file checks (not installed).
+if (POSTFX_BUILD_TESTING OR POSTFX_BUILD_EXAMPLES)
+  add_subdirectory(DataFiles)
+endif ()
+
 if (POSTFX_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 
 if (POSTFX_BUILD_TESTING)
-  enable_testing()
   add_subdirectory(Testing)
 endif ()

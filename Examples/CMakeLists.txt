@@ -1,13 +1,9 @@
-# The default procedural scene, image output and the sample-data readers (which
-# check files before VTK reads them), shared by the examples and tests.
+# The default procedural scene, the volume scene, image output and the sample
+# data's location, shared by the examples and tests. The readers of the sample
+# data are PostFXDataFiles (DataFiles/).
 add_library(PostFXDemoScene STATIC
   PostFXBounds.cxx PostFXDataRoot.cxx PostFXDemoScene.cxx PostFXImageWriter.cxx
-  PostFXVolumeScene.cxx
-  # The readers, and the checks of each format before VTK's readers see a file.
-  PostFXReadSupport.cxx PostFXReadText.cxx
-  PostFXMeshReader.cxx PostFXMeshCheck.cxx PostFXPlyHeader.cxx PostFXPlyCheck.cxx
-  PostFXStlCheck.cxx PostFXObjCheck.cxx PostFXLegacyFile.cxx PostFXLegacyScanner.cxx
-  PostFXVolumeReader.cxx PostFXDataFileCheck.cxx PostFXMetaImageCheck.cxx PostFXNrrdCheck.cxx)
+  PostFXVolumeScene.cxx)
 target_include_directories(PostFXDemoScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The sample data: Testing/Data in the source tree, share/PostFX/data when
 # installed (found from the executable's own folder, see PostFXDataRoot.h).
@@ -22,12 +18,11 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/Testing/Data/"
   PATTERN "Baseline" EXCLUDE)
 target_link_libraries(PostFXDemoScene
   PUBLIC  VTK::RenderingCore VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
-  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeometry VTK::CommonDataModel
-          VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry PostFX_OpenImageIO)
+  PRIVATE VTK::FiltersCore VTK::FiltersSources VTK::CommonDataModel PostFX_OpenImageIO)
 
 add_executable(postfx-view postfx-view.cxx)
 target_link_libraries(postfx-view PRIVATE
-  PostFXDemoScene PostFX::RenderPasses VTK::InteractionStyle VTK::RenderingOpenGL2)
+  PostFXDemoScene PostFXDataFiles PostFX::RenderPasses VTK::InteractionStyle VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS postfx-view MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 install(TARGETS postfx-view RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
@@ -58,7 +53,7 @@ add_executable(postfx-bench
 target_include_directories(postfx-bench PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(postfx-bench PRIVATE
-  PostFXDemoScene PostFX::RenderPasses PostFX::Filters
+  PostFXDemoScene PostFXDataFiles PostFX::RenderPasses PostFX::Filters
   VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::FiltersSources VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS postfx-bench MODULES
@@ -75,7 +70,7 @@ add_executable(postfx-volume-bench
   "${bench_floor_source}")
 target_include_directories(postfx-volume-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(postfx-volume-bench PRIVATE
-  PostFXDemoScene PostFX::RenderPasses
+  PostFXDemoScene PostFXDataFiles PostFX::RenderPasses
   VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS postfx-volume-bench MODULES

@@ -81,7 +81,7 @@ create_test_sourcelist(driver_sources PostFXCxxTests.cxx ${test_files})
 add_executable(PostFXCxxTests ${driver_sources} PostFXTestUtilities.cxx)
 target_include_directories(PostFXCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
 target_link_libraries(PostFXCxxTests PRIVATE
-  PostFX::RenderPasses PostFX::Filters PostFXDemoScene
+  PostFX::RenderPasses PostFX::Filters PostFXDemoScene PostFXDataFiles
   VTK::TestingRendering VTK::TestingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::FiltersCore VTK::FiltersSources VTK::IOPLY VTK::glew VTK::opengl VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS PostFXCxxTests MODULES

@@ -1,5 +1,16 @@
+# The file checks and readers on their own (GoogleTest, no OpenGL context):
+# small good and damaged files written by the tests, and the shipped samples.
+find_package(GTest REQUIRED)
 set(data "${PROJECT_SOURCE_DIR}/Testing/Data")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
+add_executable(PostFXDataFilesTests TestPostFXDataFiles.cxx)
+target_compile_definitions(PostFXDataFilesTests PRIVATE
+  "POSTFX_TEST_DATA_DIR=\"${data}\""
+  "POSTFX_TEST_WORK_DIR=\"${out}/data-files\"")
+target_link_libraries(PostFXDataFilesTests PRIVATE
+  PostFXDataFiles VTK::CommonCore VTK::CommonDataModel GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(PostFXDataFilesTests TEST_PREFIX "PostFX.DataFiles." PROPERTIES LABELS "unit")
 
 # Damaged files of every format get a one-line error naming the file and a
 # non-zero exit, never a crash or a hang (issue #12): the driver makes damaged

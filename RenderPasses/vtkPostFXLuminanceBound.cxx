@@ -21,14 +21,15 @@
 #include "vtkTexture.h"
 #include "vtkVersionMacros.h"
 
-// From VTK 9.3 on vtkCompositePolyDataMapper is the base of the (later removed)
-// vtkCompositePolyDataMapper2 and holds the per-block attributes.
+// Per-block attributes live in vtkCompositePolyDataMapper2 up to VTK 9.4 (removed
+// in 9.5) and in vtkCompositePolyDataMapper from 9.3 on: 9.3 and 9.4 have both.
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
 #include "vtkCompositePolyDataMapper.h"
-using vtkPostFXCompositeMapper = vtkCompositePolyDataMapper;
-#else
+#define POSTFX_HAS_COMPOSITE_MAPPER 1
+#endif
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 5, 0)
 #include "vtkCompositePolyDataMapper2.h"
-using vtkPostFXCompositeMapper = vtkCompositePolyDataMapper2;
+#define POSTFX_HAS_COMPOSITE_MAPPER2 1
 #endif
 
 #include <algorithm>
@@ -149,6 +150,24 @@ bool IsOneOf(vtkObject* object, std::initializer_list<const char*> classNames)
   return false;
 }
 
+// A composite mapper with per-block attributes (colors, opacities) the bound cannot see.
+bool HasBlockAttributes(vtkMapper* mapper)
+{
+#ifdef POSTFX_HAS_COMPOSITE_MAPPER
+  if (auto* composite = vtkCompositePolyDataMapper::SafeDownCast(mapper))
+  {
+    return composite->GetCompositeDataDisplayAttributes() != nullptr;
+  }
+#endif
+#ifdef POSTFX_HAS_COMPOSITE_MAPPER2
+  if (auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(mapper))
+  {
+    return composite->GetCompositeDataDisplayAttributes() != nullptr;
+  }
+#endif
+  return false;
+}
+
 double ActorBound(vtkActor* actor, double lights)
 {
   // VTK's own actors only: subclasses such as axes actors draw parts of their own.
@@ -165,8 +184,7 @@ double ActorBound(vtkActor* actor, double lights)
     return Unbounded;
   }
   vtkMapper* mapper = actor->GetMapper();
-  auto* composite = vtkPostFXCompositeMapper::SafeDownCast(mapper);
-  if (!mapper || (composite && composite->GetCompositeDataDisplayAttributes()))
+  if (!mapper || HasBlockAttributes(mapper))
   {
     return Unbounded;
   }

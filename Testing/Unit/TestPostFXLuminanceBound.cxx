@@ -8,6 +8,10 @@
 #include "vtkAssembly.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
+#include "vtkVersionMacros.h"
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+#include "vtkCompositePolyDataMapper.h"
+#endif
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -136,6 +140,14 @@ TEST(PostFXLuminanceBound, NoClaimWhereTheModelDoesNotApply)
   composite->SetCompositeDataDisplayAttributes(attributes);
   blocks->SetMapper(composite);
   EXPECT_TRUE(unbounded(blocks));
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+  // From 9.3 on the per-block attributes can sit on vtkCompositePolyDataMapper too.
+  vtkSmartPointer<vtkActor> coreBlocks = MakeActor(0.5, 0.5, 0.5);
+  vtkNew<vtkCompositePolyDataMapper> coreComposite;
+  coreComposite->SetCompositeDataDisplayAttributes(attributes);
+  coreBlocks->SetMapper(coreComposite);
+  EXPECT_TRUE(unbounded(coreBlocks));
+#endif
 
   vtkNew<vtkVolume> volume;
   EXPECT_TRUE(unbounded(volume));

@@ -14,9 +14,6 @@ mkdir -p "$work"
 
 skip() { echo "SKIPPED: $*"; exit 77; }
 
-if ! timeout 120 "$python" -m pip index versions vtk > /dev/null 2>&1; then
-  skip "pip cannot reach PyPI (pip index versions vtk failed)"
-fi
 vtk_pin=$(grep -o '"vtk==[0-9.]*"' "$src/pyproject.toml" | tr -d '"')
 
 if [ -z "${POSTFX_VTK_SDK:-}" ]; then
@@ -24,6 +21,12 @@ if [ -z "${POSTFX_VTK_SDK:-}" ]; then
     "set POSTFX_VTK_SDK to the VTK_DIR of one (docs/python.md)"
 fi
 
+if ! "$python" -m pip --version > /dev/null 2>&1 || ! "$python" -m venv --help > /dev/null 2>&1; then
+  skip "$python has no pip or venv module"
+fi
+if ! timeout 120 "$python" -m pip index versions vtk > /dev/null 2>&1; then
+  skip "pip cannot reach PyPI (pip index versions vtk failed)"
+fi
 "$python" -m venv --clear "$work/venv"
 venv_python=$work/venv/bin/python
 "$venv_python" -m pip install -q "$vtk_pin" "pyvista>=0.44" pytest

@@ -5,7 +5,19 @@ set(classes
   vtkPostFXPass
   vtkPostFXSSAOPass)
 
+# Internal: neither installed nor wrapped.
+set(private_classes
+  vtkPostFXAOStage
+  vtkPostFXBloomStage
+  vtkPostFXCompositeStage
+  vtkPostFXFunctionPass)
+
+set(private_headers
+  vtkPostFXBoundTexture.h
+  vtkPostFXConstants.h)
+
 set(nowrap_classes
+  vtkPostFXFrame
   vtkPostFXLuminanceBound
   vtkPostFXMath
   vtkPostFXQuad
@@ -15,16 +27,15 @@ set(nowrap_classes
 set(shaders
   vtkPostFXAOAccumulateFS
   vtkPostFXAOBlurFS
-  vtkPostFXAOCompositeFS
   vtkPostFXAOFS
   vtkPostFXAOHalfResolutionReadFS
   vtkPostFXAORandomMapFS
   vtkPostFXAOUpsampleFS
   vtkPostFXBloomBrightnessTestFS
-  vtkPostFXBloomCompositeFS
   vtkPostFXBloomDownsampleFS
   vtkPostFXBloomPrefilterFS
   vtkPostFXBloomUpsampleFS
+  vtkPostFXCompositeFS
   vtkPostFXCrytekAOFS
   vtkPostFXDepthOnlyAOFS
   vtkPostFXGBufferDepthCodeFS
@@ -53,8 +64,9 @@ endforeach ()
 vtk_module_add_module(PostFX::RenderPasses
   CLASSES         ${classes}
   NOWRAP_CLASSES  ${nowrap_classes}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES         ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  PRIVATE_HEADERS ${shader_headers} ${private_headers})
 # GLM (header-only) is used in vtkPostFXMath.cxx only, never in a header, so it
 # stays out of the exported targets.
 vtk_module_link(PostFX::RenderPasses PRIVATE "$<BUILD_INTERFACE:glm::glm>")

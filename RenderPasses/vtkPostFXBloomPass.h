@@ -19,17 +19,14 @@
  *   lights, materials and background cannot reach the threshold (a bound
  *   computed on the CPU, UseLuminanceBound), the pass does nothing at all. When
  *   no pixel passes the threshold, the chain is skipped on the GPU (an occlusion query
- *   on the extraction drives conditional rendering; no CPU stall). Over another
- *   PostFX effect, a frame that follows a frame with nothing bright is not even
- *   captured: the delegate draws straight to the window and the threshold is
- *   tested on the inner effect's scene color for the next frame (so light that
- *   turns bright blooms one frame later).
- *   Directly over a vtkPostFXSSAOPass at full resolution (FuseWithAO, the
- *   default), bloom captures nothing and draws no composite of its own: the AO
- *   pass runs the chain on its AO-darkened scene color (the extraction
- *   multiplies by the occlusion) and adds the bloom in its own composite, two
- *   full-screen passes fewer (the capture's clear and bloom's composite); the
- *   image is the same to half-float rounding (docs/design.md).
+ *   on the extraction drives conditional rendering; no CPU stall).
+ *   Under vtkPostFXPass with AO at full resolution (FuseWithAO, the default),
+ *   bloom shares the AO's capture and composite: the chain runs on the
+ *   AO-darkened scene color (the extraction multiplies by the occlusion) and
+ *   the one composite adds it, two full-screen passes fewer than a bloom pass
+ *   over an AO pass; the image is the same to half-float rounding
+ *   (docs/design.md). There, a frame after one with nothing bright only tests
+ *   the threshold (so light that turns bright blooms one frame later).
  * - Seed: the report's kernel, exactly as restated in
  *   docs/algorithms.md (the seed algorithms): sum = 0.25 * the 8 x 6 taps at
  *   texcoord + (j, i) * SeedTapSpacing (rows i = -4..3, columns j = -3..2);
@@ -47,12 +44,10 @@
 #include "vtkPostFXEffectPass.h"
 
 #include <memory> // For std::unique_ptr
-#include <vector> // For std::vector
 
-class vtkOpenGLFramebufferObject;
-class vtkPostFXQuad;
-class vtkRenderer;
-class vtkTextureObject;
+class vtkPostFXBloomStage;
+class vtkPostFXCompositeStage;
+struct vtkPostFXBloomSettings;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXBloomPass : public vtkPostFXEffectPass
 {
@@ -126,18 +121,18 @@ public:
    * stalling when a later frame starts; CollectStatistics() waits for the last
    * frame's answer (for tests and benchmarks).
    */
-  vtkGetMacro(NumberOfSkippedChains, int);
-  vtkGetMacro(NumberOfCountedChains, int);
+  int GetNumberOfSkippedChains() const;
+  int GetNumberOfCountedChains() const;
   void CollectStatistics();
   ///@}
 
   /**
    * Fused frames (see FuseWithAO) that ran not even the brightness test: the
-   * AO pass reused its occlusion (nothing it depends on changed), the lights
+   * AO reused its occlusion (nothing it depends on changed), the lights
    * and this pass's settings did not change, and the last answered test found
    * nothing bright, so this frame's scene has nothing bright either.
    */
-  vtkGetMacro(NumberOfReusedBrightnessTests, int);
+  int GetNumberOfReusedBrightnessTests() const;
 
   ///@{
   /**
@@ -157,36 +152,25 @@ public:
   ///@}
 
   /** Frames in which the luminance bound proved nothing bright (bloom did nothing). */
-  vtkGetMacro(NumberOfFramesDarkByBound, int);
+  int GetNumberOfFramesDarkByBound() const;
 
   /** The last frame's luminance bound (infinity where it could not tell; MipChain only). */
-  vtkGetMacro(LastLuminanceBound, double);
+  double GetLastLuminanceBound() const;
 
   ///@{
   /**
-   * MipChain directly over a vtkPostFXSSAOPass at full resolution: fold the
-   * bloom into the AO pass's composite instead of capturing the AO pass's
-   * output and compositing again (see the class comment). Default on.
+   * MipChain under vtkPostFXPass with AO at full resolution: fold the bloom
+   * into the AO's composite instead of compositing the AO into an image and
+   * blooming that (see the class comment). Default on.
    */
   vtkSetMacro(FuseWithAO, bool);
   vtkGetMacro(FuseWithAO, bool);
   vtkBooleanMacro(FuseWithAO, bool);
   ///@}
 
-  /** Frames whose bloom was folded into the AO pass's composite. */
-  vtkGetMacro(NumberOfFusedFrames, int);
+  /** Frames whose bloom was folded into the AO's composite (under vtkPostFXPass). */
+  int GetNumberOfFusedFrames() const;
 
-  /**
-   * Internal, called by the vtkPostFXSSAOPass this pass is fused with, before
-   * its composite: extract from `color` darkened by `occlusion` (first
-   * component, same size), run the chain, and return the texture to add with
-   * `strength` (nullptr: nothing to add, the last answered test found nothing
-   * bright; this frame's test still runs, unless `sceneUnchanged` (the AO
-   * reused its occlusion) and the lights and settings are those of the last
-   * test, see GetNumberOfReusedBrightnessTests).
-   */
-  vtkTextureObject* RenderFusedChain(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color,
-    vtkTextureObject* occlusion, double& strength, bool sceneUnchanged, vtkRenderer* renderer);
 
   /** Shader programs built by this pass (grows only when the method changes). */
   int GetNumberOfShaderBuilds() const;
@@ -206,22 +190,14 @@ protected:
   vtkPostFXBloomPass();
   ~vtkPostFXBloomPass() override;
 
-  bool NeedsCapture(const vtkRenderState* s) override;
-  void RenderedWithoutCapture(const vtkRenderState* s) override;
-  void Extract(
-    vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, vtkTextureObject* occlusion = nullptr);
-  // Only whether anything is bright (the query), for frames that add no bloom.
-  void TestBrightness(
-    vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, vtkTextureObject* occlusion = nullptr);
-  void RenderChain(vtkOpenGLRenderWindow* renWin, int levels);
-  void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
+  // vtkPostFXPass runs this pass's stage on its own capture.
+  friend class vtkPostFXPass;
+
+  bool NeedsCapture(const vtkPostFXFrame& frame) override;
+  void RenderEffect(const vtkPostFXFrame& frame) override;
   const char* GetCaptureStageName() const override { return "bloom.capture"; }
   void ReleaseEffectResources(vtkWindow* w) override;
-
-  void RenderSeed(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin);
-  void RenderMipChain(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin);
-  void AllocateChain(vtkOpenGLRenderWindow* renWin, int width, int height, int levels);
-  void CollectQuery(bool wait);
+  void GetStageSettings(vtkPostFXBloomSettings& settings);
 
   int Method = MipChain;
   double Strength = 1.0;
@@ -229,31 +205,10 @@ protected:
   double Threshold = 1.0;
   double Knee = 0.5;
   double Radius = 0.1;
-
-  std::unique_ptr<vtkPostFXQuad> SeedQuad;
-  std::unique_ptr<vtkPostFXQuad> PrefilterQuad;
-  std::unique_ptr<vtkPostFXQuad> BrightnessTestQuad;
-  std::unique_ptr<vtkPostFXQuad> DownsampleQuad;
-  std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
-  std::unique_ptr<vtkPostFXQuad> CompositeQuad;
-  vtkOpenGLFramebufferObject* ChainFrameBuffer = nullptr;
-  std::vector<vtkTextureObject*> Down; // level i: 1/2^(i+1) of the viewport
-  std::vector<vtkTextureObject*> Up;   // level i accumulated with all below it
-  unsigned int BrightQuery = 0;        // GL_ANY_SAMPLES_PASSED on the extraction
-  bool QueryPending = false;
-  bool NothingBrightLastFrame = false; // the last answer of the query
   bool UseLuminanceBound = true;
-  bool DarkByBound = false; // this frame: the bound proved nothing bright
-  int NumberOfFramesDarkByBound = 0;
-  double LastLuminanceBound = 0.0;
-  int LastInnerCapture = -1;           // inner scene G-buffer capture last tested
-  int NumberOfSkippedChains = 0;
-  int NumberOfCountedChains = 0;
-  int NumberOfReusedBrightnessTests = 0;
-  vtkMTimeType LastTestInputsTime = 0; // settings and lights at the last fused test
   bool FuseWithAO = true;
-  bool Fused = false; // this frame is folded into the AO pass's composite
-  int NumberOfFusedFrames = 0;
+  std::unique_ptr<vtkPostFXBloomStage> Stage;
+  std::unique_ptr<vtkPostFXCompositeStage> CompositeStage;
 
 private:
   vtkPostFXBloomPass(const vtkPostFXBloomPass&) = delete;

@@ -2,10 +2,23 @@
 
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPostFXFrame.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXStageTimer.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
+
+//------------------------------------------------------------------------------
+void vtkPostFXEffectPass::ReportMissingFloatTargets(vtkObject* pass)
+{
+  // The G-buffer reported why (the driver cannot render to float targets):
+  // the caller shows the plain scene and does not try again in this context,
+  // so that the failure is reported once and later frames cost nothing extra.
+  vtkWarningWithObjectMacro(pass,
+    "The effect is off: its G-buffer needs float render targets (RGBA16F), which this OpenGL "
+    "driver does not provide. The plain scene is drawn instead. Use a driver with OpenGL 3.0 "
+    "float render targets, or remove the pass.");
+}
 
 //------------------------------------------------------------------------------
 vtkPostFXEffectPass::vtkPostFXEffectPass()
@@ -43,32 +56,36 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     }
     return;
   }
-  vtkOpenGLRenderWindow* renWin =
-    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
-  if (!renWin)
+  if (!vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow()))
   {
     vtkErrorMacro("PostFX passes need an OpenGL render window.");
     return;
   }
 
-  int region[4];
-  vtkPostFXGBufferPass::GetTargetRegion(s, region);
-  if (region[2] < 1 || region[3] < 1)
+  vtkPostFXFrame frame = vtkPostFXFrame::Begin(s);
+  if (frame.IsEmpty())
   {
     return; // zero-size viewport: nothing visible to process
   }
 
-  // Before any path renders the delegate: an inner effect captures for us.
-  this->SceneGBuffer = this->PrepareSceneInputs();
-  this->OuterRequest = SceneRequest(); // answered by this frame
+  this->GBuffer->SetInputs(this->GetInputs());
+  this->GBuffer->SetVolumeOpacityThreshold(this->GetCaptureVolumeOpacityThreshold());
+  // An image pass draws no mesh: the geometry comes from the depth it writes.
+  const bool overImage = (this->GetInputs() & vtkPostFXGBufferPass::Geometry) &&
+    vtkImageProcessingPass::SafeDownCast(this->DelegatePass);
+  if (overImage != this->RebuildsOverImage)
+  {
+    this->GBuffer->SetReconstructGeometryFromDepth(overImage);
+    this->RebuildsOverImage = overImage;
+  }
 
-  if (this->CaptureUnsupported || !this->NeedsCapture(s))
+  if (this->CaptureUnsupported || !this->NeedsCapture(frame))
   {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     if (!this->CaptureUnsupported)
     {
-      this->RenderedWithoutCapture(s);
+      this->RenderedWithoutCapture(frame);
     }
     return;
   }
@@ -78,24 +95,19 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
     // The capture's own work: clearing and binding the targets (the delegate's
     // stages, an inner effect's or a timed scene's, are charged to themselves).
     vtkPostFXStageTimer::Scope stage(this->GetCaptureStageName());
-    this->GBuffer->Render(s);
+    this->GBuffer->Capture(s, this->KeepsSecondLayer(frame));
   }
   if (!this->GBuffer->IsValid())
   {
-    // The G-buffer reported why (the driver cannot render to float targets):
-    // show the plain scene, and do not try again in this context, so that
-    // the failure is reported once and later frames cost nothing extra.
-    vtkWarningMacro("The effect is off: its G-buffer needs float render targets (RGBA16F), "
-                    "which this OpenGL driver does not provide. The plain scene is drawn instead. "
-                    "Use a driver with OpenGL 3.0 float render targets, or remove the pass.");
+    ReportMissingFloatTargets(this);
     this->CaptureUnsupported = true;
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
   }
   this->NumberOfRenderedProps = this->GBuffer->GetNumberOfRenderedProps();
-
-  this->RenderEffect(s, renWin);
+  frame.Scene = this->GBuffer;
+  this->RenderEffect(frame);
   vtkOpenGLCheckErrorMacro("failed after rendering a PostFX effect");
 }
 
@@ -114,36 +126,6 @@ void vtkPostFXEffectPass::IgnoreNotANumber(const char* setter, double kept)
 int vtkPostFXEffectPass::GetInputs() const
 {
   return vtkPostFXGBufferPass::Color;
-}
-
-//------------------------------------------------------------------------------
-vtkPostFXGBufferPass* vtkPostFXEffectPass::GetSceneGBuffer()
-{
-  return this->SceneGBuffer ? this->SceneGBuffer.Get() : this->GBuffer;
-}
-
-//------------------------------------------------------------------------------
-vtkPostFXGBufferPass* vtkPostFXEffectPass::RequestSceneInputs(
-  int inputs, double volumeOpacityThreshold)
-{
-  this->OuterRequest.Inputs = inputs & vtkPostFXGBufferPass::Geometry;
-  this->OuterRequest.VolumeOpacityThreshold = volumeOpacityThreshold;
-  return this->PrepareSceneInputs();
-}
-
-//------------------------------------------------------------------------------
-vtkPostFXGBufferPass* vtkPostFXEffectPass::PrepareSceneInputs()
-{
-  const int own = this->GetInputs() & vtkPostFXGBufferPass::Geometry;
-  const int geometry = own | this->OuterRequest.Inputs;
-  const double threshold =
-    own ? this->GetCaptureVolumeOpacityThreshold() : this->OuterRequest.VolumeOpacityThreshold;
-  // Over another effect, the geometry is captured where the meshes are drawn:
-  // by the innermost G-buffer. Ours keeps the color of what the inner draws.
-  vtkPostFXEffectPass* inner = vtkPostFXEffectPass::SafeDownCast(this->DelegatePass);
-  this->GBuffer->SetInputs(inner ? vtkPostFXGBufferPass::Color : geometry);
-  this->GBuffer->SetVolumeOpacityThreshold(threshold);
-  return inner ? inner->RequestSceneInputs(geometry, threshold) : this->GBuffer;
 }
 
 //------------------------------------------------------------------------------

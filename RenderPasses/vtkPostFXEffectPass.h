@@ -19,20 +19,11 @@
  * Subclasses say what they read of the scene (GetInputs(): color, normals,
  * view depth, as vtkPostFXGBufferPass::InputBits) and implement
  * RenderEffect(); the G-buffer allocates and writes only those targets.
- *
- * Sharing the G-buffer. Only a G-buffer that captures the scene pass itself
- * sees the meshes; over another PostFX effect it sees a full-screen quad. So
- * an effect whose delegate is a PostFX effect asks it for the scene inputs it
- * reads (RequestSceneInputs), every frame before rendering it; the request
- * travels down the directly chained effects to the innermost one, whose
- * G-buffer captures the union of what the chain reads, and the answer is
- * that G-buffer (GetSceneGBuffer()). The effect's own G-buffer then holds the
- * color only: the inner effects' output, which it processes. The request
- * passes only from a PostFX effect to its direct delegate: over any other
- * pass (e.g. vtkOpenGLFXAAPass between two PostFX effects) an effect
- * captures its own inputs, and an image-processing pass draws no geometry
- * into them, so effects that read normals or depth find none (no AO there);
- * effects that read only color (bloom) work anywhere.
+ * Each effect captures its own inputs; vtkPostFXPass runs several effects on
+ * one capture. Over an image-processing delegate (a vtkImageProcessingPass:
+ * another effect, FXAA, tone mapping) no mesh is drawn, so an effect that reads
+ * the geometry rebuilds it from the depth that pass writes
+ * (vtkPostFXGBufferPass::ReconstructGeometryFromDepth).
  *
  * When the G-buffer cannot be captured (unsupported float targets), the
  * delegate is rendered directly: the user sees the plain scene, never a black
@@ -49,8 +40,6 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkImageProcessingPass.h"
-
-#include "vtkWeakPointer.h" // For SceneGBuffer
 
 #include <cmath> // For std::isnan
 
@@ -84,6 +73,7 @@
 
 class vtkOpenGLRenderWindow;
 class vtkPostFXGBufferPass;
+struct vtkPostFXFrame;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXEffectPass : public vtkImageProcessingPass
 {
@@ -107,21 +97,6 @@ public:
    */
   virtual int GetInputs() const;
 
-  /**
-   * The G-buffer that holds the scene inputs this effect reads beyond the
-   * color: the answer of the last Render()'s request (see the class
-   * comment), this pass's own G-buffer before the first one.
-   */
-  vtkPostFXGBufferPass* GetSceneGBuffer();
-
-  /**
-   * Called by an effect drawn over this one, before each Render() of it: also
-   * capture `inputs` (InputBits) of the scene, with volume surfaces at
-   * `volumeOpacityThreshold` unless this effect reads geometry itself (its
-   * own threshold wins). Holds for the next Render() only. Returns the
-   * G-buffer that will hold them.
-   */
-  vtkPostFXGBufferPass* RequestSceneInputs(int inputs, double volumeOpacityThreshold);
 
 protected:
   vtkPostFXEffectPass();
@@ -135,17 +110,23 @@ protected:
    * straight into the caller's framebuffer (no G-buffer, no effect) and
    * RenderedWithoutCapture() is called. Default: always capture.
    */
-  virtual bool NeedsCapture(const vtkRenderState*) { return true; }
-  virtual void RenderedWithoutCapture(const vtkRenderState*) {}
+  virtual bool NeedsCapture(const vtkPostFXFrame&) { return true; }
+  virtual void RenderedWithoutCapture(const vtkPostFXFrame&) {}
+
+  /** Whether this frame's capture may keep the last frame's second depth layer. */
+  virtual bool KeepsSecondLayer(const vtkPostFXFrame&) { return false; }
 
   /** The name of this effect's capture in vtkPostFXStageTimer's profile. */
   virtual const char* GetCaptureStageName() const { return "effect.capture"; }
 
-  /** Draw the effect; the G-buffer holds this frame. */
-  virtual void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) = 0;
+  /** Draw the effect; frame.Scene (the G-buffer) holds this frame. */
+  virtual void RenderEffect(const vtkPostFXFrame& frame) = 0;
 
   /** Release the effect's own GL objects (the G-buffer is handled here). */
   virtual void ReleaseEffectResources(vtkWindow* w) = 0;
+
+  /** The warning of a capture without float render targets (the plain scene is shown). */
+  static void ReportMissingFloatTargets(vtkObject* pass);
 
   /** A setter was given NaN: warn (once per pass) that `kept` stays. */
   void IgnoreNotANumber(const char* setter, double kept);
@@ -155,18 +136,9 @@ protected:
   bool WarnedNotANumber = false;
   bool CaptureUnsupported = false; // the G-buffer failed in this context
 
-private:
-  // Sets up this frame's capture for what this effect and the one over it
-  // read; returns the G-buffer that holds the scene inputs.
-  vtkPostFXGBufferPass* PrepareSceneInputs();
 
-  struct SceneRequest
-  {
-    int Inputs = 0; // geometry bits asked for by the effect over this one
-    double VolumeOpacityThreshold = 0.5;
-  };
-  SceneRequest OuterRequest;                         // for the next Render() only
-  vtkWeakPointer<vtkPostFXGBufferPass> SceneGBuffer; // owned by an inner effect, or GBuffer
+private:
+  bool RebuildsOverImage = false; // this pass turned on the G-buffer's geometry from depth
 
   vtkPostFXEffectPass(const vtkPostFXEffectPass&) = delete;
   void operator=(const vtkPostFXEffectPass&) = delete;

@@ -380,11 +380,15 @@ bool vtkPostFXGBufferPass::DelegateUsesDualDepthPeeling() const
 //------------------------------------------------------------------------------
 void vtkPostFXGBufferPass::Render(const vtkRenderState* s)
 {
+  this->Capture(s, false);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
+{
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   this->Valid = false;
-  const bool keepPeel = this->KeepPeelOnce;
-  this->KeepPeelOnce = false;
 
   if (!this->DelegatePass)
   {

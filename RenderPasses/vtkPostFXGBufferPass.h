@@ -160,6 +160,14 @@ public:
   void Render(const vtkRenderState* s) override;
 
   /**
+   * Render() for a caller that knows the scene and camera are those of the
+   * last capture (vtkPostFXSSAOPass's reuse test): with `keepSecondLayer`
+   * the last second depth layer is kept instead of peeled again, where it
+   * holds one of the current size.
+   */
+  void Capture(const vtkRenderState* s, bool keepSecondLayer);
+
+  /**
    * True when the last Render() produced a G-buffer (delegate set, non-empty
    * viewport, framebuffer complete).
    */
@@ -217,13 +225,6 @@ public:
   /** Successful captures so far (one per Render() that produced a G-buffer). */
   vtkGetMacro(NumberOfCaptures, int);
 
-  /**
-   * The next Render() keeps the last second depth layer instead of peeling
-   * again, where it holds one of the current size: for a reader that knows
-   * the scene and camera did not change (vtkPostFXSSAOPass). Cleared by
-   * Render(); not a setting (no Modified()).
-   */
-  void KeepSecondLayerOnce() { this->KeepPeelOnce = true; }
 
   /** Second depth layers peeled so far (SecondViewDepth captures). */
   vtkGetMacro(NumberOfPeels, int);
@@ -307,7 +308,6 @@ protected:
   vtkTextureObject* PeelDepthTexture = nullptr;       // the peel's depth target
   vtkOpaquePass* PeelPass = nullptr;                  // draws the opaque props for the peel
   bool Peeling = false;                               // the peel is being drawn
-  bool KeepPeelOnce = false;                          // KeepSecondLayerOnce()
   bool PeelValid = false;                             // the peel target holds a layer
   int NumberOfPeels = 0;
 

@@ -10,7 +10,6 @@
 #include "vtkLightCollection.h"
 #include "vtkMapper.h"
 #include "vtkPointData.h"
-#include "vtkPostFXSSAOPass.h"
 #include "vtkProperty.h"
 #include "vtkProperty2D.h"
 #include "vtkRenderStepsPass.h"
@@ -252,12 +251,6 @@ double vtkPostFXLuminanceBound::Compute(vtkRenderer* renderer, vtkProp** props, 
 //------------------------------------------------------------------------------
 bool vtkPostFXLuminanceBound::DrawsOnlyProps(vtkRenderPass* pass)
 {
-  if (auto* ao = vtkPostFXSSAOPass::SafeDownCast(pass))
-  {
-    // The occlusion-only output is white where unoccluded, whatever the colors.
-    return ao->GetOutputMode() == vtkPostFXSSAOPass::Composite &&
-      DrawsOnlyProps(ao->GetDelegatePass());
-  }
   if (auto* camera = vtkCameraPass::SafeDownCast(pass))
   {
     return DrawsOnlyProps(camera->GetDelegatePass());

@@ -48,8 +48,8 @@ public:
   /**
    * Whether `pass` draws the render state's props and nothing else: a
    * vtkRenderStepsPass (or subclass) with VTK's own steps, possibly under
-   * vtkCameraPass and vtkPostFXSSAOPass (composite output: it only darkens).
-   * Any other pass may draw what no prop describes.
+   * vtkCameraPass. Any other pass may draw what no prop describes
+   * (vtkPostFXPass knows that its AO only darkens).
    */
   static bool DrawsOnlyProps(vtkRenderPass* pass);
 

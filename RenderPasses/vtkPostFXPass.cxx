@@ -1,10 +1,20 @@
 #include "vtkPostFXPass.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
 #include "vtkOpenGLFXAAPass.h"
+#include "vtkPostFXAOStage.h"
 #include "vtkPostFXBloomPass.h"
+#include "vtkPostFXBloomStage.h"
+#include "vtkPostFXCompositeStage.h"
+#include "vtkPostFXFrame.h"
+#include "vtkPostFXFunctionPass.h"
+#include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXSSAOPass.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkRenderStepsPass.h"
+
+#include <initializer_list>
 
 vtkStandardNewMacro(vtkPostFXPass);
 
@@ -14,19 +24,30 @@ vtkPostFXPass::vtkPostFXPass()
   , SSAO(vtkPostFXSSAOPass::New())
   , BloomPass(vtkPostFXBloomPass::New())
   , FXAAPass(vtkOpenGLFXAAPass::New())
-{}
+  , GBuffer(vtkPostFXGBufferPass::New())
+  , AOImage(vtkPostFXGBufferPass::New())
+  , CompositeStage(new vtkPostFXCompositeStage)
+{
+  auto* frame = vtkPostFXFunctionPass::New();
+  frame->Draw = [this](const vtkRenderState* s) { this->RenderFrame(s); };
+  this->FramePass = frame;
+  this->AOImagePass = vtkPostFXFunctionPass::New();
+  this->AOImage->SetInputs(vtkPostFXGBufferPass::Color);
+  this->AOImage->SetDelegatePass(this->AOImagePass);
+}
 
 //------------------------------------------------------------------------------
 vtkPostFXPass::~vtkPostFXPass()
 {
-  // Break the delegate links before the passes go.
-  this->SSAO->SetDelegatePass(nullptr);
-  this->BloomPass->SetDelegatePass(nullptr);
   this->FXAAPass->SetDelegatePass(nullptr);
-  this->FXAAPass->Delete();
-  this->SSAO->Delete();
-  this->BloomPass->Delete();
-  this->ScenePass->Delete();
+  this->GBuffer->SetDelegatePass(nullptr);
+  this->AOImage->SetDelegatePass(nullptr);
+  for (vtkObjectBase* owned : std::initializer_list<vtkObjectBase*>{ this->FXAAPass,
+         this->FramePass, this->AOImagePass, this->GBuffer, this->AOImage, this->SSAO,
+         this->BloomPass, this->ScenePass })
+  {
+    owned->Delete();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -48,34 +69,200 @@ void vtkPostFXPass::SetScenePass(vtkRenderPass* scenePass)
 //------------------------------------------------------------------------------
 void vtkPostFXPass::Render(const vtkRenderState* s)
 {
-  // The chain, built in one place from the switches: scene -> [AO] -> [bloom] -> [FXAA].
-  vtkRenderPass* top = this->ScenePass;
-  if (this->AmbientOcclusion)
-  {
-    this->SSAO->SetDelegatePass(top);
-    top = this->SSAO;
-  }
-  if (this->Bloom)
-  {
-    this->BloomPass->SetDelegatePass(top);
-    top = this->BloomPass;
-  }
   if (this->AntiAliasing)
   {
-    this->FXAAPass->SetDelegatePass(top);
-    top = this->FXAAPass;
+    // VTK's FXAA last, over the whole frame.
+    this->FXAAPass->SetDelegatePass(this->FramePass);
+    this->FXAAPass->Render(s);
+    this->NumberOfRenderedProps = this->FXAAPass->GetNumberOfRenderedProps();
+    return;
   }
-  top->Render(s);
-  this->NumberOfRenderedProps = top->GetNumberOfRenderedProps();
+  this->RenderFrame(s);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  auto drawPlainScene = [this, s]() {
+    this->ScenePass->Render(s);
+    this->NumberOfRenderedProps = this->ScenePass->GetNumberOfRenderedProps();
+  };
+  this->NumberOfRenderedProps = 0;
+  if (!this->AmbientOcclusion && !this->Bloom)
+  {
+    drawPlainScene();
+    return;
+  }
+  vtkPostFXFrame frame = vtkPostFXFrame::Begin(s);
+  if (!frame.Window)
+  {
+    vtkErrorMacro("PostFX passes need an OpenGL render window.");
+    return;
+  }
+  if (frame.IsEmpty())
+  {
+    return; // zero-size viewport: nothing visible to process
+  }
+
+  // What this frame needs. Bloom first: the luminance bound can rule it out
+  // (the AO only darkens, unless it shows the occlusion alone).
+  vtkPostFXSSAOPass* ao = this->SSAO;
+  vtkPostFXBloomPass* bloom = this->BloomPass;
+  vtkPostFXBloomSettings bloomSettings;
+  bloom->GetStageSettings(bloomSettings);
+  const bool aoOnlyDarkens = !this->AmbientOcclusion || ao->OutputMode == vtkPostFXSSAOPass::Composite;
+  const bool bloomOn = this->Bloom &&
+    !bloom->Stage->IsDarkByBound(frame, aoOnlyDarkens ? this->ScenePass : nullptr, bloomSettings);
+  const bool aoOn = this->AmbientOcclusion && ao->NeedsCapture(frame);
+  if (this->AmbientOcclusion && !aoOn)
+  {
+    ao->RenderedWithoutCapture(frame);
+  }
+  if ((!aoOn && !bloomOn) || this->CaptureUnsupported)
+  {
+    drawPlainScene();
+    return;
+  }
+
+  // One capture, with what the effects that run read.
+  this->GBuffer->SetInputs(vtkPostFXGBufferPass::Color | (aoOn ? ao->GetInputs() : 0));
+  this->GBuffer->SetVolumeOpacityThreshold(aoOn ? ao->VolumeOpacityThreshold : 0.5);
+  this->GBuffer->SetDelegatePass(this->ScenePass);
+  vtkPostFXAOSettings aoSettings;
+  ao->GetStageSettings(this->GBuffer, aoSettings);
+  const bool keepSecondLayer = aoOn && aoSettings.SecondLayer && aoSettings.ReuseUnchanged &&
+    ao->Stage->IsUnchangedFrame(frame, aoSettings);
+  {
+    vtkPostFXStageTimer::Scope stage(aoOn ? "ao.capture" : "bloom.capture");
+    this->GBuffer->Capture(s, keepSecondLayer);
+  }
+  if (!this->GBuffer->IsValid())
+  {
+    vtkPostFXEffectPass::ReportMissingFloatTargets(this);
+    this->CaptureUnsupported = true;
+    drawPlainScene();
+    return;
+  }
+  this->NumberOfRenderedProps = this->GBuffer->GetNumberOfRenderedProps();
+  frame.Scene = this->GBuffer;
+
+  vtkPostFXOcclusion occlusion;
+  vtkPostFXCompositeStage::Inputs composite;
+  composite.Color = this->GBuffer->GetColorTexture();
+  composite.Depth = this->GBuffer->GetDepthTexture();
+  if (aoOn)
+  {
+    occlusion = ao->ComputeOcclusion(frame);
+    composite.Occlusion = occlusion.Texture;
+    composite.OcclusionStride = occlusion.Stride;
+    composite.OcclusionRadius = occlusion.Radius;
+    composite.OcclusionOnly = ao->OutputMode == vtkPostFXSSAOPass::OcclusionOnly;
+  }
+  const bool mipChain = bloom->Method == vtkPostFXBloomPass::MipChain;
+  if (bloomOn && !aoOn && !mipChain)
+  {
+    bloom->Stage->DrawSeed(frame, composite.Color, composite.Depth, bloomSettings, bloom);
+    return;
+  }
+  const bool fused = aoOn && mipChain && bloom->FuseWithAO &&
+    ao->OutputMode == vtkPostFXSSAOPass::Composite && !ao->HalfResolution;
+  if (bloomOn && aoOn && !fused)
+  {
+    this->RenderBloomOverAOImage(frame, occlusion);
+    return;
+  }
+  if (bloomOn)
+  {
+    // Fused, the chain reads the AO-darkened color and may skip its extraction
+    // after a frame with nothing bright; alone, it extracts every frame.
+    const vtkPostFXBloomStage::Bloom added = bloom->Stage->Run(frame, composite.Color,
+      composite.Occlusion,
+      fused ? vtkPostFXBloomStage::Extraction::AfterAnyBright
+            : vtkPostFXBloomStage::Extraction::Always,
+      occlusion.Reused, bloomSettings, bloom);
+    if (fused)
+    {
+      bloom->Stage->CountFusedFrame();
+    }
+    composite.Bloom = added.Texture;
+    composite.BloomStrength = added.Strength;
+  }
+  this->CompositeStage->Draw(frame, composite, this);
+  vtkOpenGLCheckErrorMacro("failed after rendering PostFX");
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXPass::RenderBloomOverAOImage(
+  const vtkPostFXFrame& frame, const vtkPostFXOcclusion& occlusion)
+{
+  vtkPostFXSSAOPass* ao = this->SSAO;
+  vtkPostFXBloomPass* bloom = this->BloomPass;
+  vtkPostFXBloomSettings bloomSettings;
+  bloom->GetStageSettings(bloomSettings);
+  vtkPostFXCompositeStage::Inputs aoComposite;
+  aoComposite.Color = this->GBuffer->GetColorTexture();
+  aoComposite.Depth = this->GBuffer->GetDepthTexture();
+  aoComposite.Occlusion = occlusion.Texture;
+  aoComposite.OcclusionStride = occlusion.Stride;
+  aoComposite.OcclusionRadius = occlusion.Radius;
+  aoComposite.OcclusionOnly = ao->OutputMode == vtkPostFXSSAOPass::OcclusionOnly;
+  const bool mipChain = bloom->Method == vtkPostFXBloomPass::MipChain;
+  if (mipChain && bloom->Stage->LastTestFoundNothingBright())
+  {
+    // Nothing was bright: the AO straight to the output, and a test of this
+    // frame's scene color for the next.
+    this->CompositeStage->Draw(frame, aoComposite, this);
+    bloom->Stage->TestBrightness(frame, aoComposite.Color, bloomSettings, bloom);
+    return;
+  }
+  // The AO's composite into an image, which the bloom then reads.
+  static_cast<vtkPostFXFunctionPass*>(this->AOImagePass)->Draw =
+    [this, &frame, &aoComposite](const vtkRenderState* imageState) {
+      vtkPostFXFrame inner = frame;
+      inner.State = imageState;
+      this->CompositeStage->Draw(inner, aoComposite, this);
+    };
+  {
+    vtkPostFXStageTimer::Scope stage("bloom.capture");
+    this->AOImage->Render(frame.State);
+  }
+  static_cast<vtkPostFXFunctionPass*>(this->AOImagePass)->Draw = nullptr;
+  if (!this->AOImage->IsValid())
+  {
+    this->CompositeStage->Draw(frame, aoComposite, this);
+    return;
+  }
+  vtkPostFXFrame image = frame;
+  image.Scene = this->AOImage;
+  vtkTextureObject* color = this->AOImage->GetColorTexture();
+  vtkTextureObject* depth = this->AOImage->GetDepthTexture();
+  if (!mipChain)
+  {
+    bloom->Stage->DrawSeed(image, color, depth, bloomSettings, bloom);
+    return;
+  }
+  const vtkPostFXBloomStage::Bloom added = bloom->Stage->Run(image, color, nullptr,
+    vtkPostFXBloomStage::Extraction::Always, false, bloomSettings, bloom);
+  vtkPostFXCompositeStage::Inputs bloomComposite;
+  bloomComposite.Color = color;
+  bloomComposite.Depth = depth;
+  bloomComposite.Bloom = added.Texture;
+  bloomComposite.BloomStrength = added.Strength;
+  this->CompositeStage->Draw(image, bloomComposite, this);
 }
 
 //------------------------------------------------------------------------------
 void vtkPostFXPass::ReleaseGraphicsResources(vtkWindow* w)
 {
+  this->CaptureUnsupported = false; // the next context may provide float targets
   this->ScenePass->ReleaseGraphicsResources(w);
   this->SSAO->ReleaseGraphicsResources(w);
   this->BloomPass->ReleaseGraphicsResources(w);
   this->FXAAPass->ReleaseGraphicsResources(w);
+  this->GBuffer->ReleaseGraphicsResources(w);
+  this->AOImage->ReleaseGraphicsResources(w);
+  this->CompositeStage->ReleaseGraphicsResources(w);
 }
 
 //------------------------------------------------------------------------------
@@ -90,4 +277,6 @@ void vtkPostFXPass::PrintSelf(ostream& os, vtkIndent indent)
   this->SSAO->PrintSelf(os, indent.GetNextIndent());
   os << indent << "BloomPass:\n";
   this->BloomPass->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "GBuffer:\n";
+  this->GBuffer->PrintSelf(os, indent.GetNextIndent());
 }

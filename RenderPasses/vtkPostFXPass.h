@@ -1,12 +1,15 @@
 /**
  * @class   vtkPostFXPass
- * @brief   The usual PostFX chain from one object: scene -> [SSAO] -> [bloom] -> [FXAA].
+ * @brief   PostFX in one pass: one capture, then AO, bloom, one composite and FXAA.
  *
- * For the common case: set it on a renderer and switch effects on and off.
- * It owns a vtkRenderStepsPass (VTK's standard scene pass; replace it with
- * SetScenePass), a vtkPostFXSSAOPass and a vtkPostFXBloomPass, and renders
- * the chain made of the effects that are on, so an effect that is off costs
- * nothing at all. Settings live on the effect passes:
+ * The owner of the frame. It captures the scene pass (a vtkRenderStepsPass;
+ * replace it with SetScenePass) once, into one G-buffer holding the union of
+ * what the enabled effects read, then runs the AO stage, the bloom stage and
+ * a single composite, and VTK's FXAA last. An effect that is off costs
+ * nothing, and a frame that needs no effect (nothing bright, no surface for
+ * AO) is drawn without a capture. The stages know nothing of each other:
+ * this pass hands each its textures (docs/design.md, "The frame"). Settings
+ * live on the effect passes, which also work on their own:
  *
  * @code
  * vtkNew<vtkPostFXPass> postfx;
@@ -22,9 +25,15 @@
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkRenderPass.h"
 
+#include <memory> // For std::unique_ptr
+
 class vtkOpenGLFXAAPass;
 class vtkPostFXBloomPass;
+class vtkPostFXCompositeStage;
+class vtkPostFXGBufferPass;
 class vtkPostFXSSAOPass;
+struct vtkPostFXFrame;
+struct vtkPostFXOcclusion;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXPass : public vtkRenderPass
 {
@@ -73,6 +82,12 @@ public:
   void SetScenePass(vtkRenderPass* scenePass);
   ///@}
 
+  /**
+   * The G-buffer the frame is captured into (for read-back, tests, and
+   * ParaView's geometry from the composited depth). Never null.
+   */
+  vtkPostFXGBufferPass* GetGBuffer() { return this->GBuffer; }
+
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
@@ -87,6 +102,17 @@ protected:
   vtkPostFXSSAOPass* SSAO = nullptr;
   vtkPostFXBloomPass* BloomPass = nullptr;
   vtkOpenGLFXAAPass* FXAAPass = nullptr;
+  vtkRenderPass* FramePass = nullptr;       // RenderFrame, as the pass FXAA wraps
+  vtkPostFXGBufferPass* GBuffer = nullptr;  // the frame's one capture
+  vtkPostFXGBufferPass* AOImage = nullptr;  // the AO's composite, when bloom reads it
+  vtkRenderPass* AOImagePass = nullptr;     // draws it there
+  std::unique_ptr<vtkPostFXCompositeStage> CompositeStage;
+  bool CaptureUnsupported = false; // the G-buffer failed in this context
+
+  // One frame: capture, AO, bloom, composite (FXAA wraps it).
+  void RenderFrame(const vtkRenderState* s);
+  // Bloom over the AO's composite, for frames that cannot fuse the two.
+  void RenderBloomOverAOImage(const vtkPostFXFrame& frame, const vtkPostFXOcclusion& ao);
 
 private:
   vtkPostFXPass(const vtkPostFXPass&) = delete;

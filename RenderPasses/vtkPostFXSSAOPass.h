@@ -57,18 +57,14 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkPostFXEffectPass.h"
-#include "vtkPostFXMath.h" // For vtkPostFXMath::Projection
 
-#include <memory>  // For std::unique_ptr
-#include <utility> // For std::pair
-#include <vector>  // For std::vector
+#include <memory> // For std::unique_ptr
 
 class vtkImageData;
-class vtkOpenGLFramebufferObject;
-class vtkPostFXBloomPass;
-class vtkPostFXQuad;
-class vtkShaderProgram;
-class vtkTextureObject;
+class vtkPostFXAOStage;
+class vtkPostFXCompositeStage;
+struct vtkPostFXAOSettings;
+struct vtkPostFXOcclusion;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXSSAOPass : public vtkPostFXEffectPass
 {
@@ -302,7 +298,7 @@ public:
    * Frames averaged into the occlusion of the last frame (1 right after a
    * change); 0 when Progressive is off or the frame had no opaque geometry.
    */
-  vtkGetMacro(NumberOfAccumulatedFrames, int);
+  int GetNumberOfAccumulatedFrames();
 
   ///@{
   /**
@@ -314,9 +310,9 @@ public:
    * GetNumberOfShaderBuilds() counts shader programs built by this pass; it
    * only grows when a compile-time choice (the method) changes.
    */
-  vtkGetMacro(NumberOfOcclusionComputations, int);
-  vtkGetMacro(NumberOfReusedOcclusions, int);
-  vtkGetMacro(NumberOfSkippedOcclusions, int);
+  int GetNumberOfOcclusionComputations();
+  int GetNumberOfReusedOcclusions();
+  int GetNumberOfSkippedOcclusions();
   int GetNumberOfShaderBuilds() const;
   ///@}
 
@@ -331,19 +327,6 @@ public:
    */
   bool ReadOcclusion(vtkImageData* image);
 
-  /**
-   * Internal, for a vtkPostFXBloomPass drawn directly over this pass: whether
-   * this frame's composite can take the bloom in (full resolution, composite
-   * output, a frame this pass captures).
-   */
-  bool CanFuseBloom(const vtkRenderState* s);
-
-  /**
-   * Internal: for the next Render() only, run `bloom`'s chain on this pass's
-   * result and add it in the composite (vtkPostFXBloomPass::RenderFusedChain).
-   */
-  void SetFusedBloom(vtkPostFXBloomPass* bloom) { this->FusedBloom = bloom; }
-
   /** Seed of the random-vector map (fixed: frames and runs are reproducible). */
   static constexpr unsigned int RandomMapSeed = 20170120u;
   /** Side of the tiled random-vector map, in texels (the classic 4x4). */
@@ -353,54 +336,23 @@ protected:
   vtkPostFXSSAOPass();
   ~vtkPostFXSSAOPass() override;
 
+  // vtkPostFXPass runs this pass's stage on its own capture.
+  friend class vtkPostFXPass;
+
   double GetCaptureVolumeOpacityThreshold() const override { return this->VolumeOpacityThreshold; }
-  bool NeedsCapture(const vtkRenderState* s) override;
-  void WarnAboutVolumesWithoutSurface(const vtkRenderState* s);
-  void RenderedWithoutCapture(const vtkRenderState* s) override;
-  void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
+  bool NeedsCapture(const vtkPostFXFrame& frame) override;
+  void RenderedWithoutCapture(const vtkPostFXFrame& frame) override;
+  bool KeepsSecondLayer(const vtkPostFXFrame& frame) override;
+  void RenderEffect(const vtkPostFXFrame& frame) override;
   const char* GetCaptureStageName() const override { return "ao.capture"; }
   void ReleaseEffectResources(vtkWindow* w) override;
 
-  void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
-  void ComputeOcclusion(vtkOpenGLRenderWindow* renWin);
-  void BlurOcclusion(vtkOpenGLRenderWindow* renWin);
-  void CompositeOutput(vtkOpenGLRenderWindow* renWin, const vtkRenderState* s,
-    vtkTextureObject* bloom = nullptr, double bloomStrength = 0.0);
-  vtkPostFXBloomPass* FusedBloom = nullptr; // for this frame only, set by the bloom over it
-  void AccumulateOcclusion(vtkOpenGLRenderWindow* renWin);
-  // Half resolution: the occlusion at full resolution, for ReadOcclusion (the
-  // composite upsamples as it reads).
-  vtkTextureObject* UpsampleOcclusion();
-  vtkTextureObject* AveragedOcclusion() const;
-  vtkTextureObject* FrameOcclusion() const;
-
-  // The AO steps read the full-resolution G-buffer; at half resolution they
-  // compute every other pixel each way (occlusionCenterUV in the shaders).
-  int OcclusionStride() const { return this->HalfResolution ? 2 : 1; }
+  void WarnAboutVolumesWithoutSurface(const vtkPostFXFrame& frame);
   bool ReadsSecondLayer() const { return this->SecondDepthLayer && this->Method == Horizon; }
-  void GetOcclusionSize(int size[2]) const;
-  void SetGBufferReadUniforms(vtkShaderProgram* program, vtkTextureObject* depth);
-  void SetMethodUniforms(vtkShaderProgram* program);
-  void SetHalfResolutionReadUniforms(vtkShaderProgram* program);
-  bool Accumulates() const { return this->Progressive && this->ReuseUnchangedOcclusion; }
-  void ClearOcclusion();
-
-  // What the occlusion of a frame depends on (see ReuseUnchangedOcclusion).
-  struct Signature
-  {
-    vtkMTimeType Camera = 0;
-    vtkMTimeType Settings = 0;
-    int Size[2] = { 0, 0 };
-    std::vector<std::pair<const void*, vtkMTimeType>> Props;
-    bool AnyOpaque = false;
-    bool operator==(const Signature& o) const
-    {
-      return Camera == o.Camera && Settings == o.Settings && Size[0] == o.Size[0] &&
-        Size[1] == o.Size[1] && Props == o.Props && AnyOpaque == o.AnyOpaque;
-    }
-  };
-  Signature CurrentSignature(const vtkRenderState* s);
-  bool IsUnchangedFrame(const vtkRenderState* s);
+  // The stage's settings for a frame captured by `capture`.
+  void GetStageSettings(vtkPostFXGBufferPass* capture, vtkPostFXAOSettings& settings);
+  // The occlusion of a captured frame (what RenderEffect composites).
+  vtkPostFXOcclusion ComputeOcclusion(const vtkPostFXFrame& frame);
 
   int Method = Crytek;
   int Quality = High;
@@ -412,39 +364,15 @@ protected:
   int CustomSampleCounts[2] = { 0, 0 };
   bool Blur = true;
   int OutputMode = Composite;
-  bool WarnedZeroRadius = false;
-  bool WarnedVolumeBlendMode = false;
   bool ReuseUnchangedOcclusion = true;
   bool Progressive = false;
   bool HalfResolution = false;
   bool SecondDepthLayer = false;
   int MaximumAccumulatedFrames = 64;
-  int NumberOfAccumulatedFrames = 0;
-  int NumberOfOcclusionComputations = 0;
-  int NumberOfReusedOcclusions = 0;
-  int NumberOfSkippedOcclusions = 0;
-  Signature LastSignature;
-  bool OcclusionValid = false;        // the textures hold the occlusion of LastSignature
-  int SkippedFrameSize[2] = { 0, 0 }; // > 0: the last frame had no opaque geometry
-
-  vtkOpenGLFramebufferObject* EffectFrameBuffer = nullptr;
-  vtkTextureObject* RandomMap = nullptr;
-  vtkTextureObject* OcclusionTexture = nullptr;
-  vtkTextureObject* BlurredTexture = nullptr;
-  vtkTextureObject* HalfBlurredTexture = nullptr; // after the x pass of the blur
-  // Progressive mode: the running average (32-bit float, so that late frames'
-  // small contributions are not rounded away), and the previous one to read.
-  vtkTextureObject* AverageTexture = nullptr;
-  vtkTextureObject* PreviousAverageTexture = nullptr;
-  // Half resolution: the occlusion brought back to full size, for ReadOcclusion.
-  vtkTextureObject* UpsampledTexture = nullptr;
-  vtkPostFXMath::Projection Projection; // of the frame the occlusion is for
-  std::unique_ptr<vtkPostFXQuad> OcclusionQuad;
-  std::unique_ptr<vtkPostFXQuad> BlurQuad;
-  std::unique_ptr<vtkPostFXQuad> CompositeQuad;
-  std::unique_ptr<vtkPostFXQuad> FusedBloomCompositeQuad; // the composite that adds a bloom
-  std::unique_ptr<vtkPostFXQuad> AccumulateQuad;
-  std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
+  bool WarnedZeroRadius = false;
+  bool WarnedVolumeBlendMode = false;
+  std::unique_ptr<vtkPostFXAOStage> Stage;
+  std::unique_ptr<vtkPostFXCompositeStage> CompositeStage;
 
 private:
   vtkPostFXSSAOPass(const vtkPostFXSSAOPass&) = delete;

@@ -240,7 +240,7 @@ vtkSmartPointer<vtkImageData> PostFXBench::ScreenSpaceLimit(
   ao->SetDelegatePass(steps);
   scene.Renderer->SetPass(ao);
   window->Render();
-  vtkPostFXGBufferPass* gbuffer = ao->GetSceneGBuffer();
+  vtkPostFXGBufferPass* gbuffer = ao->GetGBuffer();
   vtkNew<vtkImageData> input;
   auto result = vtkSmartPointer<vtkImageData>::New();
   vtkTextureObject* normalTexture = gbuffer->GetNormalTexture();

@@ -1,6 +1,7 @@
 #include "PostFXFloorPass.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkPostFXFrame.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXQuad.h"
 #include "vtkShaderProgram.h"
@@ -16,16 +17,16 @@ PostFXFloorPass::PostFXFloorPass()
 
 PostFXFloorPass::~PostFXFloorPass() = default;
 
-void PostFXFloorPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin)
+void PostFXFloorPass::RenderEffect(const vtkPostFXFrame& frame)
 {
-  vtkShaderProgram* program = this->Quad->Use(renWin, PostFXBenchFloorFS, this);
+  vtkShaderProgram* program = this->Quad->Use(frame.Window, PostFXBenchFloorFS, this);
   vtkTextureObject* color = this->GBuffer->GetColorTexture();
   // With the geometry targets, what the AO methods read (normal, view depth);
   // without, the window depth stands in for both (the shader reads them anyway).
-  vtkTextureObject* depth = this->ReadNormals ? this->GetSceneGBuffer()->GetViewDepthTexture()
+  vtkTextureObject* depth = this->ReadNormals ? this->GBuffer->GetViewDepthTexture()
                                               : this->GBuffer->GetDepthTexture();
   vtkTextureObject* normal =
-    this->ReadNormals ? this->GetSceneGBuffer()->GetNormalTexture() : depth;
+    this->ReadNormals ? this->GBuffer->GetNormalTexture() : depth;
   if (!program || !normal || !depth)
   {
     return;
@@ -39,7 +40,7 @@ void PostFXFloorPass::RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindo
   program->SetUniformi("sceneColor", color->GetTextureUnit());
   program->SetUniformi("gbufferDepth", depth->GetTextureUnit());
   program->SetUniformi("gbufferNormal", normal->GetTextureUnit());
-  this->Quad->DrawOutput(s);
+  this->Quad->DrawOutput(frame.State);
   if (normal != depth)
   {
     normal->Deactivate();

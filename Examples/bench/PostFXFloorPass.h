@@ -31,7 +31,7 @@ public:
 protected:
   PostFXFloorPass();
   ~PostFXFloorPass() override;
-  void RenderEffect(const vtkRenderState* s, vtkOpenGLRenderWindow* renWin) override;
+  void RenderEffect(const vtkPostFXFrame& frame) override;
   void ReleaseEffectResources(vtkWindow* w) override;
 
   std::unique_ptr<vtkPostFXQuad> Quad;

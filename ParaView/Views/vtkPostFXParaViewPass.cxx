@@ -14,7 +14,7 @@ vtkPostFXParaViewPass::vtkPostFXParaViewPass()
   this->PostFX = vtkPostFXPass::New();
   this->Scene = vtkPostFXEightBitColorPass::New();
   this->PostFX->SetScenePass(this->Scene);
-  this->PostFX->GetSSAOPass()->GetGBuffer()->ReconstructGeometryFromDepthOn();
+  this->PostFX->GetGBuffer()->ReconstructGeometryFromDepthOn();
 }
 
 //------------------------------------------------------------------------------

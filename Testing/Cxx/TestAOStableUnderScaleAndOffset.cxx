@@ -132,7 +132,7 @@ vtkSmartPointer<vtkImageData> Occlusion(vtkRenderWindow* window, int method, con
   ao->ReadOcclusion(occlusion);
   // The G-buffer's view depth must be finite too (read back, not assumed).
   vtkNew<vtkImageData> viewDepth;
-  ao->GetSceneGBuffer()->ReadViewDepth(viewDepth);
+  ao->GetGBuffer()->ReadViewDepth(viewDepth);
   const int* size = viewDepth->GetDimensions();
   NonFiniteViewDepths += PostFXTest::Measure(viewDepth, 0, 0, size[0] - 1, size[1] - 1).NonFinite;
   renderer->SetPass(nullptr);

@@ -1,7 +1,7 @@
-// MipChain bloom directly over the AO pass is folded into the AO composite
-// (FuseWithAO, the default): the same picture as the unfused chain (which
-// captures the AO output and composites again) to half-float rounding, with
-// no bloom capture at all; after a frame with nothing bright the picture is
+// Under vtkPostFXPass, MipChain bloom with full-resolution AO is folded into
+// the one composite (FuseWithAO, the default): the same picture as unfused
+// (the AO composited into an image, which the bloom reads) to half-float
+// rounding, with one capture per frame either way; after a frame with nothing bright the picture is
 // exactly the AO-only one and the chain is skipped; in a still view (the AO
 // reuses its occlusion) nothing bright stays known without even the
 // brightness test, until a light or setting changes; light that turns bright
@@ -16,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -48,37 +49,47 @@ int TestBloomFusedIntoAO(int, char*[])
 {
   PostFXTest::DefaultSceneWithAO scene;
   vtkRenderer* renderer = scene.Renderer;
-  vtkPostFXSSAOPass* ao = scene.AO;
-  vtkNew<vtkPostFXBloomPass> bloom;
-  bloom->SetDelegatePass(ao);
+  vtkNew<vtkPostFXPass> postfx;
+  postfx->SetScenePass(scene.Steps);
+  vtkPostFXSSAOPass* ao = postfx->GetSSAOPass();
+  ao->SetRadius(scene.AO->GetRadius());
+  vtkPostFXBloomPass* bloom = postfx->GetBloomPass();
   bloom->SetStrength(2.0); // a clearly visible bloom around the lamp
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 200, 150);
-  renderer->SetPass(bloom);
+  renderer->SetPass(postfx);
   bool ok = true;
-  auto captures = [&]() { return bloom->GetGBuffer()->GetNumberOfCaptures(); };
+  int frames = 0;
+  auto render = [&]() {
+    window->Render();
+    ++frames;
+  };
+  // One capture per frame, fused or not; the effect passes capture nothing.
+  auto oneCapturePerFrame = [&]() {
+    return postfx->GetGBuffer()->GetNumberOfCaptures() == frames &&
+      bloom->GetGBuffer()->GetNumberOfCaptures() == 0 && ao->GetGBuffer()->GetNumberOfCaptures() == 0;
+  };
 
   // Unfused: the reference picture.
   bloom->FuseWithAOOff();
-  window->Render();
-  window->Render();
+  render();
+  render();
   vtkSmartPointer<vtkImageData> unfused = PostFXTest::ReadWindow(window);
-  const int unfusedCaptures = captures();
-  ok &= PostFXTest::Check(unfusedCaptures == 2 && bloom->GetNumberOfFusedFrames() == 0,
-    "unfused: bloom captures every frame");
+  ok &= PostFXTest::Check(oneCapturePerFrame() && bloom->GetNumberOfFusedFrames() == 0,
+    "unfused: one capture per frame, no fused frame");
 
   bloom->FuseWithAOOn();
   for (int frame = 0; frame < 3; ++frame)
   {
-    window->Render();
+    render();
   }
   vtkSmartPointer<vtkImageData> fused = PostFXTest::ReadWindow(window);
-  ok &= PostFXTest::Check(captures() == unfusedCaptures && bloom->GetNumberOfFusedFrames() == 3,
-    "fused: no bloom capture, three fused frames");
+  ok &= PostFXTest::Check(oneCapturePerFrame() && bloom->GetNumberOfFusedFrames() == 3,
+    "fused: one capture per frame, three fused frames");
   double worst = 0.0, mean = 0.0;
   Compare(fused, unfused, worst, mean);
   // How much the bloom adds at all, for scale.
-  renderer->SetPass(ao);
-  window->Render();
+  postfx->BloomOff();
+  render();
   vtkSmartPointer<vtkImageData> aoOnly = PostFXTest::ReadWindow(window);
   double bloomWorst = 0.0, bloomMean = 0.0;
   Compare(unfused, aoOnly, bloomWorst, bloomMean);
@@ -89,15 +100,15 @@ int TestBloomFusedIntoAO(int, char*[])
   ok &= PostFXTest::Check(mean < 0.001, "fused = unfused on average to 0.001");
 
   // Nothing bright: after the first frame says so, the AO-only picture exactly.
-  renderer->SetPass(bloom);
+  postfx->BloomOn();
   bloom->SetThreshold(5.0);
   bloom->SetKnee(0.0);
   // The luminance bound would prove this dark on the CPU; this part is about
   // the GPU's test (the bound: TestBloomLuminanceBound).
   bloom->UseLuminanceBoundOff();
-  window->Render(); // the last answer was bright: blooms (nothing), tests
+  render(); // the last answer was bright: blooms (nothing), tests
   bloom->CollectStatistics();
-  window->Render(); // the last answer: nothing bright
+  render(); // the last answer: nothing bright
   bloom->CollectStatistics();
   vtkSmartPointer<vtkImageData> dark = PostFXTest::ReadWindow(window);
   Compare(dark, aoOnly, worst, mean);
@@ -106,11 +117,11 @@ int TestBloomFusedIntoAO(int, char*[])
   // skips even the brightness test, which counts as a skipped chain too.
   const int skipped = bloom->GetNumberOfSkippedChains() + bloom->GetNumberOfReusedBrightnessTests();
   // More still dark frames: no brightness test, the AO-only picture.
-  window->Render();
+  render();
   bloom->CollectStatistics();
   const int reusedBefore = bloom->GetNumberOfReusedBrightnessTests();
-  window->Render();
-  window->Render();
+  render();
+  render();
   vtkSmartPointer<vtkImageData> still = PostFXTest::ReadWindow(window);
   Compare(still, aoOnly, worst, mean);
   std::cout << "still dark frames: reused brightness tests "
@@ -124,33 +135,32 @@ int TestBloomFusedIntoAO(int, char*[])
   const double intensity = light->GetIntensity();
   light->SetIntensity(intensity * 1.5);
   const int reusedAfter = bloom->GetNumberOfReusedBrightnessTests();
-  window->Render();
+  render();
   ok &= PostFXTest::Check(
     bloom->GetNumberOfReusedBrightnessTests() == reusedAfter, "a light change runs the test again");
   light->SetIntensity(intensity);
   bloom->SetThreshold(1.0); // the defaults again
   bloom->SetKnee(0.5);
-  window->Render(); // still adds nothing, finds the lamp bright
+  render(); // still adds nothing, finds the lamp bright
   bloom->CollectStatistics();
-  window->Render(); // blooms
+  render(); // blooms
   bloom->CollectStatistics();
   vtkSmartPointer<vtkImageData> bright = PostFXTest::ReadWindow(window);
   Compare(bright, fused, worst, mean);
   std::cout << "skipped chains " << skipped << "; bright again vs fused: max " << worst << "\n";
   ok &= PostFXTest::Check(skipped >= 2, "the dark frames skipped the chain");
   ok &= PostFXTest::Check(worst == 0.0, "bright again: the fused picture again");
-  ok &= PostFXTest::Check(captures() == unfusedCaptures, "and still no bloom capture");
+  ok &= PostFXTest::Check(oneCapturePerFrame(), "and still one capture per frame");
 
-  // Half-resolution AO is not fused: bloom captures.
+  // Half-resolution AO is not fused.
   ao->SetHalfResolution(true);
   const int fusedFrames = bloom->GetNumberOfFusedFrames();
-  window->Render();
+  render();
   ok &= PostFXTest::Check(
-    captures() == unfusedCaptures + 1 && bloom->GetNumberOfFusedFrames() == fusedFrames,
+    oneCapturePerFrame() && bloom->GetNumberOfFusedFrames() == fusedFrames,
     "half resolution: unfused");
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);
-  bloom->ReleaseGraphicsResources(window);
-  ao->ReleaseGraphicsResources(window);
+  postfx->ReleaseGraphicsResources(window);
   return ok ? 0 : 1;
 }

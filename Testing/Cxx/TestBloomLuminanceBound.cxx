@@ -6,7 +6,8 @@
 //    colors, the background) it is within 1% of the brightest pixel, so the test
 //    would see a bound that misreads VTK's shading.
 // 2. Used: with the threshold above the bound, bloom does nothing (no capture,
-//    no test: the plain or AO-only picture exactly), fused over AO and not;
+//    no test: the plain or AO-only picture exactly), alone and with AO under
+//    vtkPostFXPass;
 //    lowered below it, the first frame blooms (no frame of lag).
 // 3. Not claimed where it cannot hold: a volume, a delegate that draws
 //    without props, UseLuminanceBound off.
@@ -18,7 +19,9 @@
 #include "vtkLightCollection.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkPostFXGBufferPass.h"
 #include "vtkPostFXLuminanceBound.h"
+#include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
@@ -200,27 +203,47 @@ int TestBloomLuminanceBound(int, char*[])
 
   for (bool overAO : { false, true })
   {
-    const std::string chain = overAO ? "fused over AO" : "over the scene";
-    vtkNew<vtkPostFXBloomPass> bloom;
-    bloom->SetDelegatePass(overAO ? static_cast<vtkRenderPass*>(scene.AO) : scene.Steps);
+    const std::string chain = overAO ? "with AO under vtkPostFXPass" : "over the scene";
+    // Alone: a bloom pass over the scene; with AO: vtkPostFXPass, both effects on.
+    auto makePass = [&](vtkPostFXBloomPass*& bloom) -> vtkSmartPointer<vtkRenderPass> {
+      if (!overAO)
+      {
+        auto alone = vtkSmartPointer<vtkPostFXBloomPass>::New();
+        alone->SetDelegatePass(scene.Steps);
+        bloom = alone;
+        return alone;
+      }
+      auto postfx = vtkSmartPointer<vtkPostFXPass>::New();
+      postfx->SetScenePass(scene.Steps);
+      postfx->GetSSAOPass()->SetRadius(scene.AO->GetRadius());
+      bloom = postfx->GetBloomPass();
+      return postfx;
+    };
+    auto aoCaptures = [](vtkRenderPass* pass) {
+      auto* postfx = vtkPostFXPass::SafeDownCast(pass);
+      return postfx ? postfx->GetGBuffer()->GetNumberOfCaptures() : 0;
+    };
+    vtkPostFXBloomPass* bloom = nullptr;
+    vtkSmartPointer<vtkRenderPass> pass = makePass(bloom);
     bloom->SetThreshold(5.0);
     bloom->SetKnee(0.0);
-    renderer->SetPass(bloom);
+    renderer->SetPass(pass);
     window->Render();
     window->Render();
     bloom->CollectStatistics();
     vtkSmartPointer<vtkImageData> dark = PostFXTest::ReadWindow(window);
     std::cout << chain << ": bound " << bloom->GetLastLuminanceBound() << ", dark frames "
-              << bloom->GetNumberOfFramesDarkByBound() << ", captures "
-              << bloom->GetGBuffer()->GetNumberOfCaptures() << ", tests "
-              << bloom->GetNumberOfCountedChains() << "\n";
+              << bloom->GetNumberOfFramesDarkByBound() << ", bloom captures "
+              << bloom->GetGBuffer()->GetNumberOfCaptures() << ", AO captures "
+              << aoCaptures(pass) << ", tests " << bloom->GetNumberOfCountedChains() << "\n";
     ok &= PostFXTest::Check(bloom->GetLastLuminanceBound() > 1.0 &&
         bloom->GetLastLuminanceBound() < 5.0,
       chain + ": the default scene's bound lies between 1 and 5");
     ok &= PostFXTest::Check(bloom->GetNumberOfFramesDarkByBound() == 2, chain + ": both frames dark");
     ok &= PostFXTest::Check(bloom->GetGBuffer()->GetNumberOfCaptures() == 0 &&
-        bloom->GetNumberOfCountedChains() == 0 && bloom->GetNumberOfFusedFrames() == 0,
-      chain + ": no capture, no test, no fused chain");
+        aoCaptures(pass) == (overAO ? 2 : 0) && bloom->GetNumberOfCountedChains() == 0 &&
+        bloom->GetNumberOfFusedFrames() == 0,
+      chain + ": no capture but the AO's, no test, no fused chain");
     ok &= PostFXTest::Check(Same(dark, overAO ? aoOnly : plain), chain + ": the picture without bloom");
 
     // The threshold lowered under the lamp: the very next frame blooms, as a
@@ -229,10 +252,10 @@ int TestBloomLuminanceBound(int, char*[])
     bloom->SetKnee(0.5);
     window->Render();
     vtkSmartPointer<vtkImageData> first = PostFXTest::ReadWindow(window);
-    vtkNew<vtkPostFXBloomPass> reference;
-    reference->SetDelegatePass(bloom->GetDelegatePass());
+    vtkPostFXBloomPass* reference = nullptr;
+    vtkSmartPointer<vtkRenderPass> referencePass = makePass(reference);
     reference->UseLuminanceBoundOff();
-    renderer->SetPass(reference);
+    renderer->SetPass(referencePass);
     window->Render();
     window->Render();
     vtkSmartPointer<vtkImageData> settled = PostFXTest::ReadWindow(window);
@@ -241,8 +264,8 @@ int TestBloomLuminanceBound(int, char*[])
     ok &= PostFXTest::Check(reference->GetNumberOfFramesDarkByBound() == 0,
       chain + ": UseLuminanceBound off claims nothing");
     renderer->SetPass(nullptr);
-    bloom->ReleaseGraphicsResources(window);
-    reference->ReleaseGraphicsResources(window);
+    pass->ReleaseGraphicsResources(window);
+    referencePass->ReleaseGraphicsResources(window);
   }
 
   // 3. No claim where the bound cannot hold.

@@ -1,14 +1,14 @@
 // The G-buffer holds what its readers ask for (vtkPostFXGBufferPass::InputBits),
-// and a chain of PostFX effects shares one scene capture:
+// and vtkPostFXPass captures once for all its effects:
 // 1. DepthOnly AO alone: view depth, no normal target.
 // 2. Bloom alone: color only, no geometry target at all.
-// 3. Horizon AO under bloom: bloom's scene G-buffer is the AO's, which holds
-//    the normals; bloom's own G-buffer holds the color only.
-// 4. Bloom under Horizon AO: the request goes down, bloom's G-buffer captures
-//    the normals the AO reads; rendered alone next, bloom drops them (a
-//    request holds for one frame).
-// 5. Bloom over FXAA over AO: a VTK pass in between passes no request; each
-//    effect captures its own inputs, with no GL error.
+// 3. vtkPostFXPass with Horizon AO and bloom: one capture holds the union (the
+//    normals); the effect passes' own G-buffers capture nothing.
+// 4. Horizon AO chained over bloom: bloom's G-buffer holds the color only;
+//    over an image pass, the AO's G-buffer rebuilds the geometry from the
+//    depth bloom writes.
+// 5. Bloom over FXAA over AO: each effect captures its own inputs, with no GL
+//    error.
 // 6. Changing the AO method re-allocates per mask: Crytek adds the normal
 //    target, DepthOnly releases it again; back to Crytek, the mapper shaders
 //    write normals again (the same occlusion as the first time).
@@ -21,6 +21,7 @@
 #include "vtkPointData.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
@@ -48,17 +49,6 @@ bool HasTargets(vtkPostFXGBufferPass* gbuffer, int expected, const std::string& 
     targets == expected, what + " holds " + vtkPostFXGBufferPass::GetInputsAsString(expected));
 }
 
-// `outer` reads the scene from `inner`'s G-buffer, which holds `sceneTargets`;
-// the outer one, over another effect, holds the color alone.
-bool ReadsSceneOf(
-  vtkPostFXEffectPass* outer, vtkPostFXEffectPass* inner, int sceneTargets, const std::string& what)
-{
-  bool ok = PostFXTest::Check(
-    outer->GetSceneGBuffer() == inner->GetGBuffer(), what + ": one scene G-buffer, the inner one");
-  ok &= HasTargets(inner->GetGBuffer(), sceneTargets, what + ", the inner G-buffer");
-  return ok &&
-    HasTargets(outer->GetGBuffer(), vtkPostFXGBufferPass::Color, what + ", the outer G-buffer");
-}
 }
 
 int TestGBufferInputs(int, char*[])
@@ -88,31 +78,41 @@ int TestGBufferInputs(int, char*[])
   ok &= HasTargets(bloom->GetGBuffer(), color, "bloom's G-buffer");
 
   // 3.
-  ao->SetMethodToHorizon();
-  bloom->SetDelegatePass(ao);
+  vtkNew<vtkPostFXPass> postfx;
+  postfx->SetScenePass(scene.Steps);
+  postfx->GetSSAOPass()->SetMethodToHorizon();
+  postfx->GetSSAOPass()->SetRadius(ao->GetRadius());
+  renderer->SetPass(postfx);
   window->Render();
-  ok &= ReadsSceneOf(bloom, ao, all, "bloom over Horizon");
+  ok &= HasTargets(postfx->GetGBuffer(), all, "vtkPostFXPass's one G-buffer");
+  ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetGBuffer()->GetNumberOfCaptures() == 0 &&
+      postfx->GetBloomPass()->GetGBuffer()->GetNumberOfCaptures() == 0,
+    "under vtkPostFXPass the effect passes capture nothing");
+  renderer->SetPass(nullptr);
+  postfx->ReleaseGraphicsResources(window);
 
   // 4.
+  ao->SetMethodToHorizon();
   bloom->SetDelegatePass(scene.Steps);
   ao->SetDelegatePass(bloom);
   renderer->SetPass(ao);
   window->Render();
-  ok &= ReadsSceneOf(ao, bloom, all, "Horizon over bloom");
-  renderer->SetPass(bloom);
-  window->Render();
-  ok &= HasTargets(bloom->GetGBuffer(), color, "bloom's G-buffer alone again");
+  ok &= HasTargets(bloom->GetGBuffer(), color, "bloom's G-buffer under Horizon");
+  ok &= HasTargets(ao->GetGBuffer(), all, "Horizon's G-buffer over bloom");
+  ok &= PostFXTest::Check(ao->GetGBuffer()->GetReconstructGeometryFromDepth(),
+    "over an image pass the geometry comes from the depth");
 
   // 5.
   ao->SetDelegatePass(scene.Steps);
   vtkNew<vtkOpenGLFXAAPass> fxaa;
   fxaa->SetDelegatePass(ao);
   bloom->SetDelegatePass(fxaa);
+  renderer->SetPass(bloom);
   window->Render();
-  ok &= PostFXTest::Check(
-    bloom->GetSceneGBuffer() == bloom->GetGBuffer(), "over a VTK pass, bloom captures for itself");
   ok &= HasTargets(bloom->GetGBuffer(), color, "bloom's G-buffer over FXAA");
   ok &= HasTargets(ao->GetGBuffer(), all, "Horizon's G-buffer under FXAA");
+  ok &= PostFXTest::Check(!ao->GetGBuffer()->GetReconstructGeometryFromDepth(),
+    "over the scene the mappers write the geometry");
 
   // 6.
   renderer->SetPass(ao);

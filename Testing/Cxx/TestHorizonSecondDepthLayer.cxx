@@ -53,7 +53,7 @@ struct Layers
 
 bool ReadLayers(vtkPostFXSSAOPass* ao, Layers& layers)
 {
-  vtkPostFXGBufferPass* gbuffer = ao->GetSceneGBuffer();
+  vtkPostFXGBufferPass* gbuffer = ao->GetGBuffer();
   bool ok = PostFXTest::Check(gbuffer->ReadViewDepth(layers.Image), "the first layer read back");
   ok &= PostFXTest::Check(
     gbuffer->ReadSecondViewDepth(layers.Image), "the second layer read back");
@@ -125,21 +125,21 @@ int TestHorizonSecondDepthLayer(int, char*[])
 
     view.Window->Render();
     Layers single;
-    ok &= PostFXTest::Check(ao->GetSceneGBuffer()->ReadViewDepth(single.Image), "one layer read");
-    ok &= PostFXTest::Check(!ao->GetSceneGBuffer()->ReadSecondViewDepth(single.Image),
+    ok &= PostFXTest::Check(ao->GetGBuffer()->ReadViewDepth(single.Image), "one layer read");
+    ok &= PostFXTest::Check(!ao->GetGBuffer()->ReadSecondViewDepth(single.Image),
       "no second layer unless asked for");
 
     ao->SecondDepthLayerOn();
     view.Window->Render();
     ok &= PostFXTest::Check(
-      (ao->GetSceneGBuffer()->GetInputs() & vtkPostFXGBufferPass::SecondViewDepth) != 0,
+      (ao->GetGBuffer()->GetInputs() & vtkPostFXGBufferPass::SecondViewDepth) != 0,
       "Horizon asks the G-buffer for the second layer");
     Layers two;
     ok &= ReadLayers(ao, two) && SphereLayersRight(two, "outward sphere");
     ok &= PostFXTest::Check(PostFXTest::MaxAbsDifference(two.Image, single.Image) == 0.0,
       "the first layer is the same with the peel");
 
-    vtkPostFXGBufferPass* gbuffer = ao->GetSceneGBuffer();
+    vtkPostFXGBufferPass* gbuffer = ao->GetGBuffer();
     const int peels = gbuffer->GetNumberOfPeels();
     const int reused = ao->GetNumberOfReusedOcclusions();
     view.Window->Render();
@@ -165,15 +165,15 @@ int TestHorizonSecondDepthLayer(int, char*[])
 
     ao->SetMethodToCrytek();
     view.Window->Render();
-    ok &= PostFXTest::Check(ao->GetSceneGBuffer()->GetSecondViewDepthTexture() == nullptr,
+    ok &= PostFXTest::Check(ao->GetGBuffer()->GetSecondViewDepthTexture() == nullptr,
       "Crytek reads no second layer: none is captured");
     ao->SetMethodToHorizon();
     view.Window->Render();
-    ok &= PostFXTest::Check(ao->GetSceneGBuffer()->GetSecondViewDepthTexture() != nullptr,
+    ok &= PostFXTest::Check(ao->GetGBuffer()->GetSecondViewDepthTexture() != nullptr,
       "back to Horizon: captured again");
     ao->SecondDepthLayerOff();
     view.Window->Render();
-    ok &= PostFXTest::Check(ao->GetSceneGBuffer()->GetSecondViewDepthTexture() == nullptr,
+    ok &= PostFXTest::Check(ao->GetGBuffer()->GetSecondViewDepthTexture() == nullptr,
       "off again: the second layer's target is released");
     ok &= PostFXTest::CountGLErrors(view.Window, "the sphere scene") == 0;
     ao->ReleaseGraphicsResources(view.Window);

@@ -1,10 +1,10 @@
-// Over another PostFX effect, bloom on a scene with nothing bright costs
+// Under vtkPostFXPass with AO, bloom on a scene with nothing bright costs
 // (almost) nothing: after one frame that found nothing above the threshold,
-// the bloom no longer captures the scene (the inner AO draws straight to the
-// window, the threshold is tested on the AO's scene color). When something
-// turns bright, the next frame captures and blooms again; the picture of a
-// skipped frame is the AO-only picture. This is the unfused chain
-// (FuseWithAOOff; fused, bloom never captures: TestBloomFusedIntoAO).
+// the AO's composite is no longer drawn into an image for the bloom (it goes
+// straight to the window, and the threshold is tested on the scene color).
+// When something turns bright, the next frame blooms again; the picture of a
+// skipped frame is the AO-only picture. This is the unfused plan
+// (FuseWithAOOff; fused, there is no such image: TestBloomFusedIntoAO).
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
@@ -15,7 +15,9 @@
 #include "vtkPointData.h"
 #include "vtkPostFXBloomPass.h"
 #include "vtkPostFXGBufferPass.h"
+#include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
@@ -27,29 +29,41 @@ int TestMipChainBloomSkipsCapture(int, char*[])
 {
   PostFXTest::DefaultSceneWithAO scene;
   vtkRenderer* renderer = scene.Renderer;
-  vtkPostFXSSAOPass* ao = scene.AO;
-  vtkNew<vtkPostFXBloomPass> bloom;
+  vtkNew<vtkPostFXPass> postfx;
+  postfx->SetScenePass(scene.Steps);
+  postfx->GetSSAOPass()->SetRadius(scene.AO->GetRadius());
+  vtkPostFXBloomPass* bloom = postfx->GetBloomPass();
   bloom->SetThreshold(5.0); // the lamp (4, 2.6, 1) is below: nothing blooms
   bloom->SetKnee(0.0);
   // The luminance bound would prove this scene dark before any capture: this
   // test is about the GPU's test (the bound: TestBloomLuminanceBound).
   bloom->UseLuminanceBoundOff();
-  bloom->SetDelegatePass(ao);
   bloom->FuseWithAOOff();
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 160, 120);
   bool ok = true;
 
-  renderer->SetPass(ao);
+  postfx->BloomOff();
+  renderer->SetPass(postfx);
   window->Render();
   vtkSmartPointer<vtkImageData> aoOnly = PostFXTest::ReadWindow(window);
 
-  renderer->SetPass(bloom);
-  auto captures = [&]() { return bloom->GetGBuffer()->GetNumberOfCaptures(); };
-  window->Render(); // frame 1: no answer yet, captures
+  postfx->BloomOn();
+  // Frames in which the bloom read an image of the AO's composite (its capture stage ran).
+  int imageCaptures = 0;
+  auto render = [&]() {
+    vtkPostFXStageTimer::Reset();
+    window->Render();
+    for (const vtkPostFXStageTimer::Stage& stage : vtkPostFXStageTimer::GetStages())
+    {
+      imageCaptures += stage.Name == "bloom.capture" ? 1 : 0;
+    }
+  };
+  auto captures = [&]() { return imageCaptures; };
+  render(); // frame 1: no answer yet, captures
   bloom->CollectStatistics();
   const int afterFirst = captures();
-  window->Render(); // frame 2: frame 1 said nothing is bright
-  window->Render(); // frame 3
+  render(); // frame 2: frame 1 said nothing is bright
+  render(); // frame 3
   bloom->CollectStatistics();
   std::cout << "captures after frames 1, 3: " << afterFirst << ", " << captures() << "; chains "
             << bloom->GetNumberOfSkippedChains() << " skipped of "
@@ -72,9 +86,9 @@ int TestMipChainBloomSkipsCapture(int, char*[])
   ok &= PostFXTest::Check(worst == 0.0, "a skipped frame is the AO-only picture");
 
   bloom->SetThreshold(1.0); // now the lamp is bright
-  window->Render();         // this frame still skips, and finds bright light
+  render();         // this frame still skips, and finds bright light
   bloom->CollectStatistics();
-  window->Render(); // so this one captures and blooms
+  render(); // so this one captures and blooms
   bloom->CollectStatistics();
   std::cout << "after the lamp turned bright: captures " << captures() << ", chains "
             << bloom->GetNumberOfSkippedChains() << " skipped of "
@@ -84,6 +98,6 @@ int TestMipChainBloomSkipsCapture(int, char*[])
     bloom->GetNumberOfCountedChains() - bloom->GetNumberOfSkippedChains() >= 1, "and blooms");
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);
-  bloom->ReleaseGraphicsResources(window);
+  postfx->ReleaseGraphicsResources(window);
   return ok ? 0 : 1;
 }

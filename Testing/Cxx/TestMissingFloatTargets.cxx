@@ -121,11 +121,9 @@ int TestMissingFloatTargets(int, char*[])
       "%d GL errors\n",
       frame, gbufferErrors, difference, brightness,
       PostFXTest::CountGLErrors(window, "fallback frame"));
-    // Bloom over AO is fused into the AO pass (no capture of its own) until the
-    // AO pass finds it cannot capture: the AO G-buffer reports in frame 1, the
-    // bloom's, capturing from then on, in frame 2; nothing after.
+    // Each pass captures for itself: both G-buffers report in frame 1, nothing after.
     reported += gbufferErrors;
-    ok &= PostFXTest::Check(gbufferErrors == (frame == 3 ? 0 : 1), "each pass reports once");
+    ok &= PostFXTest::Check(gbufferErrors == (frame == 1 ? 2 : 0), "each pass reports once");
     ok &= PostFXTest::Check(difference <= 1.0 / 255.0 + 1e-9, "the plain scene is drawn");
     ok &= PostFXTest::Check(brightness > 0.05, "not black");
   }

@@ -35,7 +35,7 @@ int TestNothingRebuiltPerFrame(int, char*[])
   auto counts = [&]() {
     return Counts{ ao->GetNumberOfShaderBuilds(), bloom->GetNumberOfShaderBuilds(),
       ao->GetGBuffer()->GetNumberOfTargetCreations() +
-        bloom->GetSceneGBuffer()->GetNumberOfTargetCreations(),
+        bloom->GetGBuffer()->GetNumberOfTargetCreations(),
       ao->GetGBuffer()->GetNumberOfTargetResizes(),
       bloom->GetGBuffer()->GetNumberOfTargetCreations() };
   };

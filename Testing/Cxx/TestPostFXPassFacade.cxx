@@ -1,7 +1,8 @@
-// vtkPostFXPass builds the usual chain from its switches: with both effects on
-// it draws exactly what the hand-built chain (bloom <- SSAO <- render steps)
-// draws, and with anti-aliasing on what FXAA <- bloom <- SSAO draws (which
-// differs from no FXAA at silhouettes); an effect switched off does no work.
+// vtkPostFXPass runs the effects that are on: with both on and bloom not fused
+// into the AO composite it draws exactly what the hand-built chain (bloom <-
+// SSAO <- render steps) draws, fused the same to half-float rounding (2/255),
+// and with anti-aliasing on what FXAA <- bloom <- SSAO draws (which differs
+// from no FXAA at silhouettes); an effect switched off does no work.
 #include "PostFXDemoScene.h"
 #include "PostFXTestUtilities.h"
 
@@ -61,22 +62,29 @@ int TestPostFXPassFacade(int, char*[])
 
   vtkNew<vtkPostFXPass> postfx;
   postfx->GetSSAOPass()->SetRadius(radius);
+  postfx->GetBloomPass()->FuseWithAOOff();
+  vtkSmartPointer<vtkImageData> unfused = PostFXTest::RenderWith(renderer, window, postfx);
+  postfx->GetBloomPass()->FuseWithAOOn();
   vtkSmartPointer<vtkImageData> facade = PostFXTest::RenderWith(renderer, window, postfx);
-  const double same = MaxDifference(byHand, facade);
-  std::cout << "facade vs hand-built chain: largest difference " << same << "\n";
-  ok &= PostFXTest::Check(same == 0.0, "the facade draws the hand-built chain");
+  const double same = MaxDifference(byHand, unfused);
+  const double fused = MaxDifference(byHand, facade);
+  std::cout << "vs hand-built chain: unfused largest difference " << same << ", fused " << fused
+            << "\n";
+  ok &= PostFXTest::Check(same == 0.0, "unfused, the pass draws the hand-built chain");
+  ok &= PostFXTest::Check(fused <= 2.0 / 255.0 + 1e-6, "fused, the same to 2/255");
 
   postfx->GetBloomPass()->CollectStatistics(); // the last frame with bloom counted
   postfx->AmbientOcclusionOff();
   postfx->BloomOff();
   const int computed = postfx->GetSSAOPass()->GetNumberOfOcclusionComputations();
+  const int reused = postfx->GetSSAOPass()->GetNumberOfReusedOcclusions();
   const int chains = postfx->GetBloomPass()->GetNumberOfCountedChains();
   renderer->GetActiveCamera()->Azimuth(0.0);
   window->Render();
   postfx->GetBloomPass()->CollectStatistics();
   vtkSmartPointer<vtkImageData> off = PostFXTest::ReadWindow(window);
   ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetNumberOfOcclusionComputations() == computed &&
-      postfx->GetSSAOPass()->GetNumberOfReusedOcclusions() == 0,
+      postfx->GetSSAOPass()->GetNumberOfReusedOcclusions() == reused,
     "AO off does no AO work");
   ok &= PostFXTest::Check(
     postfx->GetBloomPass()->GetNumberOfCountedChains() == chains, "bloom off does no bloom work");
@@ -87,10 +95,11 @@ int TestPostFXPassFacade(int, char*[])
   postfx->AmbientOcclusionOn();
   postfx->BloomOn();
   postfx->AntiAliasingOn();
+  postfx->GetBloomPass()->FuseWithAOOff();
   window->Render();
   vtkSmartPointer<vtkImageData> antiAliased = PostFXTest::ReadWindow(window);
   const double sameAntiAliased = MaxDifference(byHandAntiAliased, antiAliased);
-  const double smoothed = MaxDifference(facade, antiAliased);
+  const double smoothed = MaxDifference(unfused, antiAliased);
   std::cout << "with anti-aliasing: vs the hand-built FXAA chain " << sameAntiAliased
             << ", vs no anti-aliasing " << smoothed << "\n";
   ok &= PostFXTest::Check(sameAntiAliased == 0.0, "anti-aliasing is FXAA last in the chain");

@@ -5,14 +5,15 @@
 //   inner one is charged only its own part);
 // - every stage of the AO and bloom chains is reported, and the full-screen
 //   passes a frame draws are counted per stage: the numbers docs/design.md
-//   gives per chain ("Full-screen passes per frame"), bloom over AO fused
-//   (the default) and not.
+//   gives per chain ("Full-screen passes per frame"), vtkPostFXPass with AO
+//   and bloom fused (the default) and not.
 #include "PostFXTestUtilities.h"
 
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPostFXBloomPass.h"
+#include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
 #include "vtkPostFXStageTimer.h"
 #include "vtkRenderWindow.h"
@@ -46,10 +47,12 @@ int TestStageProfile(int, char*[])
   bool ok = true;
   PostFXTest::DefaultSceneWithAO scene;
   vtkRenderer* renderer = scene.Renderer;
-  scene.AO->ReuseUnchangedOcclusionOff();
-  vtkNew<vtkPostFXBloomPass> bloom;
-  bloom->SetDelegatePass(scene.AO);
-  renderer->SetPass(bloom);
+  vtkNew<vtkPostFXPass> postfx;
+  postfx->SetScenePass(scene.Steps);
+  postfx->GetSSAOPass()->SetRadius(scene.AO->GetRadius());
+  postfx->GetSSAOPass()->ReuseUnchangedOcclusionOff();
+  vtkPostFXBloomPass* bloom = postfx->GetBloomPass();
+  renderer->SetPass(postfx);
   vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, 160, 120);
   window->Render(); // shaders built, targets allocated
 
@@ -69,7 +72,7 @@ int TestStageProfile(int, char*[])
   {
     ok &= PostFXTest::Check(StagesByName().count(name) == 1, std::string("stage ") + name);
   }
-  // Bloom over AO is fused into the AO composite: no capture, no composite of its own.
+  // Bloom with AO is fused into the one composite: no capture, no composite of its own.
   for (const char* name : { "bloom.capture", "bloom.composite" })
   {
     ok &= PostFXTest::Check(StagesByName().count(name) == 0, std::string("no stage ") + name);
@@ -92,7 +95,7 @@ int TestStageProfile(int, char*[])
   ok &= PostFXTest::Check(vtkPostFXStageTimer::GetNumberOfFullScreenPasses() == 3 + 2 * levels,
     "fused frame: 3 + 2 levels");
 
-  // Unfused (bloom captures the AO output and composites again): one more.
+  // Unfused (the AO composited into an image, which bloom reads and composites again): one more.
   bloom->FuseWithAOOff();
   window->Render();
   vtkPostFXStageTimer::Reset();
@@ -144,6 +147,6 @@ int TestStageProfile(int, char*[])
   vtkPostFXStageTimer::SetTimingEnabled(false);
 
   renderer->SetPass(nullptr);
-  bloom->ReleaseGraphicsResources(window);
+  postfx->ReleaseGraphicsResources(window);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -81,7 +81,7 @@ void Render(vtkRenderWindow* window, vtkRenderer* renderer, vtkProp* box, Captur
   renderer->SetPass(ao);
   window->Render();
   ao->ReadOcclusion(out.Occlusion);
-  ao->GetSceneGBuffer()->ReadViewDepth(out.ViewDepth);
+  ao->GetGBuffer()->ReadViewDepth(out.ViewDepth);
   renderer->SetPass(nullptr);
   ao->ReleaseGraphicsResources(window);
 }

@@ -74,7 +74,7 @@ void Render(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass,
   if (auto* ao = vtkPostFXSSAOPass::SafeDownCast(pass))
   {
     ao->ReadOcclusion(out.Occlusion);
-    ao->GetSceneGBuffer()->ReadViewDepth(out.ViewDepth);
+    ao->GetGBuffer()->ReadViewDepth(out.ViewDepth);
   }
   renderer->SetPass(nullptr);
   if (pass)

@@ -159,10 +159,8 @@ TEST(PostFXLuminanceBound, TrustsOnlyDelegatesThatDrawTheProps)
 {
   vtkNew<vtkRenderStepsPass> steps;
   EXPECT_TRUE(vtkPostFXLuminanceBound::DrawsOnlyProps(steps));
-  vtkNew<vtkPostFXSSAOPass> ao;
+  vtkNew<vtkPostFXSSAOPass> ao; // an image pass: vtkPostFXPass knows its AO only darkens
   ao->SetDelegatePass(steps);
-  EXPECT_TRUE(vtkPostFXLuminanceBound::DrawsOnlyProps(ao));
-  ao->SetOutputModeToOcclusionOnly(); // white where unoccluded, whatever the colors
   EXPECT_FALSE(vtkPostFXLuminanceBound::DrawsOnlyProps(ao));
   vtkNew<vtkSequencePass> sequence; // could draw anything
   EXPECT_FALSE(vtkPostFXLuminanceBound::DrawsOnlyProps(sequence));

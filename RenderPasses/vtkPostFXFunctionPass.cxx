@@ -1,0 +1,5 @@
+#include "vtkPostFXFunctionPass.h"
+
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(vtkPostFXFunctionPass);

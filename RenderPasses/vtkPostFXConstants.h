@@ -30,7 +30,7 @@ constexpr int HorizonUltra[2] = { 3, 16 };    // preset search, 2x k32
 // Samples fade out over the last 20% of the radius: no halo at its edge (docs/algorithms.md).
 constexpr double RadiusFalloff = 0.2;
 
-// Bloom's brightness test reads one pixel per 4x4 block (docs/benchmarks.md, the test's cost).
+// Bloom's brightness test reads one pixel per 4x4 block (docs/benchmarks/profiles.md).
 constexpr int BrightnessTestBlock = 4;
 // The luminance bound must stay below 0.999x the knee's start: margin for the GPU's rounding.
 constexpr double LuminanceBoundMargin = 0.999;

@@ -35,18 +35,12 @@ void vtkPostFXBloomPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "SeedTapSpacing: " << this->SeedTapSpacing << "\n";
   os << indent << "UseLuminanceBound: " << (this->UseLuminanceBound ? "On" : "Off") << "\n";
-  os << indent << "LastLuminanceBound: " << this->GetLastLuminanceBound() << "\n";
-  os << indent << "NumberOfFramesDarkByBound: " << this->GetNumberOfFramesDarkByBound() << "\n";
   os << indent << "FuseWithAO: " << (this->FuseWithAO ? "On" : "Off") << "\n";
-  os << indent << "NumberOfFusedFrames: " << this->GetNumberOfFusedFrames() << "\n";
-  os << indent << "NumberOfSkippedChains: " << this->GetNumberOfSkippedChains() << " of "
-     << this->GetNumberOfCountedChains() << "\n";
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXBloomPass::GetNumberOfShaderBuilds() const
-{
-  return this->Stage->GetNumberOfShaderBuilds() + this->CompositeStage->GetNumberOfShaderBuilds();
+  const vtkPostFXStatistics statistics = this->GetStatistics();
+  os << indent << "Statistics: chains skipped " << statistics.SkippedChains << " of "
+     << statistics.CountedChains << ", dark by bound " << statistics.FramesDarkByBound
+     << ", fused " << statistics.FusedFrames << ", last bound " << statistics.LastLuminanceBound
+     << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -56,39 +50,19 @@ int vtkPostFXBloomPass::GetNumberOfLevels(int width, int height) const
 }
 
 //------------------------------------------------------------------------------
-int vtkPostFXBloomPass::GetNumberOfSkippedChains() const
+vtkPostFXStatistics vtkPostFXBloomPass::GetStatistics() const
 {
-  return this->Stage->GetCounters().SkippedChains;
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXBloomPass::GetNumberOfCountedChains() const
-{
-  return this->Stage->GetCounters().CountedChains;
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXBloomPass::GetNumberOfReusedBrightnessTests() const
-{
-  return this->Stage->GetCounters().ReusedBrightnessTests;
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXBloomPass::GetNumberOfFramesDarkByBound() const
-{
-  return this->Stage->GetCounters().FramesDarkByBound;
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXBloomPass::GetNumberOfFusedFrames() const
-{
-  return this->Stage->GetCounters().FusedFrames;
-}
-
-//------------------------------------------------------------------------------
-double vtkPostFXBloomPass::GetLastLuminanceBound() const
-{
-  return this->Stage->GetCounters().LastLuminanceBound;
+  const vtkPostFXBloomStage::Counters& counted = this->Stage->GetCounters();
+  vtkPostFXStatistics statistics;
+  statistics.CountedChains = counted.CountedChains;
+  statistics.SkippedChains = counted.SkippedChains;
+  statistics.ReusedBrightnessTests = counted.ReusedBrightnessTests;
+  statistics.FramesDarkByBound = counted.FramesDarkByBound;
+  statistics.FusedFrames = counted.FusedFrames;
+  statistics.LastLuminanceBound = counted.LastLuminanceBound;
+  statistics.ShaderBuilds =
+    this->Stage->GetNumberOfShaderBuilds() + this->CompositeStage->GetNumberOfShaderBuilds();
+  return statistics;
 }
 
 //------------------------------------------------------------------------------

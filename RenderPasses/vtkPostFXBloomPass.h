@@ -42,6 +42,7 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkPostFXEffectPass.h"
+#include "vtkPostFXStatistics.h" // For GetStatistics
 
 #include <memory> // For std::unique_ptr
 
@@ -116,23 +117,18 @@ public:
 
   ///@{
   /**
-   * Work skipped (MipChain): frames whose blur chain the GPU skipped because no
-   * pixel passed the threshold, and frames counted so far. Updated without
-   * stalling when a later frame starts; CollectStatistics() waits for the last
-   * frame's answer (for tests and benchmarks).
+   * The work done and skipped so far (vtkPostFXStatistics): chains the GPU
+   * skipped because no pixel passed the threshold, of those counted; fused
+   * still frames that ran not even the brightness test (the AO reused its
+   * occlusion, the lights and settings did not change, the last test found
+   * nothing bright); frames the luminance bound proved dark; fused frames;
+   * the last bound; shader programs built. The query answers arrive without
+   * stalling when a later frame starts; CollectStatistics() waits for the
+   * last frame's answer.
    */
-  int GetNumberOfSkippedChains() const;
-  int GetNumberOfCountedChains() const;
+  vtkPostFXStatistics GetStatistics() const;
   void CollectStatistics();
   ///@}
-
-  /**
-   * Fused frames (see FuseWithAO) that ran not even the brightness test: the
-   * AO reused its occlusion (nothing it depends on changed), the lights
-   * and this pass's settings did not change, and the last answered test found
-   * nothing bright, so this frame's scene has nothing bright either.
-   */
-  int GetNumberOfReusedBrightnessTests() const;
 
   ///@{
   /**
@@ -151,12 +147,6 @@ public:
   vtkBooleanMacro(UseLuminanceBound, bool);
   ///@}
 
-  /** Frames in which the luminance bound proved nothing bright (bloom did nothing). */
-  int GetNumberOfFramesDarkByBound() const;
-
-  /** The last frame's luminance bound (infinity where it could not tell; MipChain only). */
-  double GetLastLuminanceBound() const;
-
   ///@{
   /**
    * MipChain under vtkPostFXPass with AO at full resolution: fold the bloom
@@ -168,12 +158,6 @@ public:
   vtkBooleanMacro(FuseWithAO, bool);
   ///@}
 
-  /** Frames whose bloom was folded into the AO's composite (under vtkPostFXPass). */
-  int GetNumberOfFusedFrames() const;
-
-
-  /** Shader programs built by this pass (grows only when the method changes). */
-  int GetNumberOfShaderBuilds() const;
 
   ///@{
   /**

@@ -67,6 +67,19 @@ void vtkPostFXPass::SetScenePass(vtkRenderPass* scenePass)
 }
 
 //------------------------------------------------------------------------------
+vtkPostFXStatistics vtkPostFXPass::GetStatistics() const
+{
+  vtkPostFXStatistics statistics = this->BloomPass->GetStatistics();
+  const vtkPostFXStatistics ao = this->SSAO->GetStatistics();
+  statistics.OcclusionComputations = ao.OcclusionComputations;
+  statistics.ReusedOcclusions = ao.ReusedOcclusions;
+  statistics.SkippedOcclusions = ao.SkippedOcclusions;
+  statistics.AccumulatedFrames = ao.AccumulatedFrames;
+  statistics.ShaderBuilds += ao.ShaderBuilds + this->CompositeStage->GetNumberOfShaderBuilds();
+  return statistics;
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXPass::Render(const vtkRenderState* s)
 {
   if (this->AntiAliasing)

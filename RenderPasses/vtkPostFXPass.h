@@ -23,6 +23,7 @@
 #define vtkPostFXPass_h
 
 #include "PostFXRenderPassesModule.h" // For export macro
+#include "vtkPostFXStatistics.h" // For GetStatistics
 #include "vtkRenderPass.h"
 
 #include <memory> // For std::unique_ptr
@@ -81,6 +82,9 @@ public:
   vtkRenderPass* GetScenePass() { return this->ScenePass; }
   void SetScenePass(vtkRenderPass* scenePass);
   ///@}
+
+  /** The work both effects did so far (vtkPostFXStatistics, the two passes' added). */
+  vtkPostFXStatistics GetStatistics() const;
 
   /**
    * The G-buffer the frame is captured into (for read-back, tests, and

@@ -110,12 +110,10 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
   os << indent << "SecondDepthLayer: " << (this->SecondDepthLayer ? "On" : "Off") << "\n";
   os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
-  os << indent << "NumberOfAccumulatedFrames: " << this->Stage->GetNumberOfAccumulatedFrames()
-     << "\n";
-  os << indent << "NumberOfOcclusionComputations: " << this->Stage->GetNumberOfComputations()
-     << "\n";
-  os << indent << "NumberOfReusedOcclusions: " << this->Stage->GetNumberOfReused() << "\n";
-  os << indent << "NumberOfSkippedOcclusions: " << this->Stage->GetNumberOfSkipped() << "\n";
+  const vtkPostFXStatistics statistics = this->GetStatistics();
+  os << indent << "Statistics: computed " << statistics.OcclusionComputations << ", reused "
+     << statistics.ReusedOcclusions << ", skipped " << statistics.SkippedOcclusions
+     << ", accumulated " << statistics.AccumulatedFrames << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -150,33 +148,16 @@ int vtkPostFXSSAOPass::GetInputs() const
 }
 
 //------------------------------------------------------------------------------
-int vtkPostFXSSAOPass::GetNumberOfShaderBuilds() const
+vtkPostFXStatistics vtkPostFXSSAOPass::GetStatistics() const
 {
-  return this->Stage->GetNumberOfShaderBuilds() + this->CompositeStage->GetNumberOfShaderBuilds();
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXSSAOPass::GetNumberOfAccumulatedFrames()
-{
-  return this->Stage->GetNumberOfAccumulatedFrames();
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXSSAOPass::GetNumberOfOcclusionComputations()
-{
-  return this->Stage->GetNumberOfComputations();
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXSSAOPass::GetNumberOfReusedOcclusions()
-{
-  return this->Stage->GetNumberOfReused();
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXSSAOPass::GetNumberOfSkippedOcclusions()
-{
-  return this->Stage->GetNumberOfSkipped();
+  vtkPostFXStatistics statistics;
+  statistics.OcclusionComputations = this->Stage->GetNumberOfComputations();
+  statistics.ReusedOcclusions = this->Stage->GetNumberOfReused();
+  statistics.SkippedOcclusions = this->Stage->GetNumberOfSkipped();
+  statistics.AccumulatedFrames = this->Stage->GetNumberOfAccumulatedFrames();
+  statistics.ShaderBuilds =
+    this->Stage->GetNumberOfShaderBuilds() + this->CompositeStage->GetNumberOfShaderBuilds();
+  return statistics;
 }
 
 //------------------------------------------------------------------------------

@@ -57,6 +57,7 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkPostFXEffectPass.h"
+#include "vtkPostFXStatistics.h" // For GetStatistics
 
 #include <memory> // For std::unique_ptr
 
@@ -295,26 +296,12 @@ public:
   ///@}
 
   /**
-   * Frames averaged into the occlusion of the last frame (1 right after a
-   * change); 0 when Progressive is off or the frame had no opaque geometry.
+   * The work done so far (vtkPostFXStatistics: occlusions computed, reused
+   * and skipped, frames averaged, shader programs built), for tests and
+   * benchmarks. A translucent-only frame skips the occlusion and draws the
+   * scene straight to the window, unless the OcclusionOnly view is shown.
    */
-  int GetNumberOfAccumulatedFrames();
-
-  ///@{
-  /**
-   * Work done so far, observable for tests and benchmarks: frames whose
-   * occlusion was computed, reused (nothing changed), or skipped because no
-   * visible prop had opaque geometry (translucent-only scenes get no AO; the
-   * scene is then drawn straight to the window, with no capture at all, unless
-   * the OcclusionOnly view is shown).
-   * GetNumberOfShaderBuilds() counts shader programs built by this pass; it
-   * only grows when a compile-time choice (the method) changes.
-   */
-  int GetNumberOfOcclusionComputations();
-  int GetNumberOfReusedOcclusions();
-  int GetNumberOfSkippedOcclusions();
-  int GetNumberOfShaderBuilds() const;
-  ///@}
+  vtkPostFXStatistics GetStatistics() const;
 
   /**
    * Copy the last frame's occlusion (after the blur when Blur is on, the

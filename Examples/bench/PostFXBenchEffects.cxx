@@ -229,8 +229,8 @@ std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(
     const auto aoBloom = FrameTime(window, timed, bloom, settings);
     bloom->CollectStatistics();
     add("bloom on, nothing bright",
-      "AO+MipChain (chain skipped " + std::to_string(bloom->GetNumberOfSkippedChains()) + "/" +
-        std::to_string(bloom->GetNumberOfCountedChains()) + ")",
+      "AO+MipChain (chain skipped " + std::to_string(bloom->GetStatistics().SkippedChains) + "/" +
+        std::to_string(bloom->GetStatistics().CountedChains) + ")",
       "AO only", aoBloom, aoOnly.first);
 
     const auto recomputed = FrameTime(window, timed, ao, settings);
@@ -257,7 +257,7 @@ std::vector<PostFXBench::EffectRow> PostFXBench::MeasureEffects(
     const auto plain = FrameTime(window, timed, steps, settings);
     const auto withAO = FrameTime(window, timed, ao, settings);
     add("AO on, nothing opaque",
-      "AO (skipped " + std::to_string(ao->GetNumberOfSkippedOcclusions()) + " frames)", "no AO",
+      "AO (skipped " + std::to_string(ao->GetStatistics().SkippedOcclusions) + " frames)", "no AO",
       withAO, plain.first);
     ao->ReleaseGraphicsResources(window);
     renderer->SetPass(nullptr);

@@ -53,7 +53,7 @@ void PostFXBench::MeasureProgressive(vtkRenderWindow* window, Scene& scene,
         averages.push_back(occlusion);
         vtkSmartPointer<vtkPostFXImageError> error = ErrorOf(occlusion, comparison);
         r.Frame = frame;
-        r.Accumulated = ao->GetNumberOfAccumulatedFrames();
+        r.Accumulated = ao->GetStatistics().AccumulatedFrames;
         r.RMSE = error->GetRMSE();
         r.SSIM = error->GetSSIM();
         rows.push_back(r);

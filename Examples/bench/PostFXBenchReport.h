@@ -34,7 +34,7 @@ struct ProgressiveRow
   std::string Scene, Method, Preset;
   bool Blur = true;
   int Frame = 0;       // frames rendered since the view stopped changing
-  int Accumulated = 0; // GetNumberOfAccumulatedFrames() after it
+  int Accumulated = 0; // GetStatistics().AccumulatedFrames after it
   double RMSE = NaN, SSIM = NaN;
   double Noise = NaN; // RMS distance to the same configuration's converged average
 };

@@ -109,13 +109,8 @@ void PostFXBench::MeasureTimes(vtkRenderWindow* window, Scene& scene,
     const int w = resolution;
     const int h = resolution * settings.ErrorHeight / settings.ErrorWidth;
     window->SetSize(w, h);
-    // Every configuration's chain, timed together (TimeInterleaved): they
-    // take turns in rounds after an untimed turn each, so that the machine's
-    // drift is shared between them. (Timed one after the other, as before,
-    // the first configuration's plain frames ran up to 2x slower right after
-    // the error measurement, and a configuration timed in a busy few seconds
-    // read 10-40% off against the others: Horizon High 1.36x and 1.03x k32's
-    // time in two runs back to back, issue #15.)
+    // The configurations take turns in rounds (TimeInterleaved), so that they
+    // share the machine's drift (docs/benchmarks/timing.md).
     std::vector<vtkSmartPointer<vtkRenderPass>> chains;
     std::vector<vtkRenderPass*> passes;
     for (const Method& method : methods)

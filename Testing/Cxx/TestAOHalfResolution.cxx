@@ -273,7 +273,7 @@ int TestAOHalfResolution(int, char*[])
   std::cout << "Horizon half resolution, progressive: RMSE " << std::setprecision(4)
             << progressive.front() << " (1 frame) -> " << progressive.back() << " (8 frames)\n";
   ok &=
-    PostFXTest::Check(scene.AO->GetNumberOfAccumulatedFrames() == 8, "half resolution accumulates");
+    PostFXTest::Check(scene.AO->GetStatistics().AccumulatedFrames == 8, "half resolution accumulates");
   ok &= PostFXTest::Check(
     progressive.back() <= progressive.front() + 0.001, "and does not get worse with frames");
   scene.AO->ProgressiveOff();

@@ -85,7 +85,7 @@ Curves Converge(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkImageData* re
       averages.push_back(Occlusion(ao));
     }
   }
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == ConvergedFrames,
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == ConvergedFrames,
     "a still view accumulates one frame per render");
   vtkSmartPointer<vtkImageData> converged = Occlusion(ao);
   Curves c;
@@ -140,33 +140,33 @@ bool CheckBookkeeping(vtkRenderWindow* window, vtkRenderer* renderer, vtkPostFXS
   ao->ProgressiveOff();
   window->Render();
   vtkSmartPointer<vtkImageData> plain = Occlusion(ao);
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 0, "off: nothing accumulated");
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == 0, "off: nothing accumulated");
   ao->ProgressiveOn();
   window->Render();
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 1, "on: one frame");
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == 1, "on: one frame");
   ok &= PostFXTest::Check(Identical(plain, Occlusion(ao)), "the first frame is the plain one");
   window->Render();
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 2, "a still frame adds one");
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == 2, "a still frame adds one");
   renderer->GetActiveCamera()->Azimuth(0.5);
   window->Render();
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 1, "a camera change resets");
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == 1, "a camera change resets");
   ao->SetMaximumAccumulatedFrames(3);
   window->Render();
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 1, "a setting change resets");
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == 1, "a setting change resets");
   window->Render();
   window->Render();
-  const int computed = ao->GetNumberOfOcclusionComputations();
-  const int reused = ao->GetNumberOfReusedOcclusions();
+  const int computed = ao->GetStatistics().OcclusionComputations;
+  const int reused = ao->GetStatistics().ReusedOcclusions;
   window->Render();
-  ok &= PostFXTest::Check(ao->GetNumberOfAccumulatedFrames() == 3 &&
-      ao->GetNumberOfOcclusionComputations() == computed &&
-      ao->GetNumberOfReusedOcclusions() == reused + 1,
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == 3 &&
+      ao->GetStatistics().OcclusionComputations == computed &&
+      ao->GetStatistics().ReusedOcclusions == reused + 1,
     "after the maximum the average is reused");
   ao->ReuseUnchangedOcclusionOff();
   window->Render();
   window->Render();
   ok &= PostFXTest::Check(
-    ao->GetNumberOfAccumulatedFrames() == 0, "without change detection nothing accumulates");
+    ao->GetStatistics().AccumulatedFrames == 0, "without change detection nothing accumulates");
   ao->ReuseUnchangedOcclusionOn();
   ao->SetMaximumAccumulatedFrames(ConvergedFrames);
   renderer->GetActiveCamera()->Azimuth(-0.5);

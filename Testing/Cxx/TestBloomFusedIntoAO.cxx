@@ -74,7 +74,7 @@ int TestBloomFusedIntoAO(int, char*[])
   render();
   render();
   vtkSmartPointer<vtkImageData> unfused = PostFXTest::ReadWindow(window);
-  ok &= PostFXTest::Check(oneCapturePerFrame() && bloom->GetNumberOfFusedFrames() == 0,
+  ok &= PostFXTest::Check(oneCapturePerFrame() && bloom->GetStatistics().FusedFrames == 0,
     "unfused: one capture per frame, no fused frame");
 
   bloom->FuseWithAOOn();
@@ -83,7 +83,7 @@ int TestBloomFusedIntoAO(int, char*[])
     render();
   }
   vtkSmartPointer<vtkImageData> fused = PostFXTest::ReadWindow(window);
-  ok &= PostFXTest::Check(oneCapturePerFrame() && bloom->GetNumberOfFusedFrames() == 3,
+  ok &= PostFXTest::Check(oneCapturePerFrame() && bloom->GetStatistics().FusedFrames == 3,
     "fused: one capture per frame, three fused frames");
   double worst = 0.0, mean = 0.0;
   Compare(fused, unfused, worst, mean);
@@ -115,18 +115,18 @@ int TestBloomFusedIntoAO(int, char*[])
   ok &= PostFXTest::Check(worst == 0.0, "nothing bright: exactly the AO-only picture");
   // The second dark frame is a still view (the AO reuses its occlusion): it
   // skips even the brightness test, which counts as a skipped chain too.
-  const int skipped = bloom->GetNumberOfSkippedChains() + bloom->GetNumberOfReusedBrightnessTests();
+  const int skipped = bloom->GetStatistics().SkippedChains + bloom->GetStatistics().ReusedBrightnessTests;
   // More still dark frames: no brightness test, the AO-only picture.
   render();
   bloom->CollectStatistics();
-  const int reusedBefore = bloom->GetNumberOfReusedBrightnessTests();
+  const int reusedBefore = bloom->GetStatistics().ReusedBrightnessTests;
   render();
   render();
   vtkSmartPointer<vtkImageData> still = PostFXTest::ReadWindow(window);
   Compare(still, aoOnly, worst, mean);
   std::cout << "still dark frames: reused brightness tests "
-            << bloom->GetNumberOfReusedBrightnessTests() - reusedBefore << " of 2\n";
-  ok &= PostFXTest::Check(bloom->GetNumberOfReusedBrightnessTests() - reusedBefore == 2,
+            << bloom->GetStatistics().ReusedBrightnessTests - reusedBefore << " of 2\n";
+  ok &= PostFXTest::Check(bloom->GetStatistics().ReusedBrightnessTests - reusedBefore == 2,
     "a still dark view runs no brightness test");
   ok &= PostFXTest::Check(worst == 0.0, "and still shows the AO-only picture");
   // A brighter light makes the lamp's surroundings bright: the test runs again.
@@ -134,10 +134,10 @@ int TestBloomFusedIntoAO(int, char*[])
   vtkLight* light = renderer->GetLights()->GetNextItem();
   const double intensity = light->GetIntensity();
   light->SetIntensity(intensity * 1.5);
-  const int reusedAfter = bloom->GetNumberOfReusedBrightnessTests();
+  const int reusedAfter = bloom->GetStatistics().ReusedBrightnessTests;
   render();
   ok &= PostFXTest::Check(
-    bloom->GetNumberOfReusedBrightnessTests() == reusedAfter, "a light change runs the test again");
+    bloom->GetStatistics().ReusedBrightnessTests == reusedAfter, "a light change runs the test again");
   light->SetIntensity(intensity);
   bloom->SetThreshold(1.0); // the defaults again
   bloom->SetKnee(0.5);
@@ -154,10 +154,10 @@ int TestBloomFusedIntoAO(int, char*[])
 
   // Half-resolution AO is not fused.
   ao->SetHalfResolution(true);
-  const int fusedFrames = bloom->GetNumberOfFusedFrames();
+  const int fusedFrames = bloom->GetStatistics().FusedFrames;
   render();
   ok &= PostFXTest::Check(
-    oneCapturePerFrame() && bloom->GetNumberOfFusedFrames() == fusedFrames,
+    oneCapturePerFrame() && bloom->GetStatistics().FusedFrames == fusedFrames,
     "half resolution: unfused");
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);

@@ -232,17 +232,17 @@ int TestBloomLuminanceBound(int, char*[])
     window->Render();
     bloom->CollectStatistics();
     vtkSmartPointer<vtkImageData> dark = PostFXTest::ReadWindow(window);
-    std::cout << chain << ": bound " << bloom->GetLastLuminanceBound() << ", dark frames "
-              << bloom->GetNumberOfFramesDarkByBound() << ", bloom captures "
+    std::cout << chain << ": bound " << bloom->GetStatistics().LastLuminanceBound << ", dark frames "
+              << bloom->GetStatistics().FramesDarkByBound << ", bloom captures "
               << bloom->GetGBuffer()->GetNumberOfCaptures() << ", AO captures "
-              << aoCaptures(pass) << ", tests " << bloom->GetNumberOfCountedChains() << "\n";
-    ok &= PostFXTest::Check(bloom->GetLastLuminanceBound() > 1.0 &&
-        bloom->GetLastLuminanceBound() < 5.0,
+              << aoCaptures(pass) << ", tests " << bloom->GetStatistics().CountedChains << "\n";
+    ok &= PostFXTest::Check(bloom->GetStatistics().LastLuminanceBound > 1.0 &&
+        bloom->GetStatistics().LastLuminanceBound < 5.0,
       chain + ": the default scene's bound lies between 1 and 5");
-    ok &= PostFXTest::Check(bloom->GetNumberOfFramesDarkByBound() == 2, chain + ": both frames dark");
+    ok &= PostFXTest::Check(bloom->GetStatistics().FramesDarkByBound == 2, chain + ": both frames dark");
     ok &= PostFXTest::Check(bloom->GetGBuffer()->GetNumberOfCaptures() == 0 &&
-        aoCaptures(pass) == (overAO ? 2 : 0) && bloom->GetNumberOfCountedChains() == 0 &&
-        bloom->GetNumberOfFusedFrames() == 0,
+        aoCaptures(pass) == (overAO ? 2 : 0) && bloom->GetStatistics().CountedChains == 0 &&
+        bloom->GetStatistics().FusedFrames == 0,
       chain + ": no capture but the AO's, no test, no fused chain");
     ok &= PostFXTest::Check(Same(dark, overAO ? aoOnly : plain), chain + ": the picture without bloom");
 
@@ -261,7 +261,7 @@ int TestBloomLuminanceBound(int, char*[])
     vtkSmartPointer<vtkImageData> settled = PostFXTest::ReadWindow(window);
     ok &= PostFXTest::Check(!Same(first, overAO ? aoOnly : plain) && Same(first, settled),
       chain + ": a bright frame after dark ones blooms at once");
-    ok &= PostFXTest::Check(reference->GetNumberOfFramesDarkByBound() == 0,
+    ok &= PostFXTest::Check(reference->GetStatistics().FramesDarkByBound == 0,
       chain + ": UseLuminanceBound off claims nothing");
     renderer->SetPass(nullptr);
     pass->ReleaseGraphicsResources(window);
@@ -284,8 +284,8 @@ int TestBloomLuminanceBound(int, char*[])
     bloom->SetThreshold(5.0);
     renderer->SetPass(bloom);
     window->Render();
-    ok &= PostFXTest::Check(std::isinf(bloom->GetLastLuminanceBound()) &&
-        bloom->GetNumberOfFramesDarkByBound() == 0,
+    ok &= PostFXTest::Check(std::isinf(bloom->GetStatistics().LastLuminanceBound) &&
+        bloom->GetStatistics().FramesDarkByBound == 0,
       "a delegate that draws without props: no bound");
     renderer->SetPass(nullptr);
     bloom->ReleaseGraphicsResources(window);

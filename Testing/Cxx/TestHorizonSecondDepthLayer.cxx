@@ -141,10 +141,10 @@ int TestHorizonSecondDepthLayer(int, char*[])
 
     vtkPostFXGBufferPass* gbuffer = ao->GetGBuffer();
     const int peels = gbuffer->GetNumberOfPeels();
-    const int reused = ao->GetNumberOfReusedOcclusions();
+    const int reused = ao->GetStatistics().ReusedOcclusions;
     view.Window->Render();
     ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels &&
-        ao->GetNumberOfReusedOcclusions() == reused + 1,
+        ao->GetStatistics().ReusedOcclusions == reused + 1,
       "an unchanged frame reuses the occlusion and peels nothing");
     camera->Azimuth(1.0);
     view.Window->Render();

@@ -66,12 +66,12 @@ int TestMipChainBloomSkipsCapture(int, char*[])
   render(); // frame 3
   bloom->CollectStatistics();
   std::cout << "captures after frames 1, 3: " << afterFirst << ", " << captures() << "; chains "
-            << bloom->GetNumberOfSkippedChains() << " skipped of "
-            << bloom->GetNumberOfCountedChains() << "\n";
+            << bloom->GetStatistics().SkippedChains << " skipped of "
+            << bloom->GetStatistics().CountedChains << "\n";
   ok &= PostFXTest::Check(afterFirst == 1, "the first frame captures");
   ok &= PostFXTest::Check(captures() == 1, "dark frames after it are not captured");
   ok &= PostFXTest::Check(
-    bloom->GetNumberOfSkippedChains() == bloom->GetNumberOfCountedChains(), "and nothing bloomed");
+    bloom->GetStatistics().SkippedChains == bloom->GetStatistics().CountedChains, "and nothing bloomed");
   vtkSmartPointer<vtkImageData> skipped = PostFXTest::ReadWindow(window);
   double worst = 0.0;
   for (vtkIdType i = 0; i < 160 * 120; ++i)
@@ -91,11 +91,11 @@ int TestMipChainBloomSkipsCapture(int, char*[])
   render(); // so this one captures and blooms
   bloom->CollectStatistics();
   std::cout << "after the lamp turned bright: captures " << captures() << ", chains "
-            << bloom->GetNumberOfSkippedChains() << " skipped of "
-            << bloom->GetNumberOfCountedChains() << "\n";
+            << bloom->GetStatistics().SkippedChains << " skipped of "
+            << bloom->GetStatistics().CountedChains << "\n";
   ok &= PostFXTest::Check(captures() == 2, "bright light is captured again the next frame");
   ok &= PostFXTest::Check(
-    bloom->GetNumberOfCountedChains() - bloom->GetNumberOfSkippedChains() >= 1, "and blooms");
+    bloom->GetStatistics().CountedChains - bloom->GetStatistics().SkippedChains >= 1, "and blooms");
   ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
   renderer->SetPass(nullptr);
   postfx->ReleaseGraphicsResources(window);

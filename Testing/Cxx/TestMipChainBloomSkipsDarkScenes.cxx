@@ -19,10 +19,10 @@ int TestMipChainBloomSkipsDarkScenes(int, char*[])
     vtkNew<vtkPostFXBloomPass> bloom;
     std::vector<float> hdr = PostFXTest::BloomPatternHDR(
       dim, size, [](vtkPostFXBloomPass* b) { b->SetKnee(0.1); }, errors, bloom);
-    std::cout << "dim scene: " << bloom->GetNumberOfSkippedChains() << " of "
-              << bloom->GetNumberOfCountedChains() << " chains skipped, pixel " << hdr[1] << "\n";
-    ok &= PostFXTest::Check(bloom->GetNumberOfCountedChains() == 1, "one frame counted");
-    ok &= PostFXTest::Check(bloom->GetNumberOfSkippedChains() == 1, "dim frame skipped the chain");
+    std::cout << "dim scene: " << bloom->GetStatistics().SkippedChains << " of "
+              << bloom->GetStatistics().CountedChains << " chains skipped, pixel " << hdr[1] << "\n";
+    ok &= PostFXTest::Check(bloom->GetStatistics().CountedChains == 1, "one frame counted");
+    ok &= PostFXTest::Check(bloom->GetStatistics().SkippedChains == 1, "dim frame skipped the chain");
     ok &=
       PostFXTest::Check(std::abs(hdr[1] - 0.8f) < 1e-3, "skipped frame shows the scene unchanged");
   }
@@ -34,9 +34,9 @@ int TestMipChainBloomSkipsDarkScenes(int, char*[])
     vtkNew<vtkPostFXBloomPass> bloom;
     PostFXTest::BloomPatternHDR(
       bright, size, [](vtkPostFXBloomPass*) {}, errors, bloom);
-    std::cout << "bright pixel: " << bloom->GetNumberOfSkippedChains() << " of "
-              << bloom->GetNumberOfCountedChains() << " chains skipped\n";
-    ok &= PostFXTest::Check(bloom->GetNumberOfSkippedChains() == 0, "bright frame ran the chain");
+    std::cout << "bright pixel: " << bloom->GetStatistics().SkippedChains << " of "
+              << bloom->GetStatistics().CountedChains << " chains skipped\n";
+    ok &= PostFXTest::Check(bloom->GetStatistics().SkippedChains == 0, "bright frame ran the chain");
   }
   {
     const int odd = 97;
@@ -54,7 +54,7 @@ int TestMipChainBloomSkipsDarkScenes(int, char*[])
     pattern->PixelValue = 50.f;
     window->Render(); // the extraction finds the pixel
     bloom->CollectStatistics();
-    const int skippedAfterTest = bloom->GetNumberOfSkippedChains();
+    const int skippedAfterTest = bloom->GetStatistics().SkippedChains;
     window->Render(); // blooms
     bloom->CollectStatistics();
     vtkSmartPointer<vtkImageData> after = PostFXTest::ReadWindow(window);

@@ -33,7 +33,7 @@ int TestNothingRebuiltPerFrame(int, char*[])
     }
   };
   auto counts = [&]() {
-    return Counts{ ao->GetNumberOfShaderBuilds(), bloom->GetNumberOfShaderBuilds(),
+    return Counts{ ao->GetStatistics().ShaderBuilds, bloom->GetStatistics().ShaderBuilds,
       ao->GetGBuffer()->GetNumberOfTargetCreations() +
         bloom->GetGBuffer()->GetNumberOfTargetCreations(),
       ao->GetGBuffer()->GetNumberOfTargetResizes(),

@@ -76,18 +76,18 @@ int TestPostFXPassFacade(int, char*[])
   postfx->GetBloomPass()->CollectStatistics(); // the last frame with bloom counted
   postfx->AmbientOcclusionOff();
   postfx->BloomOff();
-  const int computed = postfx->GetSSAOPass()->GetNumberOfOcclusionComputations();
-  const int reused = postfx->GetSSAOPass()->GetNumberOfReusedOcclusions();
-  const int chains = postfx->GetBloomPass()->GetNumberOfCountedChains();
+  const int computed = postfx->GetSSAOPass()->GetStatistics().OcclusionComputations;
+  const int reused = postfx->GetSSAOPass()->GetStatistics().ReusedOcclusions;
+  const int chains = postfx->GetBloomPass()->GetStatistics().CountedChains;
   renderer->GetActiveCamera()->Azimuth(0.0);
   window->Render();
   postfx->GetBloomPass()->CollectStatistics();
   vtkSmartPointer<vtkImageData> off = PostFXTest::ReadWindow(window);
-  ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetNumberOfOcclusionComputations() == computed &&
-      postfx->GetSSAOPass()->GetNumberOfReusedOcclusions() == reused,
+  ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetStatistics().OcclusionComputations == computed &&
+      postfx->GetSSAOPass()->GetStatistics().ReusedOcclusions == reused,
     "AO off does no AO work");
   ok &= PostFXTest::Check(
-    postfx->GetBloomPass()->GetNumberOfCountedChains() == chains, "bloom off does no bloom work");
+    postfx->GetBloomPass()->GetStatistics().CountedChains == chains, "bloom off does no bloom work");
   const double plainDifference = MaxDifference(off, plain);
   std::cout << "both off vs plain render: largest difference " << plainDifference << "\n";
   ok &= PostFXTest::Check(plainDifference == 0.0, "both off is the plain render");

@@ -49,10 +49,10 @@ int TestSSAOSkipsAndReusesWork(int, char*[])
   ball->GetProperty()->SetOpacity(0.5);
   floor->GetProperty()->SetOpacity(0.5);
   window->Render();
-  std::cout << "translucent only: computed " << ao->GetNumberOfOcclusionComputations()
-            << ", skipped " << ao->GetNumberOfSkippedOcclusions() << "\n";
+  std::cout << "translucent only: computed " << ao->GetStatistics().OcclusionComputations
+            << ", skipped " << ao->GetStatistics().SkippedOcclusions << "\n";
   ok &= PostFXTest::Check(
-    ao->GetNumberOfOcclusionComputations() == 0 && ao->GetNumberOfSkippedOcclusions() == 1,
+    ao->GetStatistics().OcclusionComputations == 0 && ao->GetStatistics().SkippedOcclusions == 1,
     "a translucent-only scene runs no AO");
   vtkNew<vtkImageData> none;
   ao->ReadOcclusion(none);
@@ -64,9 +64,9 @@ int TestSSAOSkipsAndReusesWork(int, char*[])
   auto expectComputed = [&](const std::string& what, bool computes) {
     window->Render();
     expected += computes ? 1 : 0;
-    const bool right = ao->GetNumberOfOcclusionComputations() == expected;
-    std::cout << what << ": computations " << ao->GetNumberOfOcclusionComputations() << ", reused "
-              << ao->GetNumberOfReusedOcclusions() << (right ? "" : "  <-- wrong") << "\n";
+    const bool right = ao->GetStatistics().OcclusionComputations == expected;
+    std::cout << what << ": computations " << ao->GetStatistics().OcclusionComputations << ", reused "
+              << ao->GetStatistics().ReusedOcclusions << (right ? "" : "  <-- wrong") << "\n";
     ok &= PostFXTest::Check(right, what);
   };
   expectComputed("first opaque frame", true);

@@ -37,7 +37,7 @@ TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
   EXPECT_FALSE(ao->GetProgressive());
   EXPECT_FALSE(ao->GetHalfResolution());
   EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 64);
-  EXPECT_EQ(ao->GetNumberOfAccumulatedFrames(), 0);
+  EXPECT_EQ(ao->GetStatistics().AccumulatedFrames, 0);
 }
 
 TEST(PostFXParameters, QualityPresetsGrowWithQuality)
@@ -216,7 +216,7 @@ TEST(PostFXParameters, BloomDefaultsAndClamps)
   EXPECT_DOUBLE_EQ(bloom->GetKnee(), 0.5);
   EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.1);
   EXPECT_TRUE(bloom->GetUseLuminanceBound());
-  EXPECT_EQ(bloom->GetNumberOfFramesDarkByBound(), 0);
+  EXPECT_EQ(bloom->GetStatistics().FramesDarkByBound, 0);
   bloom->SetThreshold(-1.0);
   EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 0.0);
   bloom->SetKnee(2.0);
@@ -247,7 +247,7 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   for (const char* name :
     { "Method", "Quality", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode",
       "ReuseUnchangedOcclusion", "Progressive", "HalfResolution", "MaximumAccumulatedFrames",
-      "NumberOfAccumulatedFrames", "VolumeOpacityThreshold", "GBuffer", "Inputs" })
+      "Statistics", "VolumeOpacityThreshold", "GBuffer", "Inputs" })
   {
     EXPECT_NE(aoText.str().find(name), std::string::npos) << name;
   }
@@ -255,7 +255,8 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   std::ostringstream bloomText;
   bloom->Print(bloomText);
   for (const char* name :
-    { "Method", "Strength", "Threshold", "Knee", "Radius", "SeedTapSpacing", "GBuffer" })
+    { "Method", "Strength", "Threshold", "Knee", "Radius", "SeedTapSpacing", "UseLuminanceBound",
+      "FuseWithAO", "Statistics", "GBuffer" })
   {
     EXPECT_NE(bloomText.str().find(name), std::string::npos) << name;
   }

@@ -10,7 +10,8 @@ set(private_classes
   vtkPostFXAOStage
   vtkPostFXBloomStage
   vtkPostFXCompositeStage
-  vtkPostFXFunctionPass)
+  vtkPostFXFunctionPass
+  vtkPostFXGBufferTargets)
 
 set(private_headers
   vtkPostFXBoundTexture.h

@@ -2,8 +2,6 @@
 
 #include "vtkCamera.h"
 #include "vtkDualDepthPeelingPass.h"
-#include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkNew.h"
@@ -15,15 +13,18 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpaquePass.h"
-#include "vtkPointData.h"
+#include "vtkPostFXGBufferTargets.h"
+#include "vtkPostFXMath.h"
+#include "vtkPostFXOpenGL.h"
+#include "vtkPostFXQuad.h"
+#include "vtkPostFXStageTimer.h"
 #include "vtkProp.h"
 #include "vtkRenderState.h"
-#include "vtkRenderer.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtkPostFXOpenGL.h"
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPostFXGBufferDepthCodeFS.h"
@@ -32,9 +33,6 @@
 #include "vtkPostFXGBufferPeelFS.h"
 #include "vtkPostFXGBufferVolumeExitFS.h"
 #include "vtkPostFXGBufferVolumeRayFS.h"
-#include "vtkPostFXMath.h"
-#include "vtkPostFXQuad.h"
-#include "vtkPostFXStageTimer.h"
 #include "vtkVolumeMapper.h"
 
 #include <functional>
@@ -53,12 +51,6 @@ const char* const VolumeTag = "//PostFX::GBuffer::Volume";
 // Inserted before the mapper's clipping (early in main, before any lighting)
 // where the second layer is captured; filled in by PostReplaceShaderValues.
 const char* const PeelTag = "//PostFX::GBuffer::Peel";
-
-// Background of the view-depth target: "infinitely far" in each encoding.
-float BackgroundDepthCode(bool parallel)
-{
-  return parallel ? 1e30f : 0.f;
-}
 
 bool IsVolumeMapper(vtkAbstractMapper* mapper)
 {
@@ -85,21 +77,13 @@ bool SharedWithOtherPasses(vtkProp* prop)
   }
   return false;
 }
-
-vtkTextureObject* NewTarget(vtkOpenGLRenderWindow* renWin)
-{
-  vtkTextureObject* tex = vtkTextureObject::New();
-  tex->SetContext(renWin);
-  tex->SetWrapS(vtkTextureObject::ClampToEdge);
-  tex->SetWrapT(vtkTextureObject::ClampToEdge);
-  tex->SetMinificationFilter(vtkTextureObject::Nearest);
-  tex->SetMagnificationFilter(vtkTextureObject::Nearest);
-  return tex;
-}
 }
 
 //------------------------------------------------------------------------------
-vtkPostFXGBufferPass::vtkPostFXGBufferPass() = default;
+vtkPostFXGBufferPass::vtkPostFXGBufferPass()
+  : Targets(new vtkPostFXGBufferTargets)
+{
+}
 
 //------------------------------------------------------------------------------
 vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
@@ -109,8 +93,8 @@ vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
   {
     this->PeelPass->Delete();
   }
-  if (this->FrameBuffer || this->ColorTexture || this->NormalTexture || this->ViewDepthTexture ||
-    this->DepthTexture || this->SecondViewDepthTexture || this->PeelDepthTexture)
+  if (this->Targets->HoldsGraphicsResources() || this->SecondViewDepthTexture ||
+    this->PeelDepthTexture)
   {
     vtkErrorMacro("vtkPostFXGBufferPass destroyed before ReleaseGraphicsResources() was called.");
   }
@@ -128,7 +112,8 @@ void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "ReconstructGeometryFromDepth: " << (this->ReconstructGeometryFromDepth ? "on" : "off")
      << "\n";
-  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
+  os << indent << "Size: " << this->Targets->GetSize()[0] << " x " << this->Targets->GetSize()[1]
+     << "\n";
   os << indent << "Valid: " << (this->Valid ? "yes" : "no") << "\n";
 }
 
@@ -225,56 +210,15 @@ void vtkPostFXGBufferPass::GetTargetRegion(const vtkRenderState* s, int region[4
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
+void vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
   const int depthFormat = GetDelegateDepthFormat(renWin, this->DelegateUsesDualDepthPeeling());
-  if (this->DepthTexture && depthFormat != this->DepthFormat)
-  {
-    this->FrameBuffer->RemoveDepthAttachment();
-    vtkPostFXQuad::ReleaseAndDelete(this->DepthTexture, renWin);
-  }
-  this->DepthFormat = depthFormat;
-  if (!this->FrameBuffer)
-  {
-    this->FrameBuffer = vtkOpenGLFramebufferObject::New();
-    this->FrameBuffer->SetContext(renWin);
-  }
-  if (!this->ColorTexture)
-  {
-    // RGBA16F, linearly filtered so effects may sample the color between texels.
-    this->ColorTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 4);
-    ++this->NumberOfTargetCreations;
-  }
-  // The geometry targets exist only while their input is captured.
-  if (this->CapturesNormals() && !this->NormalTexture)
-  {
-    // RGBA rather than RGB: RGB16F is not a required color-renderable format.
-    this->NormalTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 4);
-    this->NormalTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->NormalTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    ++this->NumberOfTargetCreations;
-  }
-  else if (!this->CapturesNormals() && this->NormalTexture)
-  {
-    this->FrameBuffer->RemoveColorAttachment(1); // detach before the texture goes
-    vtkPostFXQuad::ReleaseAndDelete(this->NormalTexture, renWin);
-  }
-  if (this->CapturesGeometry() && !this->ViewDepthTexture)
-  {
-    // Linearly filtered: the stored code is affine in screen space on a plane
-    // (see header). 32-bit: the whole point is its precision.
-    this->ViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
-    ++this->NumberOfTargetCreations;
-  }
-  else if (!this->CapturesGeometry() && this->ViewDepthTexture)
-  {
-    this->FrameBuffer->RemoveColorAttachment(2);
-    vtkPostFXQuad::ReleaseAndDelete(this->ViewDepthTexture, renWin);
-  }
+  const bool resized = this->Targets->Allocate(
+    renWin, width, height, depthFormat, this->CapturesNormals(), this->CapturesGeometry());
   if (this->CapturesSecondLayer() && !this->SecondViewDepthTexture)
   {
     this->SecondViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
-    ++this->NumberOfTargetCreations;
+    ++this->NumberOfPeelTargetCreations;
     this->PeelValid = false;
   }
   else if (!this->CapturesSecondLayer() && this->SecondViewDepthTexture)
@@ -288,41 +232,23 @@ bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   }
   if (this->CapturesSecondLayer() && !this->PeelDepthTexture)
   {
-    this->PeelDepthTexture = NewTarget(renWin);
+    this->PeelDepthTexture = vtkPostFXGBufferTargets::NewDepthTexture(renWin);
     this->PeelDepthTexture->AllocateDepth(width, height, depthFormat);
     this->PeelDepthFormat = depthFormat;
-    ++this->NumberOfTargetCreations;
+    ++this->NumberOfPeelTargetCreations;
   }
-  if (!this->DepthTexture)
+  if (resized)
   {
-    this->DepthTexture = NewTarget(renWin);
-    // Linear: on a plane, window depth is affine in screen space, so a filtered
-    // lookup between texel centres is the exact depth of the plane there (the
-    // horizon search relies on it). Readers that want texel values snap to
-    // texel centres, where filtering returns the texel itself.
-    this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->DepthTexture->AllocateDepth(width, height, this->DepthFormat);
-    ++this->NumberOfTargetCreations;
-  }
-  if (this->Size[0] != width || this->Size[1] != height)
-  {
-    ++this->NumberOfTargetResizes;
     this->PeelValid = false; // a resized target's content is gone
   }
-
   // Resize() is a no-op when the size did not change.
-  for (vtkTextureObject* tex : { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture,
-         this->DepthTexture, this->SecondViewDepthTexture, this->PeelDepthTexture })
+  for (vtkTextureObject* tex : { this->SecondViewDepthTexture, this->PeelDepthTexture })
   {
     if (tex)
     {
       tex->Resize(width, height);
     }
   }
-  this->Size[0] = width;
-  this->Size[1] = height;
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -364,7 +290,7 @@ void vtkPostFXGBufferPass::RenderDelegate(const vtkRenderState* s)
   }
   vtkNew<CloseGeometryTargetsPass> closer;
   closer->Delegate = steps->GetTranslucentPass();
-  closer->Close = [this]() { this->ActivateTargets(false); };
+  closer->Close = [this]() { this->Targets->Activate(false); };
   steps->SetTranslucentPass(closer);
   steps->Render(s);
   steps->SetTranslucentPass(closer->Delegate);
@@ -416,19 +342,18 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   vtkCamera* camera = ren->GetActiveCamera();
   const vtkPostFXMath::Projection projection = vtkPostFXMath::ProjectionFromMatrix(
     camera->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-  this->CurrentParallel = projection.Parallel;
-  this->CurrentDepthTerms[0] = static_cast<float>(projection.DepthA);
-  this->CurrentDepthTerms[1] = static_cast<float>(projection.DepthB);
+  this->Targets->SetProjection(projection.Parallel, projection.DepthA, projection.DepthB);
   vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLFramebufferObject* fbo = this->Targets->GetFrameBuffer();
 
   ostate->PushFramebufferBindings();
-  this->FrameBuffer->Bind();
-  this->AttachTargets();
+  fbo->Bind();
+  this->Targets->Attach();
   // Keeps the FBO's LastSize (what nested passes and VTK's camera pass read)
   // in step with the viewport; a no-op for textures already of this size.
-  this->FrameBuffer->Resize(region[2], region[3]);
+  fbo->Resize(region[2], region[3]);
 
-  if (!this->FrameBuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
+  if (!fbo->CheckFrameBufferStatus(GL_FRAMEBUFFER))
   {
     vtkErrorMacro("The G-buffer framebuffer is incomplete (float render targets unsupported?).");
     ostate->PopFramebufferBindings();
@@ -436,16 +361,16 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   }
 
   // Start from a known state even if the delegate does not clear.
-  this->ClearTargets(region[2], region[3]);
+  this->Targets->Clear(region[2], region[3]);
   // The delegate's own clear (the background) must only touch the color:
   // normal-writing mappers switch to two draw buffers in SetShaderParameters.
-  this->ActivateTargets(false);
+  this->Targets->Activate(false);
 
   // The delegate renders into this FBO: a state carrying it makes VTK's camera
   // pass use the FBO's size and origin instead of the window viewport's.
   vtkRenderState fboState(ren);
   fboState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
-  fboState.SetFrameBuffer(this->FrameBuffer);
+  fboState.SetFrameBuffer(fbo);
 
   if (this->WritesGeometryFromMappers())
   {
@@ -478,7 +403,7 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
     this->RebuildGeometryFromDepth(ren, renWin);
   }
 
-  this->ActivateTargets(false);
+  this->Targets->Activate(false);
   ostate->PopFramebufferBindings();
   this->Valid = true;
   ++this->NumberOfCaptures;
@@ -494,9 +419,10 @@ void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
   // discard what is not behind it (vtkPostFXGBufferPeelFS.glsl), before
   // their lighting. No shader variant: postfxPeeling is 1 for this pass only.
   vtkPostFXStageTimer::Scope stage("gbuffer.peel");
-  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
-  this->FrameBuffer->AddColorAttachment(2, this->SecondViewDepthTexture);
-  this->FrameBuffer->AddDepthAttachment(this->PeelDepthTexture);
+  vtkOpenGLFramebufferObject* fbo = this->Targets->GetFrameBuffer();
+  vtkOpenGLState* ostate = fbo->GetContext()->GetState();
+  fbo->AddColorAttachment(2, this->SecondViewDepthTexture);
+  fbo->AddDepthAttachment(this->PeelDepthTexture);
   {
     vtkOpenGLState::ScopedglViewport vsaver(ostate);
     vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
@@ -504,13 +430,13 @@ void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
     vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
     vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
     ostate->vtkglDisable(GL_SCISSOR_TEST);
-    ostate->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+    ostate->vtkglViewport(0, 0, this->Targets->GetSize()[0], this->Targets->GetSize()[1]);
     ostate->vtkglDepthMask(GL_TRUE);
     this->Peeling = true;
-    this->ActivateTargets(true); // the view depth alone
+    this->Targets->Activate(true, true); // the view depth alone
     ostate->vtkglClearDepth(1.0);
     ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
-    const float background[4] = { BackgroundDepthCode(this->CurrentParallel), 0.f, 0.f, 0.f };
+    const float background[4] = { this->Targets->GetBackgroundDepthCode(), 0.f, 0.f, 0.f };
     glClearBufferfv(GL_COLOR, 2, background);
     ostate->vtkglEnable(GL_DEPTH_TEST);
     ostate->vtkglDepthFunc(GL_LEQUAL);
@@ -519,14 +445,14 @@ void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
     {
       this->PeelPass = vtkOpaquePass::New();
     }
-    this->ViewDepthTexture->Activate();
+    this->Targets->GetViewDepthTexture()->Activate();
     this->PeelPass->Render(fboState);
-    this->ViewDepthTexture->Deactivate();
+    this->Targets->GetViewDepthTexture()->Deactivate();
     this->Peeling = false;
   }
-  this->FrameBuffer->AddColorAttachment(2, this->ViewDepthTexture);
-  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
-  this->ActivateTargets(false);
+  fbo->AddColorAttachment(2, this->Targets->GetViewDepthTexture());
+  fbo->AddDepthAttachment(this->Targets->GetDepthTexture());
+  this->Targets->Activate(false);
 }
 
 //------------------------------------------------------------------------------
@@ -546,151 +472,87 @@ void vtkPostFXGBufferPass::RebuildGeometryFromDepth(
     ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
 
   vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLFramebufferObject* fbo = this->Targets->GetFrameBuffer();
+  vtkTextureObject* depth = this->Targets->GetDepthTexture();
+  const int* size = this->Targets->GetSize();
   // The depth is read here: it must not be an attachment at the same time.
-  this->FrameBuffer->RemoveDepthAttachment();
+  fbo->RemoveDepthAttachment();
   const unsigned int closed = GL_NONE;
-  unsigned int buffers[3] = { closed, this->NormalTexture ? GL_COLOR_ATTACHMENT1 : closed,
-    GL_COLOR_ATTACHMENT2 };
-  ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
-  this->DepthTexture->Activate();
-  program->SetUniformi("windowDepth", this->DepthTexture->GetTextureUnit());
-  vtkPostFXQuad::SetGBufferUniforms(program, projection, this->DepthTexture, this->Size);
-  program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
-  program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
-  this->FromDepthQuad->DrawWithoutTests(ostate, this->Size[0], this->Size[1]);
-  this->DepthTexture->Deactivate();
-  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
-}
-
-//------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::AttachTargets()
-{
-  // Attachment i holds target i of the table in the header, or nothing.
-  vtkTextureObject* targets[3] = { this->ColorTexture, this->NormalTexture,
-    this->ViewDepthTexture };
-  for (unsigned int i = 0; i < 3; ++i)
-  {
-    if (targets[i])
-    {
-      this->FrameBuffer->AddColorAttachment(i, targets[i]);
-    }
-    else
-    {
-      this->FrameBuffer->RemoveColorAttachment(i);
-    }
-  }
-  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
+  unsigned int buffers[3] = { closed,
+    this->Targets->GetNormalTexture() ? GL_COLOR_ATTACHMENT1 : closed, GL_COLOR_ATTACHMENT2 };
+  ostate->vtkDrawBuffers(3, buffers, fbo);
+  depth->Activate();
+  program->SetUniformi("windowDepth", depth->GetTextureUnit());
+  vtkPostFXQuad::SetGBufferUniforms(program, projection, depth, size);
+  program->SetUniformi("postfxParallel", this->Targets->IsParallel() ? 1 : 0);
+  program->SetUniform2f("postfxDepthTerms", this->Targets->GetDepthTerms());
+  this->FromDepthQuad->DrawWithoutTests(ostate, size[0], size[1]);
+  depth->Deactivate();
+  fbo->AddDepthAttachment(depth);
 }
 
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
 {
-  return this->ReadDepthCodes(this->ViewDepthTexture, "ViewDepth", image);
+  return this->Valid &&
+    this->Targets->ReadDepthCodes(this->Targets->GetViewDepthTexture(), "ViewDepth", image);
 }
 
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::ReadSecondViewDepth(vtkImageData* image)
 {
-  return this->ReadDepthCodes(this->SecondViewDepthTexture, "SecondViewDepth", image);
+  return this->Valid &&
+    this->Targets->ReadDepthCodes(
+      this->SecondViewDepthTexture, "SecondViewDepth", image);
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::ReadDepthCodes(
-  vtkTextureObject* depth, const char* name, vtkImageData* image)
+vtkTextureObject* vtkPostFXGBufferPass::GetColorTexture()
 {
-  if (!image || !depth || !depth->GetContext() || !this->Valid)
-  {
-    return false;
-  }
-  depth->GetContext()->MakeCurrent();
-  image->SetDimensions(this->Size[0], this->Size[1], 1);
-  vtkNew<vtkFloatArray> values;
-  values->SetName(name);
-  values->SetNumberOfTuples(static_cast<vtkIdType>(this->Size[0]) * this->Size[1]);
-  depth->Activate();
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, values->GetPointer(0));
-  depth->Deactivate();
-  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
-  {
-    // Decode as shaders/vtkPostFXGBufferReadFS.glsl does.
-    const float code = values->GetValue(i);
-    const bool background = this->CurrentParallel ? !(code < 1e29f) : !(code > 0.f);
-    values->SetValue(i, background ? 0.f : (this->CurrentParallel ? code : 1.f / code));
-  }
-  if (depth == this->ViewDepthTexture)
-  {
-    image->GetPointData()->SetScalars(values);
-  }
-  else
-  {
-    image->GetPointData()->AddArray(values);
-  }
-  return true;
+  return this->Targets->GetColorTexture();
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::ActivateTargets(bool geometry)
+vtkTextureObject* vtkPostFXGBufferPass::GetNormalTexture()
 {
-  // Always three entries, GL_NONE for the closed ones: VTK 9.1's draw-buffer
-  // cache compares only the first n entries, so shrinking from three buffers
-  // to one is skipped and shaders that do not write the geometry targets
-  // would leave garbage in them (seen with MIP volumes).
-  // A geometry target that is not captured stays closed too.
-  const unsigned int closed = GL_NONE;
-  // The peel writes the (second) view depth alone.
-  unsigned int buffers[3] = { this->Peeling ? closed : GL_COLOR_ATTACHMENT0,
-    geometry && this->NormalTexture && !this->Peeling ? GL_COLOR_ATTACHMENT1 : closed,
-    geometry && this->ViewDepthTexture ? GL_COLOR_ATTACHMENT2 : closed };
-  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
-  ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
-
-  this->BlendGeometryTargets(!geometry);
+  return this->Targets->GetNormalTexture();
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::BlendGeometryTargets(bool blend)
+vtkTextureObject* vtkPostFXGBufferPass::GetViewDepthTexture()
 {
-  // Mesh geometry is written, not blended: VTK keeps blending on for opaque
-  // geometry, and llvmpipe blends as dst + (src - dst) * alpha, which over
-  // the parallel background code (1e30) cancels to 0 in float even at alpha
-  // 1 (measured: every parallel-camera mesh lost its geometry). Blending is
-  // per draw buffer since GL 3.0; the color keeps the global setting, and so
-  // do the geometry targets for volumes (their shaders mask with alpha) and
-  // every pass drawn after the capture.
-  if (!blend)
-  {
-    glDisablei(GL_BLEND, 1);
-    glDisablei(GL_BLEND, 2);
-  }
-  else if (this->FrameBuffer->GetContext()->GetState()->GetEnumState(GL_BLEND))
-  {
-    glEnablei(GL_BLEND, 1);
-    glEnablei(GL_BLEND, 2);
-  }
+  return this->Targets->GetViewDepthTexture();
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::ClearTargets(int width, int height)
+vtkTextureObject* vtkPostFXGBufferPass::GetDepthTexture()
 {
-  // Black, far depth, "no normal" (zero vector) and a background view depth.
-  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
-  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglViewport(0, 0, width, height);
-  ostate->vtkglDepthMask(GL_TRUE);
-  this->ActivateTargets(true);
-  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
-  ostate->vtkglClearDepth(1.0);
-  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (this->ViewDepthTexture)
-  {
-    const float background[4] = { BackgroundDepthCode(this->CurrentParallel), 0.f, 0.f, 0.f };
-    glClearBufferfv(GL_COLOR, 2, background);
-  }
+  return this->Targets->GetDepthTexture();
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXGBufferPass::GetSecondViewDepthTexture()
+{
+  return this->SecondViewDepthTexture;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::GetSize(int size[2]) const
+{
+  size[0] = this->Targets->GetSize()[0];
+  size[1] = this->Targets->GetSize()[1];
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXGBufferPass::GetNumberOfTargetCreations()
+{
+  return this->Targets->GetNumberOfCreations() + this->NumberOfPeelTargetCreations;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXGBufferPass::GetNumberOfTargetResizes()
+{
+  return this->Targets->GetNumberOfResizes();
 }
 
 //------------------------------------------------------------------------------
@@ -830,24 +692,12 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::IsBoundForDrawing() const
-{
-  if (!this->FrameBuffer || !this->FrameBuffer->GetContext())
-  {
-    return false;
-  }
-  unsigned int binding = 0, buffer = 0;
-  this->FrameBuffer->GetContext()->GetState()->GetCurrentDrawFramebufferState(binding, buffer);
-  return binding == this->FrameBuffer->GetFBOIndex();
-}
-
-//------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
 {
   // Other passes (translucency, VTK's own FBOs) may draw with our key set:
   // only touch draw buffers while our FBO is the one being drawn into.
-  if (!this->WritesGeometryFromMappers() || !this->IsBoundForDrawing() || !program)
+  if (!this->WritesGeometryFromMappers() || !this->Targets->IsBoundForDrawing() || !program)
   {
     return true;
   }
@@ -857,21 +707,23 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
   // opaque surfaces and volumes). Volumes never write depth, and do write
   // their surface.
   unsigned char depthWrites = 1;
-  this->FrameBuffer->GetContext()->GetState()->vtkglGetBooleanv(GL_DEPTH_WRITEMASK, &depthWrites);
+  this->Targets->GetFrameBuffer()->GetContext()->GetState()->vtkglGetBooleanv(
+    GL_DEPTH_WRITEMASK, &depthWrites);
   const bool writesGeometry =
     program->IsUniformUsed("postfxParallel") && (depthWrites != 0 || IsVolumeMapper(mapper));
-  this->ActivateTargets(writesGeometry);
+  this->Targets->Activate(writesGeometry, this->Peeling);
   if (writesGeometry)
   {
-    this->BlendGeometryTargets(IsVolumeMapper(mapper));
-    program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
-    program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
+    this->Targets->BlendGeometryTargets(IsVolumeMapper(mapper));
+    program->SetUniformi("postfxParallel", this->Targets->IsParallel() ? 1 : 0);
+    program->SetUniform2f("postfxDepthTerms", this->Targets->GetDepthTerms());
     if (program->IsUniformUsed("postfxPeeling"))
     {
       // Outside the peel the sampler still needs a 2D texture that is not
       // drawn into: the second layer's, which the capture does not attach
       // (Render() activates it around the delegate).
-      vtkTextureObject* read = this->Peeling ? this->ViewDepthTexture : this->SecondViewDepthTexture;
+      vtkTextureObject* read =
+        this->Peeling ? this->Targets->GetViewDepthTexture() : this->SecondViewDepthTexture;
       program->SetUniformi("postfxPeeling", this->Peeling ? 1 : 0);
       program->SetUniformi("postfxFirstLayer", read->GetTextureUnit());
     }
@@ -900,12 +752,8 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->PeelPass->ReleaseGraphicsResources(w);
   }
-  vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
-  for (vtkTextureObject** tex : { &this->ColorTexture, &this->NormalTexture,
-         &this->ViewDepthTexture, &this->DepthTexture, &this->SecondViewDepthTexture,
-         &this->PeelDepthTexture })
-  {
-    vtkPostFXQuad::ReleaseAndDelete(*tex, w);
-  }
+  this->Targets->ReleaseGraphicsResources(w);
+  vtkPostFXQuad::ReleaseAndDelete(this->SecondViewDepthTexture, w);
+  vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, w);
   this->Valid = false;
 }

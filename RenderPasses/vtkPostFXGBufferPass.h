@@ -59,12 +59,12 @@
 #include <memory> // For std::unique_ptr
 
 class vtkImageData;
-class vtkOpenGLFramebufferObject;
+class vtkOpaquePass;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLRenderer;
-class vtkRenderWindow;
-class vtkOpaquePass;
+class vtkPostFXGBufferTargets;
 class vtkPostFXQuad;
+class vtkRenderWindow;
 class vtkTextureObject;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXGBufferPass : public vtkOpenGLRenderPass
@@ -179,12 +179,12 @@ public:
    * the normal and view-depth textures, where their input was not captured
    * (such a target is not allocated).
    */
-  vtkTextureObject* GetColorTexture() { return this->ColorTexture; }
-  vtkTextureObject* GetNormalTexture() { return this->NormalTexture; }
-  vtkTextureObject* GetViewDepthTexture() { return this->ViewDepthTexture; }
-  vtkTextureObject* GetDepthTexture() { return this->DepthTexture; }
+  vtkTextureObject* GetColorTexture();
+  vtkTextureObject* GetNormalTexture();
+  vtkTextureObject* GetViewDepthTexture();
+  vtkTextureObject* GetDepthTexture();
   /** The second layer's view depth code (as the view depth's), or nullptr. */
-  vtkTextureObject* GetSecondViewDepthTexture() { return this->SecondViewDepthTexture; }
+  vtkTextureObject* GetSecondViewDepthTexture();
   ///@}
 
   /**
@@ -206,11 +206,7 @@ public:
   /**
    * Size of the last G-buffer in pixels.
    */
-  void GetSize(int size[2]) const
-  {
-    size[0] = this->Size[0];
-    size[1] = this->Size[1];
-  }
+  void GetSize(int size[2]) const;
 
   ///@{
   /**
@@ -218,13 +214,12 @@ public:
    * created (once each, or again after ReleaseGraphicsResources) and size
    * changes of the targets (once per viewport resize).
    */
-  vtkGetMacro(NumberOfTargetCreations, int);
-  vtkGetMacro(NumberOfTargetResizes, int);
+  virtual int GetNumberOfTargetCreations();
+  virtual int GetNumberOfTargetResizes();
   ///@}
 
   /** Successful captures so far (one per Render() that produced a G-buffer). */
   vtkGetMacro(NumberOfCaptures, int);
-
 
   /** Second depth layers peeled so far (SecondViewDepth captures). */
   vtkGetMacro(NumberOfPeels, int);
@@ -259,8 +254,7 @@ protected:
   vtkPostFXGBufferPass();
   ~vtkPostFXGBufferPass() override;
 
-  bool AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
-  void AttachTargets();
+  void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
   bool CapturesGeometry() const { return (this->Inputs & Geometry) != 0; }
   bool CapturesNormals() const { return (this->Inputs & Normals) != 0; }
   bool CapturesSecondLayer() const
@@ -268,11 +262,6 @@ protected:
     return (this->Inputs & SecondViewDepth) != 0 && !this->ReconstructGeometryFromDepth;
   }
   void PeelSecondLayer(const vtkRenderState* fboState);
-  bool ReadDepthCodes(vtkTextureObject* codes, const char* name, vtkImageData* image);
-  bool IsBoundForDrawing() const;
-  void ClearTargets(int width, int height);
-  void ActivateTargets(bool geometry);
-  void BlendGeometryTargets(bool blend);
   bool DelegateUsesDualDepthPeeling() const;
   void RenderDelegate(const vtkRenderState* s);
   bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
@@ -288,27 +277,20 @@ protected:
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
   bool ReconstructGeometryFromDepth = false;
-  std::unique_ptr<vtkPostFXQuad> FromDepthQuad; // RebuildGeometryFromDepth's program
-  int DepthFormat = 0;             // a vtkTextureObject depth format, chosen in AllocateTargets
-  int PeelDepthFormat = 0;         // the same, for PeelDepthTexture
-  bool CurrentParallel = false;    // camera projection of the frame being captured
-  float CurrentDepthTerms[2] = {}; // its vtkPostFXMath::Projection DepthA, DepthB
   bool WarnedMultiVolume = false;
-  int NumberOfTargetCreations = 0;
   int NumberOfCaptures = 0;
-  int NumberOfTargetResizes = 0;
-  int Size[2] = { 0, 0 };
 
-  vtkOpenGLFramebufferObject* FrameBuffer = nullptr;
-  vtkTextureObject* ColorTexture = nullptr;
-  vtkTextureObject* NormalTexture = nullptr;
-  vtkTextureObject* ViewDepthTexture = nullptr;
-  vtkTextureObject* DepthTexture = nullptr;
+  // One part per job; their headers are private, hence the pointers.
+  std::unique_ptr<vtkPostFXGBufferTargets> Targets;
+  std::unique_ptr<vtkPostFXQuad> FromDepthQuad; // RebuildGeometryFromDepth's program
+
   vtkTextureObject* SecondViewDepthTexture = nullptr; // the peel's color target
   vtkTextureObject* PeelDepthTexture = nullptr;       // the peel's depth target
+  int PeelDepthFormat = 0;                            // a vtkTextureObject depth format
   vtkOpaquePass* PeelPass = nullptr;                  // draws the opaque props for the peel
   bool Peeling = false;                               // the peel is being drawn
   bool PeelValid = false;                             // the peel target holds a layer
+  int NumberOfPeelTargetCreations = 0;
   int NumberOfPeels = 0;
 
 private:

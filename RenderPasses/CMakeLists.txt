@@ -11,6 +11,7 @@ set(private_classes
   vtkPostFXBloomStage
   vtkPostFXCompositeStage
   vtkPostFXFunctionPass
+  vtkPostFXGBufferFromDepthStage
   vtkPostFXGBufferTargets)
 
 set(private_headers

@@ -13,6 +13,7 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpaquePass.h"
+#include "vtkPostFXGBufferFromDepthStage.h"
 #include "vtkPostFXGBufferTargets.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXOpenGL.h"
@@ -28,7 +29,6 @@
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPostFXGBufferDepthCodeFS.h"
-#include "vtkPostFXGBufferFromDepthFS.h"
 #include "vtkPostFXGBufferMeshFS.h"
 #include "vtkPostFXGBufferPeelFS.h"
 #include "vtkPostFXGBufferVolumeExitFS.h"
@@ -82,6 +82,7 @@ bool SharedWithOtherPasses(vtkProp* prop)
 //------------------------------------------------------------------------------
 vtkPostFXGBufferPass::vtkPostFXGBufferPass()
   : Targets(new vtkPostFXGBufferTargets)
+  , FromDepthStage(new vtkPostFXGBufferFromDepthStage)
 {
 }
 
@@ -400,7 +401,7 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   }
   else if (this->CapturesGeometry())
   {
-    this->RebuildGeometryFromDepth(ren, renWin);
+    this->FromDepthStage->Draw(ren, renWin, *this->Targets, this);
   }
 
   this->Targets->Activate(false);
@@ -453,42 +454,6 @@ void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
   fbo->AddColorAttachment(2, this->Targets->GetViewDepthTexture());
   fbo->AddDepthAttachment(this->Targets->GetDepthTexture());
   this->Targets->Activate(false);
-}
-
-//------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::RebuildGeometryFromDepth(
-  vtkOpenGLRenderer* ren, vtkOpenGLRenderWindow* renWin)
-{
-  if (!this->FromDepthQuad)
-  {
-    this->FromDepthQuad.reset(new vtkPostFXQuad);
-  }
-  vtkShaderProgram* program = this->FromDepthQuad->Use(renWin, vtkPostFXGBufferFromDepthFS, this);
-  if (!program)
-  {
-    return; // reported; the geometry stays cleared: no AO, the scene still shows
-  }
-  const vtkPostFXMath::Projection projection = vtkPostFXMath::ProjectionFromMatrix(
-    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-
-  vtkOpenGLState* ostate = renWin->GetState();
-  vtkOpenGLFramebufferObject* fbo = this->Targets->GetFrameBuffer();
-  vtkTextureObject* depth = this->Targets->GetDepthTexture();
-  const int* size = this->Targets->GetSize();
-  // The depth is read here: it must not be an attachment at the same time.
-  fbo->RemoveDepthAttachment();
-  const unsigned int closed = GL_NONE;
-  unsigned int buffers[3] = { closed,
-    this->Targets->GetNormalTexture() ? GL_COLOR_ATTACHMENT1 : closed, GL_COLOR_ATTACHMENT2 };
-  ostate->vtkDrawBuffers(3, buffers, fbo);
-  depth->Activate();
-  program->SetUniformi("windowDepth", depth->GetTextureUnit());
-  vtkPostFXQuad::SetGBufferUniforms(program, projection, depth, size);
-  program->SetUniformi("postfxParallel", this->Targets->IsParallel() ? 1 : 0);
-  program->SetUniform2f("postfxDepthTerms", this->Targets->GetDepthTerms());
-  this->FromDepthQuad->DrawWithoutTests(ostate, size[0], size[1]);
-  depth->Deactivate();
-  fbo->AddDepthAttachment(depth);
 }
 
 //------------------------------------------------------------------------------
@@ -744,10 +709,7 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  if (this->FromDepthQuad)
-  {
-    this->FromDepthQuad->ReleaseGraphicsResources(w);
-  }
+  this->FromDepthStage->ReleaseGraphicsResources(w);
   if (this->PeelPass)
   {
     this->PeelPass->ReleaseGraphicsResources(w);

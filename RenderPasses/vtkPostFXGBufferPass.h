@@ -61,9 +61,8 @@
 class vtkImageData;
 class vtkOpaquePass;
 class vtkOpenGLRenderWindow;
-class vtkOpenGLRenderer;
+class vtkPostFXGBufferFromDepthStage;
 class vtkPostFXGBufferTargets;
-class vtkPostFXQuad;
 class vtkRenderWindow;
 class vtkTextureObject;
 
@@ -269,7 +268,6 @@ protected:
   {
     return this->CapturesGeometry() && !this->ReconstructGeometryFromDepth;
   }
-  void RebuildGeometryFromDepth(vtkOpenGLRenderer* ren, vtkOpenGLRenderWindow* renWin);
 
   vtkRenderPass* DelegatePass = nullptr;
   int Inputs = Color | Normals | ViewDepth;
@@ -282,7 +280,7 @@ protected:
 
   // One part per job; their headers are private, hence the pointers.
   std::unique_ptr<vtkPostFXGBufferTargets> Targets;
-  std::unique_ptr<vtkPostFXQuad> FromDepthQuad; // RebuildGeometryFromDepth's program
+  std::unique_ptr<vtkPostFXGBufferFromDepthStage> FromDepthStage; // ReconstructGeometryFromDepth
 
   vtkTextureObject* SecondViewDepthTexture = nullptr; // the peel's color target
   vtkTextureObject* PeelDepthTexture = nullptr;       // the peel's depth target

@@ -12,6 +12,7 @@ set(private_classes
   vtkPostFXCompositeStage
   vtkPostFXFunctionPass
   vtkPostFXGBufferFromDepthStage
+  vtkPostFXGBufferPeel
   vtkPostFXGBufferTargets)
 
 set(private_headers

@@ -12,13 +12,11 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
-#include "vtkOpaquePass.h"
 #include "vtkPostFXGBufferFromDepthStage.h"
+#include "vtkPostFXGBufferPeel.h"
 #include "vtkPostFXGBufferTargets.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXOpenGL.h"
-#include "vtkPostFXQuad.h"
-#include "vtkPostFXStageTimer.h"
 #include "vtkProp.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
@@ -83,6 +81,7 @@ bool SharedWithOtherPasses(vtkProp* prop)
 vtkPostFXGBufferPass::vtkPostFXGBufferPass()
   : Targets(new vtkPostFXGBufferTargets)
   , FromDepthStage(new vtkPostFXGBufferFromDepthStage)
+  , Peel(new vtkPostFXGBufferPeel)
 {
 }
 
@@ -90,12 +89,7 @@ vtkPostFXGBufferPass::vtkPostFXGBufferPass()
 vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
 {
   this->SetDelegatePass(nullptr);
-  if (this->PeelPass)
-  {
-    this->PeelPass->Delete();
-  }
-  if (this->Targets->HoldsGraphicsResources() || this->SecondViewDepthTexture ||
-    this->PeelDepthTexture)
+  if (this->Targets->HoldsGraphicsResources() || this->Peel->HoldsGraphicsResources())
   {
     vtkErrorMacro("vtkPostFXGBufferPass destroyed before ReleaseGraphicsResources() was called.");
   }
@@ -216,40 +210,7 @@ void vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
   const int depthFormat = GetDelegateDepthFormat(renWin, this->DelegateUsesDualDepthPeeling());
   const bool resized = this->Targets->Allocate(
     renWin, width, height, depthFormat, this->CapturesNormals(), this->CapturesGeometry());
-  if (this->CapturesSecondLayer() && !this->SecondViewDepthTexture)
-  {
-    this->SecondViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
-    ++this->NumberOfPeelTargetCreations;
-    this->PeelValid = false;
-  }
-  else if (!this->CapturesSecondLayer() && this->SecondViewDepthTexture)
-  {
-    vtkPostFXQuad::ReleaseAndDelete(this->SecondViewDepthTexture, renWin);
-    vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, renWin);
-  }
-  if (this->PeelDepthTexture && depthFormat != this->PeelDepthFormat)
-  {
-    vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, renWin);
-  }
-  if (this->CapturesSecondLayer() && !this->PeelDepthTexture)
-  {
-    this->PeelDepthTexture = vtkPostFXGBufferTargets::NewDepthTexture(renWin);
-    this->PeelDepthTexture->AllocateDepth(width, height, depthFormat);
-    this->PeelDepthFormat = depthFormat;
-    ++this->NumberOfPeelTargetCreations;
-  }
-  if (resized)
-  {
-    this->PeelValid = false; // a resized target's content is gone
-  }
-  // Resize() is a no-op when the size did not change.
-  for (vtkTextureObject* tex : { this->SecondViewDepthTexture, this->PeelDepthTexture })
-  {
-    if (tex)
-    {
-      tex->Resize(width, height);
-    }
-  }
+  this->Peel->Allocate(renWin, width, height, depthFormat, this->CapturesSecondLayer(), resized);
 }
 
 //------------------------------------------------------------------------------
@@ -379,20 +340,18 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   }
   if (this->CapturesSecondLayer())
   {
-    this->SecondViewDepthTexture->Activate(); // read by no one: see SetShaderParameters
+    this->Peel->GetSecondViewDepthTexture()->Activate(); // read by no one: see SetShaderParameters
   }
   this->RenderDelegate(&fboState);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   if (this->CapturesSecondLayer())
   {
-    this->SecondViewDepthTexture->Deactivate();
+    this->Peel->GetSecondViewDepthTexture()->Deactivate();
     // Hardware picking draws ids, not geometry; a reader that reuses its
     // result does not need a new layer (the texture keeps the last one).
-    if (!ren->GetSelector() && !(keepPeel && this->PeelValid))
+    if (!ren->GetSelector())
     {
-      this->PeelSecondLayer(&fboState);
-      this->PeelValid = true;
-      ++this->NumberOfPeels;
+      this->Peel->Render(&fboState, *this->Targets, keepPeel);
     }
   }
   if (this->WritesGeometryFromMappers())
@@ -412,51 +371,6 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
-{
-  // The opaque props again into the peel's own view-depth and depth targets
-  // (attachment 2 and the depth are swapped for the pass), while the first
-  // layer's view depth is read (so it is not attached): the mapper shaders
-  // discard what is not behind it (vtkPostFXGBufferPeelFS.glsl), before
-  // their lighting. No shader variant: postfxPeeling is 1 for this pass only.
-  vtkPostFXStageTimer::Scope stage("gbuffer.peel");
-  vtkOpenGLFramebufferObject* fbo = this->Targets->GetFrameBuffer();
-  vtkOpenGLState* ostate = fbo->GetContext()->GetState();
-  fbo->AddColorAttachment(2, this->SecondViewDepthTexture);
-  fbo->AddDepthAttachment(this->PeelDepthTexture);
-  {
-    vtkOpenGLState::ScopedglViewport vsaver(ostate);
-    vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
-    ostate->vtkglDisable(GL_SCISSOR_TEST);
-    ostate->vtkglViewport(0, 0, this->Targets->GetSize()[0], this->Targets->GetSize()[1]);
-    ostate->vtkglDepthMask(GL_TRUE);
-    this->Peeling = true;
-    this->Targets->Activate(true, true); // the view depth alone
-    ostate->vtkglClearDepth(1.0);
-    ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
-    const float background[4] = { this->Targets->GetBackgroundDepthCode(), 0.f, 0.f, 0.f };
-    glClearBufferfv(GL_COLOR, 2, background);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-
-    if (!this->PeelPass)
-    {
-      this->PeelPass = vtkOpaquePass::New();
-    }
-    this->Targets->GetViewDepthTexture()->Activate();
-    this->PeelPass->Render(fboState);
-    this->Targets->GetViewDepthTexture()->Deactivate();
-    this->Peeling = false;
-  }
-  fbo->AddColorAttachment(2, this->Targets->GetViewDepthTexture());
-  fbo->AddDepthAttachment(this->Targets->GetDepthTexture());
-  this->Targets->Activate(false);
-}
-
-//------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
 {
   return this->Valid &&
@@ -468,7 +382,7 @@ bool vtkPostFXGBufferPass::ReadSecondViewDepth(vtkImageData* image)
 {
   return this->Valid &&
     this->Targets->ReadDepthCodes(
-      this->SecondViewDepthTexture, "SecondViewDepth", image);
+      this->Peel->GetSecondViewDepthTexture(), "SecondViewDepth", image);
 }
 
 //------------------------------------------------------------------------------
@@ -498,7 +412,7 @@ vtkTextureObject* vtkPostFXGBufferPass::GetDepthTexture()
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPostFXGBufferPass::GetSecondViewDepthTexture()
 {
-  return this->SecondViewDepthTexture;
+  return this->Peel->GetSecondViewDepthTexture();
 }
 
 //------------------------------------------------------------------------------
@@ -511,13 +425,19 @@ void vtkPostFXGBufferPass::GetSize(int size[2]) const
 //------------------------------------------------------------------------------
 int vtkPostFXGBufferPass::GetNumberOfTargetCreations()
 {
-  return this->Targets->GetNumberOfCreations() + this->NumberOfPeelTargetCreations;
+  return this->Targets->GetNumberOfCreations() + this->Peel->GetNumberOfCreations();
 }
 
 //------------------------------------------------------------------------------
 int vtkPostFXGBufferPass::GetNumberOfTargetResizes()
 {
   return this->Targets->GetNumberOfResizes();
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXGBufferPass::GetNumberOfPeels()
+{
+  return this->Peel->GetNumberOfPeels();
 }
 
 //------------------------------------------------------------------------------
@@ -676,22 +596,13 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
     GL_DEPTH_WRITEMASK, &depthWrites);
   const bool writesGeometry =
     program->IsUniformUsed("postfxParallel") && (depthWrites != 0 || IsVolumeMapper(mapper));
-  this->Targets->Activate(writesGeometry, this->Peeling);
+  this->Targets->Activate(writesGeometry, this->Peel->IsPeeling());
   if (writesGeometry)
   {
     this->Targets->BlendGeometryTargets(IsVolumeMapper(mapper));
     program->SetUniformi("postfxParallel", this->Targets->IsParallel() ? 1 : 0);
     program->SetUniform2f("postfxDepthTerms", this->Targets->GetDepthTerms());
-    if (program->IsUniformUsed("postfxPeeling"))
-    {
-      // Outside the peel the sampler still needs a 2D texture that is not
-      // drawn into: the second layer's, which the capture does not attach
-      // (Render() activates it around the delegate).
-      vtkTextureObject* read =
-        this->Peeling ? this->Targets->GetViewDepthTexture() : this->SecondViewDepthTexture;
-      program->SetUniformi("postfxPeeling", this->Peeling ? 1 : 0);
-      program->SetUniformi("postfxFirstLayer", read->GetTextureUnit());
-    }
+    this->Peel->SetShaderParameters(program, *this->Targets);
     if (IsVolumeMapper(mapper))
     {
       program->SetUniformf(
@@ -710,12 +621,7 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
   this->FromDepthStage->ReleaseGraphicsResources(w);
-  if (this->PeelPass)
-  {
-    this->PeelPass->ReleaseGraphicsResources(w);
-  }
+  this->Peel->ReleaseGraphicsResources(w);
   this->Targets->ReleaseGraphicsResources(w);
-  vtkPostFXQuad::ReleaseAndDelete(this->SecondViewDepthTexture, w);
-  vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, w);
   this->Valid = false;
 }

@@ -59,9 +59,9 @@
 #include <memory> // For std::unique_ptr
 
 class vtkImageData;
-class vtkOpaquePass;
 class vtkOpenGLRenderWindow;
 class vtkPostFXGBufferFromDepthStage;
+class vtkPostFXGBufferPeel;
 class vtkPostFXGBufferTargets;
 class vtkRenderWindow;
 class vtkTextureObject;
@@ -221,7 +221,7 @@ public:
   vtkGetMacro(NumberOfCaptures, int);
 
   /** Second depth layers peeled so far (SecondViewDepth captures). */
-  vtkGetMacro(NumberOfPeels, int);
+  virtual int GetNumberOfPeels();
 
   /**
    * Region {x, y, width, height} that a pass rendering for state `s` covers in
@@ -260,7 +260,6 @@ protected:
   {
     return (this->Inputs & SecondViewDepth) != 0 && !this->ReconstructGeometryFromDepth;
   }
-  void PeelSecondLayer(const vtkRenderState* fboState);
   bool DelegateUsesDualDepthPeeling() const;
   void RenderDelegate(const vtkRenderState* s);
   bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
@@ -281,15 +280,7 @@ protected:
   // One part per job; their headers are private, hence the pointers.
   std::unique_ptr<vtkPostFXGBufferTargets> Targets;
   std::unique_ptr<vtkPostFXGBufferFromDepthStage> FromDepthStage; // ReconstructGeometryFromDepth
-
-  vtkTextureObject* SecondViewDepthTexture = nullptr; // the peel's color target
-  vtkTextureObject* PeelDepthTexture = nullptr;       // the peel's depth target
-  int PeelDepthFormat = 0;                            // a vtkTextureObject depth format
-  vtkOpaquePass* PeelPass = nullptr;                  // draws the opaque props for the peel
-  bool Peeling = false;                               // the peel is being drawn
-  bool PeelValid = false;                             // the peel target holds a layer
-  int NumberOfPeelTargetCreations = 0;
-  int NumberOfPeels = 0;
+  std::unique_ptr<vtkPostFXGBufferPeel> Peel;                     // the second depth layer
 
 private:
   vtkPostFXGBufferPass(const vtkPostFXGBufferPass&) = delete;

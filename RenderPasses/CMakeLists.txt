@@ -12,8 +12,10 @@ set(private_classes
   vtkPostFXCompositeStage
   vtkPostFXFunctionPass
   vtkPostFXGBufferFromDepthStage
+  vtkPostFXGBufferMeshCapture
   vtkPostFXGBufferPeel
-  vtkPostFXGBufferTargets)
+  vtkPostFXGBufferTargets
+  vtkPostFXGBufferVolumeCapture)
 
 set(private_headers
   vtkPostFXBoundTexture.h

@@ -13,25 +13,18 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
 #include "vtkPostFXGBufferFromDepthStage.h"
+#include "vtkPostFXGBufferMeshCapture.h"
 #include "vtkPostFXGBufferPeel.h"
 #include "vtkPostFXGBufferTargets.h"
+#include "vtkPostFXGBufferVolumeCapture.h"
 #include "vtkPostFXMath.h"
 #include "vtkPostFXOpenGL.h"
 #include "vtkProp.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderer.h"
-#include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-
-#include "vtkOpenGLGPUVolumeRayCastMapper.h"
-#include "vtkPostFXGBufferDepthCodeFS.h"
-#include "vtkPostFXGBufferMeshFS.h"
-#include "vtkPostFXGBufferPeelFS.h"
-#include "vtkPostFXGBufferVolumeExitFS.h"
-#include "vtkPostFXGBufferVolumeRayFS.h"
-#include "vtkVolumeMapper.h"
 
 #include <functional>
 #include <string>
@@ -41,20 +34,6 @@ vtkCxxSetObjectMacro(vtkPostFXGBufferPass, DelegatePass, vtkRenderPass);
 
 namespace
 {
-// Inserted after the mapper's lighting code by PreReplaceShaderValues, filled
-// in by PostReplaceShaderValues once the mapper has declared its variables.
-const char* const GBufferTag = "//PostFX::GBuffer::Impl";
-// Marks a volume shader that PreReplaceShaderValues prepared for the capture.
-const char* const VolumeTag = "//PostFX::GBuffer::Volume";
-// Inserted before the mapper's clipping (early in main, before any lighting)
-// where the second layer is captured; filled in by PostReplaceShaderValues.
-const char* const PeelTag = "//PostFX::GBuffer::Peel";
-
-bool IsVolumeMapper(vtkAbstractMapper* mapper)
-{
-  return vtkOpenGLGPUVolumeRayCastMapper::SafeDownCast(mapper) != nullptr;
-}
-
 // True when another render pass also shapes this prop's shader (e.g.
 // vtkDualDepthPeelingPass during the translucent step): its shader writes its
 // own color outputs, which the geometry writes would overwrite.
@@ -80,6 +59,8 @@ bool SharedWithOtherPasses(vtkProp* prop)
 //------------------------------------------------------------------------------
 vtkPostFXGBufferPass::vtkPostFXGBufferPass()
   : Targets(new vtkPostFXGBufferTargets)
+  , MeshCapture(new vtkPostFXGBufferMeshCapture)
+  , VolumeCapture(new vtkPostFXGBufferVolumeCapture)
   , FromDepthStage(new vtkPostFXGBufferFromDepthStage)
   , Peel(new vtkPostFXGBufferPeel)
 {
@@ -448,55 +429,14 @@ bool vtkPostFXGBufferPass::PreReplaceShaderValues(
   {
     return true;
   }
-  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) &&
-    fragmentShader.find(GBufferTag) == std::string::npos)
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
-    // After lighting, where the mapper has its final view-space normal.
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
-      std::string("//VTK::Light::Impl\n  ") + GBufferTag + "\n", false);
-    if (this->CapturesSecondLayer())
-    {
-      vtkShaderProgram::Substitute(fragmentShader, "//VTK::Clip::Impl",
-        std::string(PeelTag) + "\n  //VTK::Clip::Impl", false);
-    }
+    this->MeshCapture->PreReplaceShaderValues(fragmentShader, this->CapturesSecondLayer());
   }
-  else if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) == std::string::npos)
+  else if (vtkPostFXGBufferVolumeCapture::IsVolumeMapper(mapper))
   {
-    this->InjectVolumeCapture(fragmentShader, mapper);
+    this->VolumeCapture->PreReplaceShaderValues(fragmentShader, mapper);
   }
-  return true;
-}
-
-//------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::InjectVolumeCapture(
-  std::string& fragmentShader, vtkAbstractMapper* mapper)
-{
-  // Only blend modes that composite along the ray have a "first surface".
-  const int blendMode = vtkVolumeMapper::SafeDownCast(mapper)->GetBlendMode();
-  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
-    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
-  {
-    return false; // reported by vtkPostFXSSAOPass, the pass that reads the surface
-  }
-  // The ray-casting template's hooks: inside the sample loop after compositing,
-  // and after the final color is written. Both exist in VTK 9.1's template; a
-  // template without them is left alone.
-  if (fragmentShader.find("//VTK::DepthPass::Impl") == std::string::npos ||
-    fragmentShader.find("//VTK::DepthPass::Exit") == std::string::npos)
-  {
-    return false;
-  }
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
-    std::string("//VTK::Output::Dec\n") + VolumeTag + "\n" + vtkPostFXGBufferDepthCodeFS +
-      "uniform float postfxOpacityThreshold;\n"
-      "bool postfxVolumeHit = false;\n"
-      "float postfxAlphaBefore = 0.0;\n"
-      "vec3 postfxCrossingSample = vec3(0.0);\n",
-    false);
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl",
-    std::string("//VTK::DepthPass::Impl\n") + vtkPostFXGBufferVolumeRayFS, false);
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Exit",
-    std::string("//VTK::DepthPass::Exit\n") + vtkPostFXGBufferVolumeExitFS, false);
   return true;
 }
 
@@ -508,71 +448,14 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(
   {
     return true;
   }
-  const char* const normals = this->CapturesNormals() ? "1" : "0";
-  if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) != std::string::npos &&
-    fragmentShader.find("uniform sampler3D in_volume[1];") == std::string::npos)
+  if (vtkPostFXGBufferVolumeCapture::IsVolumeMapper(mapper))
   {
-    // vtkMultiVolume: several inputs, no single scalar field to take a
-    // gradient of. Undo the capture (the shader still compiles without it).
-    if (!this->WarnedMultiVolume)
-    {
-      vtkWarningMacro("vtkMultiVolume inputs get no ambient occlusion: the G-buffer captures "
-                      "single-input volumes only.");
-      this->WarnedMultiVolume = true;
-    }
-    for (const char* snippet : { vtkPostFXGBufferVolumeRayFS, vtkPostFXGBufferVolumeExitFS })
-    {
-      vtkShaderProgram::Substitute(fragmentShader, snippet, "", false);
-    }
-    vtkShaderProgram::Substitute(
-      fragmentShader, "uniform float postfxOpacityThreshold;", "", false);
-    return true;
+    this->VolumeCapture->PostReplaceShaderValues(fragmentShader, this->CapturesNormals(), this);
   }
-  if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) != std::string::npos)
+  else if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
-    // Bisection needs the template's single-component opacity lookup.
-    const bool singleComponent =
-      fragmentShader.find("float computeOpacity(vec4 scalar)") != std::string::npos &&
-      fragmentShader.find("scalar = vec4(scalar.r);") != std::string::npos;
-    vtkShaderProgram::Substitute(
-      fragmentShader, "POSTFX_BISECT_SURFACE", singleComponent ? "1" : "0");
-    vtkShaderProgram::Substitute(fragmentShader, "POSTFX_CAPTURE_NORMALS", normals);
-    return true;
+    this->MeshCapture->PostReplaceShaderValues(fragmentShader, this->CapturesNormals());
   }
-  if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
-    fragmentShader.find(GBufferTag) == std::string::npos)
-  {
-    return true;
-  }
-
-  const bool hasPosition = fragmentShader.find("vertexVC") != std::string::npos;
-  const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
-  std::string code = vtkPostFXGBufferMeshFS;
-  // Prefer the mapper's own (interpolated, possibly flipped) normal; fall back
-  // to the triangle normal from screen-space derivatives of the position, or
-  // to "unknown" without a position.
-  vtkShaderProgram::Substitute(code, "POSTFX_NORMAL_EXPRESSION",
-    hasNormal ? "normalVCVSOutput"
-              : (hasPosition ? "cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))" : "vec3(0.0)"));
-  vtkShaderProgram::Substitute(
-    code, "POSTFX_POSITION_EXPRESSION", hasPosition ? "vertexVC.xyz" : "vec3(0.0, 0.0, -1.0)");
-  vtkShaderProgram::Substitute(code, "POSTFX_FLIP_TO_VIEWER", hasNormal ? "false" : "true");
-  const char* const depthExpression =
-    hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)";
-  vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION", depthExpression);
-  vtkShaderProgram::Substitute(code, "POSTFX_CAPTURE_NORMALS", normals);
-  const bool peel = fragmentShader.find(PeelTag) != std::string::npos;
-  if (peel)
-  {
-    std::string peelCode = vtkPostFXGBufferPeelFS;
-    vtkShaderProgram::Substitute(peelCode, "POSTFX_DEPTH_EXPRESSION", depthExpression);
-    vtkShaderProgram::Substitute(fragmentShader, PeelTag, peelCode, false);
-  }
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
-    std::string("//VTK::Output::Dec\n") + vtkPostFXGBufferDepthCodeFS +
-      (peel ? "uniform int postfxPeeling;\nuniform sampler2D postfxFirstLayer;\n" : ""),
-    false);
-  vtkShaderProgram::Substitute(fragmentShader, GBufferTag, code, false);
   return true;
 }
 
@@ -586,27 +469,14 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
   {
     return true;
   }
-  // Shaders that write the geometry targets declare postfxParallel.
-  // Translucent geometry is drawn without depth writes: it must not replace
-  // the geometry of the opaque surface behind it either (AO is computed on
-  // opaque surfaces and volumes). Volumes never write depth, and do write
-  // their surface.
-  unsigned char depthWrites = 1;
-  this->Targets->GetFrameBuffer()->GetContext()->GetState()->vtkglGetBooleanv(
-    GL_DEPTH_WRITEMASK, &depthWrites);
-  const bool writesGeometry =
-    program->IsUniformUsed("postfxParallel") && (depthWrites != 0 || IsVolumeMapper(mapper));
-  this->Targets->Activate(writesGeometry, this->Peel->IsPeeling());
-  if (writesGeometry)
+  const bool volume = vtkPostFXGBufferVolumeCapture::IsVolumeMapper(mapper);
+  if (this->MeshCapture->SetShaderParameters(
+        program, volume, *this->Targets, this->Peel->IsPeeling()))
   {
-    this->Targets->BlendGeometryTargets(IsVolumeMapper(mapper));
-    program->SetUniformi("postfxParallel", this->Targets->IsParallel() ? 1 : 0);
-    program->SetUniform2f("postfxDepthTerms", this->Targets->GetDepthTerms());
     this->Peel->SetShaderParameters(program, *this->Targets);
-    if (IsVolumeMapper(mapper))
+    if (volume)
     {
-      program->SetUniformf(
-        "postfxOpacityThreshold", static_cast<float>(this->VolumeOpacityThreshold));
+      vtkPostFXGBufferVolumeCapture::SetShaderParameters(program, this->VolumeOpacityThreshold);
     }
   }
   return true;

@@ -61,8 +61,10 @@
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkPostFXGBufferFromDepthStage;
+class vtkPostFXGBufferMeshCapture;
 class vtkPostFXGBufferPeel;
 class vtkPostFXGBufferTargets;
+class vtkPostFXGBufferVolumeCapture;
 class vtkRenderWindow;
 class vtkTextureObject;
 
@@ -262,7 +264,6 @@ protected:
   }
   bool DelegateUsesDualDepthPeeling() const;
   void RenderDelegate(const vtkRenderState* s);
-  bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
   bool WritesGeometryFromMappers() const
   {
     return this->CapturesGeometry() && !this->ReconstructGeometryFromDepth;
@@ -274,11 +275,12 @@ protected:
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
   bool ReconstructGeometryFromDepth = false;
-  bool WarnedMultiVolume = false;
   int NumberOfCaptures = 0;
 
   // One part per job; their headers are private, hence the pointers.
   std::unique_ptr<vtkPostFXGBufferTargets> Targets;
+  std::unique_ptr<vtkPostFXGBufferMeshCapture> MeshCapture;
+  std::unique_ptr<vtkPostFXGBufferVolumeCapture> VolumeCapture;
   std::unique_ptr<vtkPostFXGBufferFromDepthStage> FromDepthStage; // ReconstructGeometryFromDepth
   std::unique_ptr<vtkPostFXGBufferPeel> Peel;                     // the second depth layer
 

@@ -10,7 +10,12 @@ set(private_classes
   vtkPostFXAOStage
   vtkPostFXBloomStage
   vtkPostFXCompositeStage
-  vtkPostFXFunctionPass)
+  vtkPostFXFunctionPass
+  vtkPostFXGBufferFromDepthStage
+  vtkPostFXGBufferMeshCapture
+  vtkPostFXGBufferPeel
+  vtkPostFXGBufferTargets
+  vtkPostFXGBufferVolumeCapture)
 
 set(private_headers
   vtkPostFXBoundTexture.h

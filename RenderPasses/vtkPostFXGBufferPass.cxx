@@ -2,8 +2,6 @@
 
 #include "vtkCamera.h"
 #include "vtkDualDepthPeelingPass.h"
-#include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkNew.h"
@@ -14,28 +12,19 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
-#include "vtkOpaquePass.h"
-#include "vtkPointData.h"
+#include "vtkPostFXGBufferFromDepthStage.h"
+#include "vtkPostFXGBufferMeshCapture.h"
+#include "vtkPostFXGBufferPeel.h"
+#include "vtkPostFXGBufferTargets.h"
+#include "vtkPostFXGBufferVolumeCapture.h"
+#include "vtkPostFXMath.h"
+#include "vtkPostFXOpenGL.h"
 #include "vtkProp.h"
 #include "vtkRenderState.h"
-#include "vtkRenderer.h"
 #include "vtkRenderStepsPass.h"
-#include "vtkShaderProgram.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtkPostFXOpenGL.h"
-
-#include "vtkOpenGLGPUVolumeRayCastMapper.h"
-#include "vtkPostFXGBufferDepthCodeFS.h"
-#include "vtkPostFXGBufferFromDepthFS.h"
-#include "vtkPostFXGBufferMeshFS.h"
-#include "vtkPostFXGBufferPeelFS.h"
-#include "vtkPostFXGBufferVolumeExitFS.h"
-#include "vtkPostFXGBufferVolumeRayFS.h"
-#include "vtkPostFXMath.h"
-#include "vtkPostFXQuad.h"
-#include "vtkPostFXStageTimer.h"
-#include "vtkVolumeMapper.h"
 
 #include <functional>
 #include <string>
@@ -45,26 +34,6 @@ vtkCxxSetObjectMacro(vtkPostFXGBufferPass, DelegatePass, vtkRenderPass);
 
 namespace
 {
-// Inserted after the mapper's lighting code by PreReplaceShaderValues, filled
-// in by PostReplaceShaderValues once the mapper has declared its variables.
-const char* const GBufferTag = "//PostFX::GBuffer::Impl";
-// Marks a volume shader that PreReplaceShaderValues prepared for the capture.
-const char* const VolumeTag = "//PostFX::GBuffer::Volume";
-// Inserted before the mapper's clipping (early in main, before any lighting)
-// where the second layer is captured; filled in by PostReplaceShaderValues.
-const char* const PeelTag = "//PostFX::GBuffer::Peel";
-
-// Background of the view-depth target: "infinitely far" in each encoding.
-float BackgroundDepthCode(bool parallel)
-{
-  return parallel ? 1e30f : 0.f;
-}
-
-bool IsVolumeMapper(vtkAbstractMapper* mapper)
-{
-  return vtkOpenGLGPUVolumeRayCastMapper::SafeDownCast(mapper) != nullptr;
-}
-
 // True when another render pass also shapes this prop's shader (e.g.
 // vtkDualDepthPeelingPass during the translucent step): its shader writes its
 // own color outputs, which the geometry writes would overwrite.
@@ -85,32 +54,23 @@ bool SharedWithOtherPasses(vtkProp* prop)
   }
   return false;
 }
-
-vtkTextureObject* NewTarget(vtkOpenGLRenderWindow* renWin)
-{
-  vtkTextureObject* tex = vtkTextureObject::New();
-  tex->SetContext(renWin);
-  tex->SetWrapS(vtkTextureObject::ClampToEdge);
-  tex->SetWrapT(vtkTextureObject::ClampToEdge);
-  tex->SetMinificationFilter(vtkTextureObject::Nearest);
-  tex->SetMagnificationFilter(vtkTextureObject::Nearest);
-  return tex;
-}
 }
 
 //------------------------------------------------------------------------------
-vtkPostFXGBufferPass::vtkPostFXGBufferPass() = default;
+vtkPostFXGBufferPass::vtkPostFXGBufferPass()
+  : Targets(new vtkPostFXGBufferTargets)
+  , MeshCapture(new vtkPostFXGBufferMeshCapture)
+  , VolumeCapture(new vtkPostFXGBufferVolumeCapture)
+  , FromDepthStage(new vtkPostFXGBufferFromDepthStage)
+  , Peel(new vtkPostFXGBufferPeel)
+{
+}
 
 //------------------------------------------------------------------------------
 vtkPostFXGBufferPass::~vtkPostFXGBufferPass()
 {
   this->SetDelegatePass(nullptr);
-  if (this->PeelPass)
-  {
-    this->PeelPass->Delete();
-  }
-  if (this->FrameBuffer || this->ColorTexture || this->NormalTexture || this->ViewDepthTexture ||
-    this->DepthTexture || this->SecondViewDepthTexture || this->PeelDepthTexture)
+  if (this->Targets->HoldsGraphicsResources() || this->Peel->HoldsGraphicsResources())
   {
     vtkErrorMacro("vtkPostFXGBufferPass destroyed before ReleaseGraphicsResources() was called.");
   }
@@ -128,7 +88,8 @@ void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "ReconstructGeometryFromDepth: " << (this->ReconstructGeometryFromDepth ? "on" : "off")
      << "\n";
-  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
+  os << indent << "Size: " << this->Targets->GetSize()[0] << " x " << this->Targets->GetSize()[1]
+     << "\n";
   os << indent << "Valid: " << (this->Valid ? "yes" : "no") << "\n";
 }
 
@@ -225,104 +186,12 @@ void vtkPostFXGBufferPass::GetTargetRegion(const vtkRenderState* s, int region[4
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
+void vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
   const int depthFormat = GetDelegateDepthFormat(renWin, this->DelegateUsesDualDepthPeeling());
-  if (this->DepthTexture && depthFormat != this->DepthFormat)
-  {
-    this->FrameBuffer->RemoveDepthAttachment();
-    vtkPostFXQuad::ReleaseAndDelete(this->DepthTexture, renWin);
-  }
-  this->DepthFormat = depthFormat;
-  if (!this->FrameBuffer)
-  {
-    this->FrameBuffer = vtkOpenGLFramebufferObject::New();
-    this->FrameBuffer->SetContext(renWin);
-  }
-  if (!this->ColorTexture)
-  {
-    // RGBA16F, linearly filtered so effects may sample the color between texels.
-    this->ColorTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 4);
-    ++this->NumberOfTargetCreations;
-  }
-  // The geometry targets exist only while their input is captured.
-  if (this->CapturesNormals() && !this->NormalTexture)
-  {
-    // RGBA rather than RGB: RGB16F is not a required color-renderable format.
-    this->NormalTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 4);
-    this->NormalTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->NormalTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    ++this->NumberOfTargetCreations;
-  }
-  else if (!this->CapturesNormals() && this->NormalTexture)
-  {
-    this->FrameBuffer->RemoveColorAttachment(1); // detach before the texture goes
-    vtkPostFXQuad::ReleaseAndDelete(this->NormalTexture, renWin);
-  }
-  if (this->CapturesGeometry() && !this->ViewDepthTexture)
-  {
-    // Linearly filtered: the stored code is affine in screen space on a plane
-    // (see header). 32-bit: the whole point is its precision.
-    this->ViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
-    ++this->NumberOfTargetCreations;
-  }
-  else if (!this->CapturesGeometry() && this->ViewDepthTexture)
-  {
-    this->FrameBuffer->RemoveColorAttachment(2);
-    vtkPostFXQuad::ReleaseAndDelete(this->ViewDepthTexture, renWin);
-  }
-  if (this->CapturesSecondLayer() && !this->SecondViewDepthTexture)
-  {
-    this->SecondViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
-    ++this->NumberOfTargetCreations;
-    this->PeelValid = false;
-  }
-  else if (!this->CapturesSecondLayer() && this->SecondViewDepthTexture)
-  {
-    vtkPostFXQuad::ReleaseAndDelete(this->SecondViewDepthTexture, renWin);
-    vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, renWin);
-  }
-  if (this->PeelDepthTexture && depthFormat != this->PeelDepthFormat)
-  {
-    vtkPostFXQuad::ReleaseAndDelete(this->PeelDepthTexture, renWin);
-  }
-  if (this->CapturesSecondLayer() && !this->PeelDepthTexture)
-  {
-    this->PeelDepthTexture = NewTarget(renWin);
-    this->PeelDepthTexture->AllocateDepth(width, height, depthFormat);
-    this->PeelDepthFormat = depthFormat;
-    ++this->NumberOfTargetCreations;
-  }
-  if (!this->DepthTexture)
-  {
-    this->DepthTexture = NewTarget(renWin);
-    // Linear: on a plane, window depth is affine in screen space, so a filtered
-    // lookup between texel centres is the exact depth of the plane there (the
-    // horizon search relies on it). Readers that want texel values snap to
-    // texel centres, where filtering returns the texel itself.
-    this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    this->DepthTexture->AllocateDepth(width, height, this->DepthFormat);
-    ++this->NumberOfTargetCreations;
-  }
-  if (this->Size[0] != width || this->Size[1] != height)
-  {
-    ++this->NumberOfTargetResizes;
-    this->PeelValid = false; // a resized target's content is gone
-  }
-
-  // Resize() is a no-op when the size did not change.
-  for (vtkTextureObject* tex : { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture,
-         this->DepthTexture, this->SecondViewDepthTexture, this->PeelDepthTexture })
-  {
-    if (tex)
-    {
-      tex->Resize(width, height);
-    }
-  }
-  this->Size[0] = width;
-  this->Size[1] = height;
-  return true;
+  const bool resized = this->Targets->Allocate(
+    renWin, width, height, depthFormat, this->CapturesNormals(), this->CapturesGeometry());
+  this->Peel->Allocate(renWin, width, height, depthFormat, this->CapturesSecondLayer(), resized);
 }
 
 //------------------------------------------------------------------------------
@@ -364,7 +233,7 @@ void vtkPostFXGBufferPass::RenderDelegate(const vtkRenderState* s)
   }
   vtkNew<CloseGeometryTargetsPass> closer;
   closer->Delegate = steps->GetTranslucentPass();
-  closer->Close = [this]() { this->ActivateTargets(false); };
+  closer->Close = [this]() { this->Targets->Activate(false); };
   steps->SetTranslucentPass(closer);
   steps->Render(s);
   steps->SetTranslucentPass(closer->Delegate);
@@ -416,19 +285,18 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   vtkCamera* camera = ren->GetActiveCamera();
   const vtkPostFXMath::Projection projection = vtkPostFXMath::ProjectionFromMatrix(
     camera->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-  this->CurrentParallel = projection.Parallel;
-  this->CurrentDepthTerms[0] = static_cast<float>(projection.DepthA);
-  this->CurrentDepthTerms[1] = static_cast<float>(projection.DepthB);
+  this->Targets->SetProjection(projection.Parallel, projection.DepthA, projection.DepthB);
   vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLFramebufferObject* fbo = this->Targets->GetFrameBuffer();
 
   ostate->PushFramebufferBindings();
-  this->FrameBuffer->Bind();
-  this->AttachTargets();
+  fbo->Bind();
+  this->Targets->Attach();
   // Keeps the FBO's LastSize (what nested passes and VTK's camera pass read)
   // in step with the viewport; a no-op for textures already of this size.
-  this->FrameBuffer->Resize(region[2], region[3]);
+  fbo->Resize(region[2], region[3]);
 
-  if (!this->FrameBuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
+  if (!fbo->CheckFrameBufferStatus(GL_FRAMEBUFFER))
   {
     vtkErrorMacro("The G-buffer framebuffer is incomplete (float render targets unsupported?).");
     ostate->PopFramebufferBindings();
@@ -436,16 +304,16 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   }
 
   // Start from a known state even if the delegate does not clear.
-  this->ClearTargets(region[2], region[3]);
+  this->Targets->Clear(region[2], region[3]);
   // The delegate's own clear (the background) must only touch the color:
   // normal-writing mappers switch to two draw buffers in SetShaderParameters.
-  this->ActivateTargets(false);
+  this->Targets->Activate(false);
 
   // The delegate renders into this FBO: a state carrying it makes VTK's camera
   // pass use the FBO's size and origin instead of the window viewport's.
   vtkRenderState fboState(ren);
   fboState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
-  fboState.SetFrameBuffer(this->FrameBuffer);
+  fboState.SetFrameBuffer(fbo);
 
   if (this->WritesGeometryFromMappers())
   {
@@ -453,20 +321,18 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   }
   if (this->CapturesSecondLayer())
   {
-    this->SecondViewDepthTexture->Activate(); // read by no one: see SetShaderParameters
+    this->Peel->GetSecondViewDepthTexture()->Activate(); // read by no one: see SetShaderParameters
   }
   this->RenderDelegate(&fboState);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   if (this->CapturesSecondLayer())
   {
-    this->SecondViewDepthTexture->Deactivate();
+    this->Peel->GetSecondViewDepthTexture()->Deactivate();
     // Hardware picking draws ids, not geometry; a reader that reuses its
     // result does not need a new layer (the texture keeps the last one).
-    if (!ren->GetSelector() && !(keepPeel && this->PeelValid))
+    if (!ren->GetSelector())
     {
-      this->PeelSecondLayer(&fboState);
-      this->PeelValid = true;
-      ++this->NumberOfPeels;
+      this->Peel->Render(&fboState, *this->Targets, keepPeel);
     }
   }
   if (this->WritesGeometryFromMappers())
@@ -475,10 +341,10 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
   }
   else if (this->CapturesGeometry())
   {
-    this->RebuildGeometryFromDepth(ren, renWin);
+    this->FromDepthStage->Draw(ren, renWin, *this->Targets, this);
   }
 
-  this->ActivateTargets(false);
+  this->Targets->Activate(false);
   ostate->PopFramebufferBindings();
   this->Valid = true;
   ++this->NumberOfCaptures;
@@ -486,211 +352,73 @@ void vtkPostFXGBufferPass::Capture(const vtkRenderState* s, bool keepPeel)
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::PeelSecondLayer(const vtkRenderState* fboState)
-{
-  // The opaque props again into the peel's own view-depth and depth targets
-  // (attachment 2 and the depth are swapped for the pass), while the first
-  // layer's view depth is read (so it is not attached): the mapper shaders
-  // discard what is not behind it (vtkPostFXGBufferPeelFS.glsl), before
-  // their lighting. No shader variant: postfxPeeling is 1 for this pass only.
-  vtkPostFXStageTimer::Scope stage("gbuffer.peel");
-  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
-  this->FrameBuffer->AddColorAttachment(2, this->SecondViewDepthTexture);
-  this->FrameBuffer->AddDepthAttachment(this->PeelDepthTexture);
-  {
-    vtkOpenGLState::ScopedglViewport vsaver(ostate);
-    vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
-    ostate->vtkglDisable(GL_SCISSOR_TEST);
-    ostate->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
-    ostate->vtkglDepthMask(GL_TRUE);
-    this->Peeling = true;
-    this->ActivateTargets(true); // the view depth alone
-    ostate->vtkglClearDepth(1.0);
-    ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
-    const float background[4] = { BackgroundDepthCode(this->CurrentParallel), 0.f, 0.f, 0.f };
-    glClearBufferfv(GL_COLOR, 2, background);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-
-    if (!this->PeelPass)
-    {
-      this->PeelPass = vtkOpaquePass::New();
-    }
-    this->ViewDepthTexture->Activate();
-    this->PeelPass->Render(fboState);
-    this->ViewDepthTexture->Deactivate();
-    this->Peeling = false;
-  }
-  this->FrameBuffer->AddColorAttachment(2, this->ViewDepthTexture);
-  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
-  this->ActivateTargets(false);
-}
-
-//------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::RebuildGeometryFromDepth(
-  vtkOpenGLRenderer* ren, vtkOpenGLRenderWindow* renWin)
-{
-  if (!this->FromDepthQuad)
-  {
-    this->FromDepthQuad.reset(new vtkPostFXQuad);
-  }
-  vtkShaderProgram* program = this->FromDepthQuad->Use(renWin, vtkPostFXGBufferFromDepthFS, this);
-  if (!program)
-  {
-    return; // reported; the geometry stays cleared: no AO, the scene still shows
-  }
-  const vtkPostFXMath::Projection projection = vtkPostFXMath::ProjectionFromMatrix(
-    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-
-  vtkOpenGLState* ostate = renWin->GetState();
-  // The depth is read here: it must not be an attachment at the same time.
-  this->FrameBuffer->RemoveDepthAttachment();
-  const unsigned int closed = GL_NONE;
-  unsigned int buffers[3] = { closed, this->NormalTexture ? GL_COLOR_ATTACHMENT1 : closed,
-    GL_COLOR_ATTACHMENT2 };
-  ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
-  this->DepthTexture->Activate();
-  program->SetUniformi("windowDepth", this->DepthTexture->GetTextureUnit());
-  vtkPostFXQuad::SetGBufferUniforms(program, projection, this->DepthTexture, this->Size);
-  program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
-  program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
-  this->FromDepthQuad->DrawWithoutTests(ostate, this->Size[0], this->Size[1]);
-  this->DepthTexture->Deactivate();
-  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
-}
-
-//------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::AttachTargets()
-{
-  // Attachment i holds target i of the table in the header, or nothing.
-  vtkTextureObject* targets[3] = { this->ColorTexture, this->NormalTexture,
-    this->ViewDepthTexture };
-  for (unsigned int i = 0; i < 3; ++i)
-  {
-    if (targets[i])
-    {
-      this->FrameBuffer->AddColorAttachment(i, targets[i]);
-    }
-    else
-    {
-      this->FrameBuffer->RemoveColorAttachment(i);
-    }
-  }
-  this->FrameBuffer->AddDepthAttachment(this->DepthTexture);
-}
-
-//------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::ReadViewDepth(vtkImageData* image)
 {
-  return this->ReadDepthCodes(this->ViewDepthTexture, "ViewDepth", image);
+  return this->Valid &&
+    this->Targets->ReadDepthCodes(this->Targets->GetViewDepthTexture(), "ViewDepth", image);
 }
 
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferPass::ReadSecondViewDepth(vtkImageData* image)
 {
-  return this->ReadDepthCodes(this->SecondViewDepthTexture, "SecondViewDepth", image);
+  return this->Valid &&
+    this->Targets->ReadDepthCodes(
+      this->Peel->GetSecondViewDepthTexture(), "SecondViewDepth", image);
 }
 
 //------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::ReadDepthCodes(
-  vtkTextureObject* depth, const char* name, vtkImageData* image)
+vtkTextureObject* vtkPostFXGBufferPass::GetColorTexture()
 {
-  if (!image || !depth || !depth->GetContext() || !this->Valid)
-  {
-    return false;
-  }
-  depth->GetContext()->MakeCurrent();
-  image->SetDimensions(this->Size[0], this->Size[1], 1);
-  vtkNew<vtkFloatArray> values;
-  values->SetName(name);
-  values->SetNumberOfTuples(static_cast<vtkIdType>(this->Size[0]) * this->Size[1]);
-  depth->Activate();
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, values->GetPointer(0));
-  depth->Deactivate();
-  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
-  {
-    // Decode as shaders/vtkPostFXGBufferReadFS.glsl does.
-    const float code = values->GetValue(i);
-    const bool background = this->CurrentParallel ? !(code < 1e29f) : !(code > 0.f);
-    values->SetValue(i, background ? 0.f : (this->CurrentParallel ? code : 1.f / code));
-  }
-  if (depth == this->ViewDepthTexture)
-  {
-    image->GetPointData()->SetScalars(values);
-  }
-  else
-  {
-    image->GetPointData()->AddArray(values);
-  }
-  return true;
+  return this->Targets->GetColorTexture();
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::ActivateTargets(bool geometry)
+vtkTextureObject* vtkPostFXGBufferPass::GetNormalTexture()
 {
-  // Always three entries, GL_NONE for the closed ones: VTK 9.1's draw-buffer
-  // cache compares only the first n entries, so shrinking from three buffers
-  // to one is skipped and shaders that do not write the geometry targets
-  // would leave garbage in them (seen with MIP volumes).
-  // A geometry target that is not captured stays closed too.
-  const unsigned int closed = GL_NONE;
-  // The peel writes the (second) view depth alone.
-  unsigned int buffers[3] = { this->Peeling ? closed : GL_COLOR_ATTACHMENT0,
-    geometry && this->NormalTexture && !this->Peeling ? GL_COLOR_ATTACHMENT1 : closed,
-    geometry && this->ViewDepthTexture ? GL_COLOR_ATTACHMENT2 : closed };
-  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
-  ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
-
-  this->BlendGeometryTargets(!geometry);
+  return this->Targets->GetNormalTexture();
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::BlendGeometryTargets(bool blend)
+vtkTextureObject* vtkPostFXGBufferPass::GetViewDepthTexture()
 {
-  // Mesh geometry is written, not blended: VTK keeps blending on for opaque
-  // geometry, and llvmpipe blends as dst + (src - dst) * alpha, which over
-  // the parallel background code (1e30) cancels to 0 in float even at alpha
-  // 1 (measured: every parallel-camera mesh lost its geometry). Blending is
-  // per draw buffer since GL 3.0; the color keeps the global setting, and so
-  // do the geometry targets for volumes (their shaders mask with alpha) and
-  // every pass drawn after the capture.
-  if (!blend)
-  {
-    glDisablei(GL_BLEND, 1);
-    glDisablei(GL_BLEND, 2);
-  }
-  else if (this->FrameBuffer->GetContext()->GetState()->GetEnumState(GL_BLEND))
-  {
-    glEnablei(GL_BLEND, 1);
-    glEnablei(GL_BLEND, 2);
-  }
+  return this->Targets->GetViewDepthTexture();
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXGBufferPass::ClearTargets(int width, int height)
+vtkTextureObject* vtkPostFXGBufferPass::GetDepthTexture()
 {
-  // Black, far depth, "no normal" (zero vector) and a background view depth.
-  vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
-  vtkOpenGLState::ScopedglViewport vsaver(ostate);
-  vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
-  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglViewport(0, 0, width, height);
-  ostate->vtkglDepthMask(GL_TRUE);
-  this->ActivateTargets(true);
-  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
-  ostate->vtkglClearDepth(1.0);
-  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (this->ViewDepthTexture)
-  {
-    const float background[4] = { BackgroundDepthCode(this->CurrentParallel), 0.f, 0.f, 0.f };
-    glClearBufferfv(GL_COLOR, 2, background);
-  }
+  return this->Targets->GetDepthTexture();
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXGBufferPass::GetSecondViewDepthTexture()
+{
+  return this->Peel->GetSecondViewDepthTexture();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::GetSize(int size[2]) const
+{
+  size[0] = this->Targets->GetSize()[0];
+  size[1] = this->Targets->GetSize()[1];
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXGBufferPass::GetNumberOfTargetCreations()
+{
+  return this->Targets->GetNumberOfCreations() + this->Peel->GetNumberOfCreations();
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXGBufferPass::GetNumberOfTargetResizes()
+{
+  return this->Targets->GetNumberOfResizes();
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXGBufferPass::GetNumberOfPeels()
+{
+  return this->Peel->GetNumberOfPeels();
 }
 
 //------------------------------------------------------------------------------
@@ -701,55 +429,14 @@ bool vtkPostFXGBufferPass::PreReplaceShaderValues(
   {
     return true;
   }
-  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) &&
-    fragmentShader.find(GBufferTag) == std::string::npos)
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
-    // After lighting, where the mapper has its final view-space normal.
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
-      std::string("//VTK::Light::Impl\n  ") + GBufferTag + "\n", false);
-    if (this->CapturesSecondLayer())
-    {
-      vtkShaderProgram::Substitute(fragmentShader, "//VTK::Clip::Impl",
-        std::string(PeelTag) + "\n  //VTK::Clip::Impl", false);
-    }
+    this->MeshCapture->PreReplaceShaderValues(fragmentShader, this->CapturesSecondLayer());
   }
-  else if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) == std::string::npos)
+  else if (vtkPostFXGBufferVolumeCapture::IsVolumeMapper(mapper))
   {
-    this->InjectVolumeCapture(fragmentShader, mapper);
+    this->VolumeCapture->PreReplaceShaderValues(fragmentShader, mapper);
   }
-  return true;
-}
-
-//------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::InjectVolumeCapture(
-  std::string& fragmentShader, vtkAbstractMapper* mapper)
-{
-  // Only blend modes that composite along the ray have a "first surface".
-  const int blendMode = vtkVolumeMapper::SafeDownCast(mapper)->GetBlendMode();
-  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
-    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
-  {
-    return false; // reported by vtkPostFXSSAOPass, the pass that reads the surface
-  }
-  // The ray-casting template's hooks: inside the sample loop after compositing,
-  // and after the final color is written. Both exist in VTK 9.1's template; a
-  // template without them is left alone.
-  if (fragmentShader.find("//VTK::DepthPass::Impl") == std::string::npos ||
-    fragmentShader.find("//VTK::DepthPass::Exit") == std::string::npos)
-  {
-    return false;
-  }
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
-    std::string("//VTK::Output::Dec\n") + VolumeTag + "\n" + vtkPostFXGBufferDepthCodeFS +
-      "uniform float postfxOpacityThreshold;\n"
-      "bool postfxVolumeHit = false;\n"
-      "float postfxAlphaBefore = 0.0;\n"
-      "vec3 postfxCrossingSample = vec3(0.0);\n",
-    false);
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl",
-    std::string("//VTK::DepthPass::Impl\n") + vtkPostFXGBufferVolumeRayFS, false);
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Exit",
-    std::string("//VTK::DepthPass::Exit\n") + vtkPostFXGBufferVolumeExitFS, false);
   return true;
 }
 
@@ -761,84 +448,15 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(
   {
     return true;
   }
-  const char* const normals = this->CapturesNormals() ? "1" : "0";
-  if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) != std::string::npos &&
-    fragmentShader.find("uniform sampler3D in_volume[1];") == std::string::npos)
+  if (vtkPostFXGBufferVolumeCapture::IsVolumeMapper(mapper))
   {
-    // vtkMultiVolume: several inputs, no single scalar field to take a
-    // gradient of. Undo the capture (the shader still compiles without it).
-    if (!this->WarnedMultiVolume)
-    {
-      vtkWarningMacro("vtkMultiVolume inputs get no ambient occlusion: the G-buffer captures "
-                      "single-input volumes only.");
-      this->WarnedMultiVolume = true;
-    }
-    for (const char* snippet : { vtkPostFXGBufferVolumeRayFS, vtkPostFXGBufferVolumeExitFS })
-    {
-      vtkShaderProgram::Substitute(fragmentShader, snippet, "", false);
-    }
-    vtkShaderProgram::Substitute(
-      fragmentShader, "uniform float postfxOpacityThreshold;", "", false);
-    return true;
+    this->VolumeCapture->PostReplaceShaderValues(fragmentShader, this->CapturesNormals(), this);
   }
-  if (IsVolumeMapper(mapper) && fragmentShader.find(VolumeTag) != std::string::npos)
+  else if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
-    // Bisection needs the template's single-component opacity lookup.
-    const bool singleComponent =
-      fragmentShader.find("float computeOpacity(vec4 scalar)") != std::string::npos &&
-      fragmentShader.find("scalar = vec4(scalar.r);") != std::string::npos;
-    vtkShaderProgram::Substitute(
-      fragmentShader, "POSTFX_BISECT_SURFACE", singleComponent ? "1" : "0");
-    vtkShaderProgram::Substitute(fragmentShader, "POSTFX_CAPTURE_NORMALS", normals);
-    return true;
+    this->MeshCapture->PostReplaceShaderValues(fragmentShader, this->CapturesNormals());
   }
-  if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
-    fragmentShader.find(GBufferTag) == std::string::npos)
-  {
-    return true;
-  }
-
-  const bool hasPosition = fragmentShader.find("vertexVC") != std::string::npos;
-  const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
-  std::string code = vtkPostFXGBufferMeshFS;
-  // Prefer the mapper's own (interpolated, possibly flipped) normal; fall back
-  // to the triangle normal from screen-space derivatives of the position, or
-  // to "unknown" without a position.
-  vtkShaderProgram::Substitute(code, "POSTFX_NORMAL_EXPRESSION",
-    hasNormal ? "normalVCVSOutput"
-              : (hasPosition ? "cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz))" : "vec3(0.0)"));
-  vtkShaderProgram::Substitute(
-    code, "POSTFX_POSITION_EXPRESSION", hasPosition ? "vertexVC.xyz" : "vec3(0.0, 0.0, -1.0)");
-  vtkShaderProgram::Substitute(code, "POSTFX_FLIP_TO_VIEWER", hasNormal ? "false" : "true");
-  const char* const depthExpression =
-    hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)";
-  vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION", depthExpression);
-  vtkShaderProgram::Substitute(code, "POSTFX_CAPTURE_NORMALS", normals);
-  const bool peel = fragmentShader.find(PeelTag) != std::string::npos;
-  if (peel)
-  {
-    std::string peelCode = vtkPostFXGBufferPeelFS;
-    vtkShaderProgram::Substitute(peelCode, "POSTFX_DEPTH_EXPRESSION", depthExpression);
-    vtkShaderProgram::Substitute(fragmentShader, PeelTag, peelCode, false);
-  }
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::Output::Dec",
-    std::string("//VTK::Output::Dec\n") + vtkPostFXGBufferDepthCodeFS +
-      (peel ? "uniform int postfxPeeling;\nuniform sampler2D postfxFirstLayer;\n" : ""),
-    false);
-  vtkShaderProgram::Substitute(fragmentShader, GBufferTag, code, false);
   return true;
-}
-
-//------------------------------------------------------------------------------
-bool vtkPostFXGBufferPass::IsBoundForDrawing() const
-{
-  if (!this->FrameBuffer || !this->FrameBuffer->GetContext())
-  {
-    return false;
-  }
-  unsigned int binding = 0, buffer = 0;
-  this->FrameBuffer->GetContext()->GetState()->GetCurrentDrawFramebufferState(binding, buffer);
-  return binding == this->FrameBuffer->GetFBOIndex();
 }
 
 //------------------------------------------------------------------------------
@@ -847,38 +465,18 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
 {
   // Other passes (translucency, VTK's own FBOs) may draw with our key set:
   // only touch draw buffers while our FBO is the one being drawn into.
-  if (!this->WritesGeometryFromMappers() || !this->IsBoundForDrawing() || !program)
+  if (!this->WritesGeometryFromMappers() || !this->Targets->IsBoundForDrawing() || !program)
   {
     return true;
   }
-  // Shaders that write the geometry targets declare postfxParallel.
-  // Translucent geometry is drawn without depth writes: it must not replace
-  // the geometry of the opaque surface behind it either (AO is computed on
-  // opaque surfaces and volumes). Volumes never write depth, and do write
-  // their surface.
-  unsigned char depthWrites = 1;
-  this->FrameBuffer->GetContext()->GetState()->vtkglGetBooleanv(GL_DEPTH_WRITEMASK, &depthWrites);
-  const bool writesGeometry =
-    program->IsUniformUsed("postfxParallel") && (depthWrites != 0 || IsVolumeMapper(mapper));
-  this->ActivateTargets(writesGeometry);
-  if (writesGeometry)
+  const bool volume = vtkPostFXGBufferVolumeCapture::IsVolumeMapper(mapper);
+  if (this->MeshCapture->SetShaderParameters(
+        program, volume, *this->Targets, this->Peel->IsPeeling()))
   {
-    this->BlendGeometryTargets(IsVolumeMapper(mapper));
-    program->SetUniformi("postfxParallel", this->CurrentParallel ? 1 : 0);
-    program->SetUniform2f("postfxDepthTerms", this->CurrentDepthTerms);
-    if (program->IsUniformUsed("postfxPeeling"))
+    this->Peel->SetShaderParameters(program, *this->Targets);
+    if (volume)
     {
-      // Outside the peel the sampler still needs a 2D texture that is not
-      // drawn into: the second layer's, which the capture does not attach
-      // (Render() activates it around the delegate).
-      vtkTextureObject* read = this->Peeling ? this->ViewDepthTexture : this->SecondViewDepthTexture;
-      program->SetUniformi("postfxPeeling", this->Peeling ? 1 : 0);
-      program->SetUniformi("postfxFirstLayer", read->GetTextureUnit());
-    }
-    if (IsVolumeMapper(mapper))
-    {
-      program->SetUniformf(
-        "postfxOpacityThreshold", static_cast<float>(this->VolumeOpacityThreshold));
+      vtkPostFXGBufferVolumeCapture::SetShaderParameters(program, this->VolumeOpacityThreshold);
     }
   }
   return true;
@@ -892,20 +490,8 @@ void vtkPostFXGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
-  if (this->FromDepthQuad)
-  {
-    this->FromDepthQuad->ReleaseGraphicsResources(w);
-  }
-  if (this->PeelPass)
-  {
-    this->PeelPass->ReleaseGraphicsResources(w);
-  }
-  vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
-  for (vtkTextureObject** tex : { &this->ColorTexture, &this->NormalTexture,
-         &this->ViewDepthTexture, &this->DepthTexture, &this->SecondViewDepthTexture,
-         &this->PeelDepthTexture })
-  {
-    vtkPostFXQuad::ReleaseAndDelete(*tex, w);
-  }
+  this->FromDepthStage->ReleaseGraphicsResources(w);
+  this->Peel->ReleaseGraphicsResources(w);
+  this->Targets->ReleaseGraphicsResources(w);
   this->Valid = false;
 }

@@ -404,21 +404,15 @@ void vtkPostFXGBufferPass::GetSize(int size[2]) const
 }
 
 //------------------------------------------------------------------------------
-int vtkPostFXGBufferPass::GetNumberOfTargetCreations()
+vtkPostFXStatistics vtkPostFXGBufferPass::GetStatistics()
 {
-  return this->Targets->GetNumberOfCreations() + this->Peel->GetNumberOfCreations();
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXGBufferPass::GetNumberOfTargetResizes()
-{
-  return this->Targets->GetNumberOfResizes();
-}
-
-//------------------------------------------------------------------------------
-int vtkPostFXGBufferPass::GetNumberOfPeels()
-{
-  return this->Peel->GetNumberOfPeels();
+  vtkPostFXStatistics statistics;
+  statistics.Captures = this->NumberOfCaptures;
+  statistics.TargetCreations =
+    this->Targets->GetNumberOfCreations() + this->Peel->GetNumberOfCreations();
+  statistics.TargetResizes = this->Targets->GetNumberOfResizes();
+  statistics.Peels = this->Peel->GetNumberOfPeels();
+  return statistics;
 }
 
 //------------------------------------------------------------------------------

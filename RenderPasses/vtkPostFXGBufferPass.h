@@ -54,6 +54,7 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkOpenGLRenderPass.h"
+#include "vtkPostFXStatistics.h" // For GetStatistics
 #include "vtkTimeStamp.h" // For ShaderStageTime
 
 #include <memory> // For std::unique_ptr
@@ -209,21 +210,12 @@ public:
    */
   void GetSize(int size[2]) const;
 
-  ///@{
   /**
-   * Work done so far, to check that nothing is rebuilt per frame: textures
-   * created (once each, or again after ReleaseGraphicsResources) and size
-   * changes of the targets (once per viewport resize).
+   * The work done so far (vtkPostFXStatistics: captures, one per Render()
+   * that produced a G-buffer; textures created; target resizes; second
+   * depth layers peeled), to check that nothing is rebuilt per frame.
    */
-  virtual int GetNumberOfTargetCreations();
-  virtual int GetNumberOfTargetResizes();
-  ///@}
-
-  /** Successful captures so far (one per Render() that produced a G-buffer). */
-  vtkGetMacro(NumberOfCaptures, int);
-
-  /** Second depth layers peeled so far (SecondViewDepth captures). */
-  virtual int GetNumberOfPeels();
+  vtkPostFXStatistics GetStatistics();
 
   /**
    * Region {x, y, width, height} that a pass rendering for state `s` covers in

@@ -67,7 +67,7 @@ void vtkPostFXPass::SetScenePass(vtkRenderPass* scenePass)
 }
 
 //------------------------------------------------------------------------------
-vtkPostFXStatistics vtkPostFXPass::GetStatistics() const
+vtkPostFXStatistics vtkPostFXPass::GetStatistics()
 {
   vtkPostFXStatistics statistics = this->BloomPass->GetStatistics();
   const vtkPostFXStatistics ao = this->SSAO->GetStatistics();
@@ -76,6 +76,11 @@ vtkPostFXStatistics vtkPostFXPass::GetStatistics() const
   statistics.SkippedOcclusions = ao.SkippedOcclusions;
   statistics.AccumulatedFrames = ao.AccumulatedFrames;
   statistics.ShaderBuilds += ao.ShaderBuilds + this->CompositeStage->GetNumberOfShaderBuilds();
+  const vtkPostFXStatistics capture = this->GBuffer->GetStatistics();
+  statistics.Captures = capture.Captures;
+  statistics.TargetCreations = capture.TargetCreations;
+  statistics.TargetResizes = capture.TargetResizes;
+  statistics.Peels = capture.Peels;
   return statistics;
 }
 

@@ -83,8 +83,8 @@ public:
   void SetScenePass(vtkRenderPass* scenePass);
   ///@}
 
-  /** The work both effects did so far (vtkPostFXStatistics, the two passes' added). */
-  vtkPostFXStatistics GetStatistics() const;
+  /** The work done so far (vtkPostFXStatistics): both effects' and the capture's. */
+  vtkPostFXStatistics GetStatistics();
 
   /**
    * The G-buffer the frame is captured into (for read-back, tests, and

@@ -2,8 +2,9 @@
  * @class   vtkPostFXStatistics
  * @brief   The work the PostFX passes did so far: the read-out for tests, benchmarks and tuning.
  *
- * GetStatistics() of vtkPostFXSSAOPass, vtkPostFXBloomPass and vtkPostFXPass
- * (which adds both of its effects) fills the fields it knows; the others stay 0.
+ * GetStatistics() of vtkPostFXSSAOPass, vtkPostFXBloomPass, vtkPostFXGBufferPass
+ * and vtkPostFXPass (which adds its effects and its capture) fills the fields
+ * it knows; the others stay 0.
  * Counts grow from the pass's creation. Bloom's query answers arrive without
  * stalling, a frame or more late: vtkPostFXBloomPass::CollectStatistics()
  * waits for the last one. Not wrapped.
@@ -37,6 +38,16 @@ struct vtkPostFXStatistics
   int FusedFrames = 0;
   /** Bloom: the last frame's luminance bound (infinity where it could not tell). */
   double LastLuminanceBound = 0.0;
+
+  ///@{
+  /** Capture: G-buffers captured, textures created (once each, or again after
+   * ReleaseGraphicsResources), target size changes (once per viewport
+   * resize), second depth layers peeled. */
+  int Captures = 0;
+  int TargetCreations = 0;
+  int TargetResizes = 0;
+  int Peels = 0;
+  ///@}
 
   /** Shader programs built; grows only when a compile-time choice changes. */
   int ShaderBuilds = 0;

@@ -65,8 +65,8 @@ int TestBloomFusedIntoAO(int, char*[])
   };
   // One capture per frame, fused or not; the effect passes capture nothing.
   auto oneCapturePerFrame = [&]() {
-    return postfx->GetGBuffer()->GetNumberOfCaptures() == frames &&
-      bloom->GetGBuffer()->GetNumberOfCaptures() == 0 && ao->GetGBuffer()->GetNumberOfCaptures() == 0;
+    return postfx->GetGBuffer()->GetStatistics().Captures == frames &&
+      bloom->GetGBuffer()->GetStatistics().Captures == 0 && ao->GetGBuffer()->GetStatistics().Captures == 0;
   };
 
   // Unfused: the reference picture.

@@ -221,7 +221,7 @@ int TestBloomLuminanceBound(int, char*[])
     };
     auto aoCaptures = [](vtkRenderPass* pass) {
       auto* postfx = vtkPostFXPass::SafeDownCast(pass);
-      return postfx ? postfx->GetGBuffer()->GetNumberOfCaptures() : 0;
+      return postfx ? postfx->GetGBuffer()->GetStatistics().Captures : 0;
     };
     vtkPostFXBloomPass* bloom = nullptr;
     vtkSmartPointer<vtkRenderPass> pass = makePass(bloom);
@@ -234,13 +234,13 @@ int TestBloomLuminanceBound(int, char*[])
     vtkSmartPointer<vtkImageData> dark = PostFXTest::ReadWindow(window);
     std::cout << chain << ": bound " << bloom->GetStatistics().LastLuminanceBound << ", dark frames "
               << bloom->GetStatistics().FramesDarkByBound << ", bloom captures "
-              << bloom->GetGBuffer()->GetNumberOfCaptures() << ", AO captures "
+              << bloom->GetGBuffer()->GetStatistics().Captures << ", AO captures "
               << aoCaptures(pass) << ", tests " << bloom->GetStatistics().CountedChains << "\n";
     ok &= PostFXTest::Check(bloom->GetStatistics().LastLuminanceBound > 1.0 &&
         bloom->GetStatistics().LastLuminanceBound < 5.0,
       chain + ": the default scene's bound lies between 1 and 5");
     ok &= PostFXTest::Check(bloom->GetStatistics().FramesDarkByBound == 2, chain + ": both frames dark");
-    ok &= PostFXTest::Check(bloom->GetGBuffer()->GetNumberOfCaptures() == 0 &&
+    ok &= PostFXTest::Check(bloom->GetGBuffer()->GetStatistics().Captures == 0 &&
         aoCaptures(pass) == (overAO ? 2 : 0) && bloom->GetStatistics().CountedChains == 0 &&
         bloom->GetStatistics().FusedFrames == 0,
       chain + ": no capture but the AO's, no test, no fused chain");

@@ -85,8 +85,8 @@ int TestGBufferInputs(int, char*[])
   renderer->SetPass(postfx);
   window->Render();
   ok &= HasTargets(postfx->GetGBuffer(), all, "vtkPostFXPass's one G-buffer");
-  ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetGBuffer()->GetNumberOfCaptures() == 0 &&
-      postfx->GetBloomPass()->GetGBuffer()->GetNumberOfCaptures() == 0,
+  ok &= PostFXTest::Check(postfx->GetSSAOPass()->GetGBuffer()->GetStatistics().Captures == 0 &&
+      postfx->GetBloomPass()->GetGBuffer()->GetStatistics().Captures == 0,
     "under vtkPostFXPass the effect passes capture nothing");
   renderer->SetPass(nullptr);
   postfx->ReleaseGraphicsResources(window);
@@ -121,11 +121,11 @@ int TestGBufferInputs(int, char*[])
   ok &= HasTargets(ao->GetGBuffer(), all, "Crytek's G-buffer");
   vtkNew<vtkImageData> first, again;
   ao->ReadOcclusion(first);
-  const int created = ao->GetGBuffer()->GetNumberOfTargetCreations();
+  const int created = ao->GetGBuffer()->GetStatistics().TargetCreations;
   ao->SetMethodToDepthOnly();
   window->Render();
   ok &= HasTargets(ao->GetGBuffer(), depth, "DepthOnly's G-buffer after Crytek");
-  ok &= PostFXTest::Check(ao->GetGBuffer()->GetNumberOfTargetCreations() == created,
+  ok &= PostFXTest::Check(ao->GetGBuffer()->GetStatistics().TargetCreations == created,
     "dropping the normals creates nothing");
   ao->SetMethodToCrytek();
   window->Render();

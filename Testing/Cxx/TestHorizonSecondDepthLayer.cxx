@@ -140,21 +140,21 @@ int TestHorizonSecondDepthLayer(int, char*[])
       "the first layer is the same with the peel");
 
     vtkPostFXGBufferPass* gbuffer = ao->GetGBuffer();
-    const int peels = gbuffer->GetNumberOfPeels();
+    const int peels = gbuffer->GetStatistics().Peels;
     const int reused = ao->GetStatistics().ReusedOcclusions;
     view.Window->Render();
-    ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels &&
+    ok &= PostFXTest::Check(gbuffer->GetStatistics().Peels == peels &&
         ao->GetStatistics().ReusedOcclusions == reused + 1,
       "an unchanged frame reuses the occlusion and peels nothing");
     camera->Azimuth(1.0);
     view.Window->Render();
-    ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels + 1, "a moved camera peels again");
+    ok &= PostFXTest::Check(gbuffer->GetStatistics().Peels == peels + 1, "a moved camera peels again");
     camera->Azimuth(-1.0);
     view.Window->Render();
     ao->ReuseUnchangedOcclusionOff();
     view.Window->Render();
     view.Window->Render();
-    ok &= PostFXTest::Check(gbuffer->GetNumberOfPeels() == peels + 4,
+    ok &= PostFXTest::Check(gbuffer->GetStatistics().Peels == peels + 4,
       "without reuse, every frame peels");
     ao->ReuseUnchangedOcclusionOn();
 

@@ -34,10 +34,10 @@ int TestNothingRebuiltPerFrame(int, char*[])
   };
   auto counts = [&]() {
     return Counts{ ao->GetStatistics().ShaderBuilds, bloom->GetStatistics().ShaderBuilds,
-      ao->GetGBuffer()->GetNumberOfTargetCreations() +
-        bloom->GetGBuffer()->GetNumberOfTargetCreations(),
-      ao->GetGBuffer()->GetNumberOfTargetResizes(),
-      bloom->GetGBuffer()->GetNumberOfTargetCreations() };
+      ao->GetGBuffer()->GetStatistics().TargetCreations +
+        bloom->GetGBuffer()->GetStatistics().TargetCreations,
+      ao->GetGBuffer()->GetStatistics().TargetResizes,
+      bloom->GetGBuffer()->GetStatistics().TargetCreations };
   };
   auto print = [](const char* when, const Counts& c) {
     std::cout << when << ": AO shaders " << c.AOBuilds << ", bloom shaders " << c.BloomBuilds

@@ -71,7 +71,7 @@ bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height
   const std::string& label, double& seconds, double& brightness)
 {
   window->SetSize(width, height);
-  const int bloomCaptures = chain.Bloom->GetGBuffer()->GetNumberOfCaptures();
+  const int bloomCaptures = chain.Bloom->GetGBuffer()->GetStatistics().Captures;
   const double start = Seconds();
   window->Render();
   window->WaitForCompletion();
@@ -85,7 +85,7 @@ bool RenderAndCheck(vtkRenderWindow* window, Chain& chain, int width, int height
     aoSize[0] == width && aoSize[1] == height, label + ": AO G-buffer follows the window");
   // After a frame with nothing bright the MipChain bloom does not capture (by
   // design): its targets are then only checked on the frames it captured.
-  const bool bloomCaptured = chain.Bloom->GetGBuffer()->GetNumberOfCaptures() > bloomCaptures;
+  const bool bloomCaptured = chain.Bloom->GetGBuffer()->GetStatistics().Captures > bloomCaptures;
   ok &= PostFXTest::Check(!bloomCaptured || (bloomSize[0] == width && bloomSize[1] == height),
     label + ": bloom G-buffer follows the window");
 
@@ -162,7 +162,7 @@ bool ResizeStorm(vtkRenderWindow* window, Chain& chain)
     ++frame;
   }
   std::printf("resize storm: %d frames in %.2f s, %d AO target resizes, darkest frame %.3f\n",
-    frame, Seconds() - start, chain.Scene.AO->GetGBuffer()->GetNumberOfTargetResizes(), darkest);
+    frame, Seconds() - start, chain.Scene.AO->GetGBuffer()->GetStatistics().TargetResizes, darkest);
   return ok;
 }
 }

@@ -88,9 +88,8 @@ bool vtkPostFXGBufferTargets::Allocate(vtkOpenGLRenderWindow* renWin, int width,
   {
     this->DepthTexture = NewDepthTexture(renWin);
     // Linear: on a plane, window depth is affine in screen space, so a filtered
-    // lookup between texel centres is the exact depth of the plane there (the
-    // horizon search relies on it). Readers that want texel values snap to
-    // texel centres, where filtering returns the texel itself.
+    // lookup between texel centres is the plane's depth; at texel centres
+    // filtering returns the texel itself.
     this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
     this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
     this->DepthTexture->AllocateDepth(width, height, this->DepthFormat);

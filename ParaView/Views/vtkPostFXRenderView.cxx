@@ -54,24 +54,60 @@ T Checked(vtkObject* self, const char* property, T value, T lo, T hi, T current)
   }
 
 vtkPostFXViewSetter(PostFXAmbientOcclusion, int, 0, 1);
-vtkPostFXViewSetter(PostFXAOMethod, int, vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::Horizon);
-vtkPostFXViewSetter(PostFXAOQuality, int, vtkPostFXSSAOPass::Low, vtkPostFXSSAOPass::Ultra);
 vtkPostFXViewSetter(PostFXAORadius, double, 0.0, 1e30);
-vtkPostFXViewSetter(PostFXAOIntensity, double, 0.0, 100.0);
-vtkPostFXViewSetter(PostFXBloom, int, 0, 1);
-vtkPostFXViewSetter(PostFXBloomThreshold, double, 0.0, 1e6);
-vtkPostFXViewSetter(PostFXBloomStrength, double, 0.0, 100.0);
+
+// Forwarded to the pass that holds the setting (as vtkPVRenderView forwards
+// tone mapping): checked as above, then set there; read back from there.
+#define vtkPostFXViewForward(name, type, lo, hi, holder, setting)                                 \
+  void vtkPostFXRenderView::Set##name(type value)                                                  \
+  {                                                                                                \
+    const type current = this->Get##name();                                                        \
+    const type checked = Checked<type>(this, #name, value, lo, hi, current);                       \
+    if (checked != current)                                                                        \
+    {                                                                                              \
+      this->PostFXPass->GetPostFX()->holder->Set##setting(checked);                               \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  type vtkPostFXRenderView::Get##name()                                                            \
+  {                                                                                                \
+    return static_cast<type>(this->PostFXPass->GetPostFX()->holder->Get##setting());             \
+  }
+
+vtkPostFXViewForward(PostFXAOMethod, int, vtkPostFXSSAOPass::Crytek, vtkPostFXSSAOPass::Horizon,
+  GetSSAOPass(), Method);
+vtkPostFXViewForward(PostFXAOQuality, int, vtkPostFXSSAOPass::Low, vtkPostFXSSAOPass::Ultra,
+  GetSSAOPass(), Quality);
+vtkPostFXViewForward(PostFXAOIntensity, double, 0.0, 100.0, GetSSAOPass(), Intensity);
+vtkPostFXViewForward(PostFXBloomThreshold, double, 0.0, 1e6, GetBloomPass(), Threshold);
+vtkPostFXViewForward(PostFXBloomStrength, double, 0.0, 100.0, GetBloomPass(), Strength);
+
+//------------------------------------------------------------------------------
+void vtkPostFXRenderView::SetPostFXBloom(int enabled)
+{
+  const int current = this->GetPostFXBloom();
+  const int checked = Checked<int>(this, "PostFXBloom", enabled, 0, 1, current);
+  if (checked != current)
+  {
+    this->PostFXPass->GetPostFX()->SetBloom(checked != 0);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXRenderView::GetPostFXBloom()
+{
+  return this->PostFXPass->GetPostFX()->GetBloom() ? 1 : 0;
+}
 
 //------------------------------------------------------------------------------
 vtkPostFXRenderView::vtkPostFXRenderView()
 {
   this->PostFXPass = vtkPostFXParaViewPass::New();
-  // The passes' own defaults are the view's, except AO's method (Horizon).
+  // The passes' own defaults are the view's, except AO's method and bloom.
   vtkPostFXPass* fx = this->PostFXPass->GetPostFX();
-  this->PostFXAOQuality = fx->GetSSAOPass()->GetQuality();
-  this->PostFXAOIntensity = fx->GetSSAOPass()->GetIntensity();
-  this->PostFXBloomThreshold = fx->GetBloomPass()->GetThreshold();
-  this->PostFXBloomStrength = fx->GetBloomPass()->GetStrength();
+  fx->GetSSAOPass()->SetMethodToHorizon();
+  fx->BloomOff();
   if (this->SynchronizedRenderers)
   {
     // The image-processing slot runs once, on the composited image; the
@@ -138,7 +174,6 @@ void vtkPostFXRenderView::UpdatePostFX()
     ao = false;
   }
   fx->SetAmbientOcclusion(ao);
-  fx->SetBloom(this->PostFXBloom != 0);
 
   this->EffectiveAORadius = this->PostFXAORadius;
   if (this->EffectiveAORadius <= 0.0)
@@ -148,14 +183,7 @@ void vtkPostFXRenderView::UpdatePostFX()
       ? AutomaticRadiusFraction * this->GeometryBounds.GetDiagonalLength()
       : 1.0;
   }
-  vtkPostFXSSAOPass* ssao = fx->GetSSAOPass();
-  ssao->SetMethod(this->PostFXAOMethod);
-  ssao->SetQuality(this->PostFXAOQuality);
-  ssao->SetRadius(this->EffectiveAORadius);
-  ssao->SetIntensity(this->PostFXAOIntensity);
-  vtkPostFXBloomPass* bloom = fx->GetBloomPass();
-  bloom->SetThreshold(this->PostFXBloomThreshold);
-  bloom->SetStrength(this->PostFXBloomStrength);
+  fx->GetSSAOPass()->SetRadius(this->EffectiveAORadius);
 }
 
 //------------------------------------------------------------------------------
@@ -212,13 +240,13 @@ void vtkPostFXRenderView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PostFXAmbientOcclusion: " << this->PostFXAmbientOcclusion << "\n";
-  os << indent << "PostFXAOMethod: " << vtkPostFXSSAOPass::GetMethodName(this->PostFXAOMethod)
+  os << indent << "PostFXAOMethod: " << vtkPostFXSSAOPass::GetMethodName(this->GetPostFXAOMethod())
      << "\n";
-  os << indent << "PostFXAOQuality: " << this->PostFXAOQuality << "\n";
+  os << indent << "PostFXAOQuality: " << this->GetPostFXAOQuality() << "\n";
   os << indent << "PostFXAORadius: " << this->PostFXAORadius << " (in use "
      << this->EffectiveAORadius << ")\n";
-  os << indent << "PostFXAOIntensity: " << this->PostFXAOIntensity << "\n";
-  os << indent << "PostFXBloom: " << this->PostFXBloom << "\n";
-  os << indent << "PostFXBloomThreshold: " << this->PostFXBloomThreshold << "\n";
-  os << indent << "PostFXBloomStrength: " << this->PostFXBloomStrength << "\n";
+  os << indent << "PostFXAOIntensity: " << this->GetPostFXAOIntensity() << "\n";
+  os << indent << "PostFXBloom: " << this->GetPostFXBloom() << "\n";
+  os << indent << "PostFXBloomThreshold: " << this->GetPostFXBloomThreshold() << "\n";
+  os << indent << "PostFXBloomStrength: " << this->GetPostFXBloomStrength() << "\n";
 }

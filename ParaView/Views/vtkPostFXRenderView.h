@@ -60,7 +60,7 @@ public:
    * 3 Horizon (default). Clamped to [0, 3].
    */
   void SetPostFXAOMethod(int method);
-  vtkGetMacro(PostFXAOMethod, int);
+  int GetPostFXAOMethod();
   ///@}
 
   ///@{
@@ -69,7 +69,7 @@ public:
    * 3 Ultra (Hemisphere and Horizon). Clamped to [0, 3].
    */
   void SetPostFXAOQuality(int quality);
-  vtkGetMacro(PostFXAOQuality, int);
+  int GetPostFXAOQuality();
   ///@}
 
   ///@{
@@ -87,13 +87,13 @@ public:
   ///@{
   /** AO strength, vtkPostFXSSAOPass::SetIntensity: default 1, clamped to [0, 100]. */
   void SetPostFXAOIntensity(double intensity);
-  vtkGetMacro(PostFXAOIntensity, double);
+  double GetPostFXAOIntensity();
   ///@}
 
   ///@{
   /** Bloom on (1) or off (0, default). */
   void SetPostFXBloom(int enabled);
-  vtkGetMacro(PostFXBloom, int);
+  int GetPostFXBloom();
   ///@}
 
   ///@{
@@ -102,13 +102,13 @@ public:
    * default 1, clamped to [0, 1e6].
    */
   void SetPostFXBloomThreshold(double threshold);
-  vtkGetMacro(PostFXBloomThreshold, double);
+  double GetPostFXBloomThreshold();
   ///@}
 
   ///@{
   /** Bloom strength, vtkPostFXBloomPass::SetStrength: clamped to [0, 100]. */
   void SetPostFXBloomStrength(double strength);
-  vtkGetMacro(PostFXBloomStrength, double);
+  double GetPostFXBloomStrength();
   ///@}
 
   /** Recorded too (vtkPVRenderView has no getter): FXAA needs a flat background. */
@@ -128,7 +128,7 @@ protected:
 
   void Render(bool interactive, bool skip_rendering) override;
 
-  /** Hand this view's settings to the passes, for the frame about to render. */
+  /** Apply what depends on the frame: AO under ordered compositing, the automatic radius. */
   void UpdatePostFX();
 
   /** The scene capture's background handling and whether FXAA can apply. */
@@ -137,14 +137,9 @@ protected:
   /** Release the pass's GL objects (ParaView does not). */
   void ReleasePostFX();
 
-  int PostFXAmbientOcclusion = 1;
-  int PostFXAOMethod = 3;
-  int PostFXAOQuality = 2;
-  double PostFXAORadius = 0.0;
-  double PostFXAOIntensity = 1.0;
-  int PostFXBloom = 0;
-  double PostFXBloomThreshold = 1.0;
-  double PostFXBloomStrength = 1.0;
+  // The other settings are forwarded to the passes, which hold them.
+  int PostFXAmbientOcclusion = 1; // off while ParaView composites in order (UpdatePostFX)
+  double PostFXAORadius = 0.0;    // 0: automatic (UpdatePostFX)
   double EffectiveAORadius = 0.0;
   bool WarnedNoDepth = false;
   bool FXAAApplicable = false;

@@ -68,7 +68,7 @@ endforeach ()
 
 vtk_module_add_module(PostFX::RenderPasses
   CLASSES         ${classes}
-  HEADERS         vtkPostFXStatistics.h
+  HEADERS         vtkPostFXSettingRule.h vtkPostFXStatistics.h
   NOWRAP_CLASSES  ${nowrap_classes}
   PRIVATE_CLASSES ${private_classes}
   SOURCES         ${shader_sources}

@@ -41,21 +41,21 @@
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkImageProcessingPass.h"
 
-#include <cmath> // For std::isnan
+#include "vtkPostFXSettingRule.h" // For vtkPostFXSetClampMacro
 
 /**
- * vtkSetClampMacro plus the PostFX rule for NaN (see above): vtkSetClampMacro
+ * vtkSetClampMacro with the PostFX rule (vtkPostFXSettingRule.h): vtkSetClampMacro
  * alone would store NaN, since every comparison with NaN is false.
  */
 #define vtkPostFXSetClampMacro(name, type, min, max)                                               \
   virtual void Set##name(type _arg)                                                                \
   {                                                                                                \
-    if (std::isnan(_arg))                                                                          \
+    if (vtkPostFXSettingRule::Ignores(_arg))                                                       \
     {                                                                                              \
       this->IgnoreNotANumber("Set" #name, this->name);                                             \
       return;                                                                                      \
     }                                                                                              \
-    const type clamped = _arg < min ? min : (_arg > max ? max : _arg);                             \
+    const type clamped = vtkPostFXSettingRule::Apply<type>(_arg, min, max, this->name);            \
     if (this->name != clamped)                                                                     \
     {                                                                                              \
       this->name = clamped;                                                                        \

@@ -54,7 +54,8 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkOpenGLRenderPass.h"
-#include "vtkPostFXStatistics.h" // For GetStatistics
+#include "vtkPostFXSettingRule.h" // For SetVolumeOpacityThreshold
+#include "vtkPostFXStatistics.h"  // For GetStatistics
 #include "vtkTimeStamp.h" // For ShaderStageTime
 
 #include <memory> // For std::unique_ptr
@@ -122,14 +123,12 @@ public:
    */
   virtual void SetVolumeOpacityThreshold(double threshold)
   {
-    if (threshold == threshold) // not NaN
+    threshold =
+      vtkPostFXSettingRule::Apply(threshold, 0.01, 0.99, this->VolumeOpacityThreshold);
+    if (threshold != this->VolumeOpacityThreshold)
     {
-      threshold = threshold < 0.01 ? 0.01 : (threshold > 0.99 ? 0.99 : threshold);
-      if (threshold != this->VolumeOpacityThreshold)
-      {
-        this->VolumeOpacityThreshold = threshold;
-        this->Modified();
-      }
+      this->VolumeOpacityThreshold = threshold;
+      this->Modified();
     }
   }
   vtkGetMacro(VolumeOpacityThreshold, double);

@@ -9,6 +9,7 @@
 #include "vtkPostFXParaViewPass.h"
 #include "vtkPostFXPass.h"
 #include "vtkPostFXSSAOPass.h"
+#include "vtkPostFXSettingRule.h"
 #include "vtkProcessModule.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -20,24 +21,22 @@ vtkStandardNewMacro(vtkPostFXRenderView);
 namespace
 {
 
-// The value a setter stores: `value` clamped to [lo, hi], with a warning when
-// it had to be clamped. NaN keeps `current`, with a warning.
+// The value a setter stores, by the passes' rule (vtkPostFXSettingRule.h),
+// with a warning for NaN and for a clamped value: GUI users see what happened.
 template <class T>
 T Checked(vtkObject* self, const char* property, T value, T lo, T hi, T current)
 {
-  if (std::isnan(static_cast<double>(value)))
+  const T stored = vtkPostFXSettingRule::Apply(value, lo, hi, current);
+  if (vtkPostFXSettingRule::Ignores(value))
   {
     vtkWarningWithObjectMacro(self, << property << ": NaN ignored, keeps " << current << ".");
-    return current;
   }
-  if (value < lo || value > hi)
+  else if (stored != value)
   {
-    const T clamped = value < lo ? lo : hi;
     vtkWarningWithObjectMacro(self, << property << " = " << value << " is outside [" << lo << ", "
-                                    << hi << "]: clamped to " << clamped << ".");
-    return clamped;
+                                    << hi << "]: clamped to " << stored << ".");
   }
-  return value;
+  return stored;
 }
 }
 

@@ -11,13 +11,18 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIndent.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
 
 // Embree 3 or 4, whichever CMake found (POSTFX_EMBREE_MAJOR): the include
 // folder and the context argument of the ray queries differ (TraceRay below).
@@ -33,6 +38,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -291,6 +297,43 @@ inline int CountOccludingRays(RTCScene scene, const dvec3& start, const dvec3& n
     hits += ray.tfar < 0.0f; // Embree sets tfar to -inf when something is hit
   }
   return hits;
+}
+
+/** The output's arrays as raw pointers, which the tracing threads write. */
+struct OcclusionOutput
+{
+  float* Occlusion;
+  unsigned char* Covered;
+};
+
+/** Both filters' output: "Occlusion" (float scalars) and "Covered", 0 where not traced. */
+inline OcclusionOutput AllocateOcclusionOutput(vtkImageData* output, const int extent[6])
+{
+  output->SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]);
+  output->AllocateScalars(VTK_FLOAT, 1);
+  auto* occlusion = vtkFloatArray::SafeDownCast(output->GetPointData()->GetScalars());
+  occlusion->SetName("Occlusion");
+  occlusion->FillValue(0.0f);
+  vtkNew<vtkUnsignedCharArray> covered;
+  covered->SetName("Covered");
+  covered->SetNumberOfTuples(output->GetNumberOfPoints());
+  covered->FillValue(0);
+  output->GetPointData()->AddArray(covered);
+  return { occlusion->GetPointer(0), covered->GetPointer(0) };
+}
+
+/** PrintSelf's line for an object setting, "(none)" rather than a null address. */
+inline void PrintObject(std::ostream& os, vtkIndent indent, const char* name, vtkObject* object)
+{
+  os << indent << name << ": ";
+  if (object)
+  {
+    os << object << "\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
 }
 }
 

@@ -7,14 +7,12 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDemandDrivenPipeline.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPropCollection.h"
@@ -25,7 +23,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTriangleFilter.h"
-#include "vtkUnsignedCharArray.h"
 
 #include "vtkPostFXAOTracing.h"
 
@@ -283,18 +280,7 @@ int vtkPostFXReferenceAO::RequestData(
   outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   const int width = extent[1] - extent[0] + 1;
   const int height = extent[3] - extent[2] + 1;
-  const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
-
-  output->SetExtent(extent);
-  output->AllocateScalars(VTK_FLOAT, 1);
-  auto* occlusion = vtkFloatArray::SafeDownCast(output->GetPointData()->GetScalars());
-  occlusion->SetName("Occlusion");
-  occlusion->FillValue(0.0f);
-  vtkNew<vtkUnsignedCharArray> covered;
-  covered->SetName("Covered");
-  covered->SetNumberOfTuples(pixels);
-  covered->FillValue(0);
-  output->GetPointData()->AddArray(covered);
+  const OcclusionOutput values = AllocateOcclusionOutput(output, extent);
 
   vtkRenderer* renderer = this->Renderer;
   if (!renderer || !renderer->IsActiveCameraCreated())
@@ -353,8 +339,6 @@ int vtkPostFXReferenceAO::RequestData(
 
   // Chunks of rows, traced in parallel pixel by pixel; progress and abort are
   // handled here, on the calling thread, between chunks.
-  float* occlusionValues = occlusion->GetPointer(0);
-  unsigned char* coveredValues = covered->GetPointer(0);
   const int rowsPerChunk = 16;
   for (int row = 0; row < height && !this->GetAbortExecute(); row += rowsPerChunk)
   {
@@ -363,7 +347,7 @@ int vtkPostFXReferenceAO::RequestData(
       [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType pixel = begin; pixel < end; ++pixel)
         {
-          tracer.Trace(pixel, occlusionValues[pixel], coveredValues[pixel]);
+          tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]);
         }
       });
     this->UpdateProgress(static_cast<double>(endRow) / height);
@@ -375,15 +359,7 @@ int vtkPostFXReferenceAO::RequestData(
 void vtkPostFXReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Renderer: ";
-  if (this->Renderer)
-  {
-    os << this->Renderer << "\n";
-  }
-  else
-  {
-    os << "(none)\n";
-  }
+  PrintObject(os, indent, "Renderer", this->Renderer);
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1]
      << (this->ImageSize[0] == 0 && this->ImageSize[1] == 0 ? " (the viewport's size)\n" : "\n");
   os << indent << "Radius: " << this->Radius << "\n";

@@ -2,7 +2,6 @@
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -11,7 +10,6 @@
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkUnsignedCharArray.h"
 
 #include "vtkPostFXAOTracing.h"
 
@@ -101,16 +99,8 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
     return 0;
   }
   const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
-  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
-  output->AllocateScalars(VTK_FLOAT, 1);
-  auto* occlusion = vtkFloatArray::SafeDownCast(output->GetPointData()->GetScalars());
-  occlusion->SetName("Occlusion");
-  occlusion->FillValue(0.0f);
-  vtkNew<vtkUnsignedCharArray> covered;
-  covered->SetName("Covered");
-  covered->SetNumberOfTuples(pixels);
-  covered->FillValue(0);
-  output->GetPointData()->AddArray(covered);
+  const int extent[6] = { 0, width - 1, 0, height - 1, 0, 0 };
+  const OcclusionOutput values = AllocateOcclusionOutput(output, extent);
 
   ViewRays rays;
   rays.Width = width;
@@ -237,8 +227,6 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
   const int count = this->RaysPerPixel;
   const unsigned int seed = this->Seed;
   RTCScene scene = bvh.Get();
-  float* occlusionValues = occlusion->GetPointer(0);
-  unsigned char* coveredValues = covered->GetPointer(0);
   vtkSMPTools::For(0, pixels, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType pixel = begin; pixel < end; ++pixel)
     {
@@ -247,7 +235,7 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
       {
         continue; // no depth, or no normal: not covered
       }
-      coveredValues[pixel] = 1;
+      values.Covered[pixel] = 1;
       if (radius <= 0.0)
       {
         continue;
@@ -256,7 +244,7 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
       const double epsilon = 1e-4 * radius + 0x1.0p-20 * scale[pixel];
       const int hits =
         CountOccludingRays(scene, position[pixel] + epsilon * n, n, radius, count, seed, pixel);
-      occlusionValues[pixel] = static_cast<float>(static_cast<double>(hits) / count);
+      values.Occlusion[pixel] = static_cast<float>(static_cast<double>(hits) / count);
     }
   });
   return 1;
@@ -266,15 +254,7 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
 void vtkPostFXScreenSpaceReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Camera: ";
-  if (this->Camera)
-  {
-    os << this->Camera << "\n";
-  }
-  else
-  {
-    os << "(none)\n";
-  }
+  PrintObject(os, indent, "Camera", this->Camera);
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Thickness: " << this->Thickness << "\n";
   os << indent << "RaysPerPixel: " << this->RaysPerPixel << "\n";

@@ -1,6 +1,8 @@
 // vtkPostFXReferenceAO against closed forms (docs/algorithms.md, "Reference
 // ambient occlusion"): planes, the base of a wall, an inside corner, with
 // binomial Monte Carlo bounds; plus determinism, progress and bad input.
+#include "PostFXAOImage.h"
+
 #include "vtkActor.h"
 #include "vtkAssembly.h"
 #include "vtkCallbackCommand.h"
@@ -141,43 +143,18 @@ void LookDown(vtkCamera* camera, double x, double y, double halfHeight)
   camera->SetClippingRange(1.0, 20.0);
 }
 
-struct AOImage
-{
-  int Width = 0;
-  int Height = 0;
-  std::vector<float> Occlusion;
-  std::vector<unsigned char> Covered;
-  float AO(int i, int j) const { return this->Occlusion[static_cast<size_t>(j) * this->Width + i]; }
-  bool IsCovered(int i, int j) const
-  {
-    return this->Covered[static_cast<size_t>(j) * this->Width + i] != 0;
-  }
-};
+using PostFXUnit::AOImage;
 
 AOImage Trace(vtkPostFXReferenceAO* ao)
 {
-  AOImage image;
   if (!ao->GetExecutive()->Update())
   {
     ADD_FAILURE() << "the update failed";
-    return image;
+    return AOImage();
   }
   vtkImageData* output = ao->GetOutput();
-  int dims[3];
-  output->GetDimensions(dims);
-  image.Width = dims[0];
-  image.Height = dims[1];
-  auto* occlusion = vtkFloatArray::SafeDownCast(output->GetPointData()->GetArray("Occlusion"));
-  auto* covered = vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("Covered"));
-  EXPECT_NE(occlusion, nullptr);
-  EXPECT_NE(covered, nullptr);
-  EXPECT_EQ(output->GetPointData()->GetScalars(), occlusion);
-  if (occlusion && covered)
-  {
-    image.Occlusion.assign(occlusion->GetPointer(0), occlusion->GetPointer(0) + dims[0] * dims[1]);
-    image.Covered.assign(covered->GetPointer(0), covered->GetPointer(0) + dims[0] * dims[1]);
-  }
-  return image;
+  EXPECT_EQ(output->GetPointData()->GetScalars(), output->GetPointData()->GetArray("Occlusion"));
+  return PostFXUnit::ReadAOImage(output);
 }
 
 // ---- Closed forms (derived in docs/algorithms.md) --------------------------

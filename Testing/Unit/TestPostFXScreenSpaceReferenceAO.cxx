@@ -10,6 +10,8 @@
 // The G-buffers are synthesized on the CPU: each pixel's ray is cast against
 // the scene's rectangles (no OpenGL), giving the view depth and normal a
 // G-buffer holds.
+#include "PostFXAOImage.h"
+
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -156,36 +158,8 @@ struct Scene
   }
 };
 
-struct AOImage
-{
-  int Width = 0, Height = 0;
-  std::vector<float> AO;
-  std::vector<unsigned char> Covered;
-  float At(int i, int j) const { return this->AO[static_cast<size_t>(j) * this->Width + i]; }
-  bool IsCovered(int i, int j) const
-  {
-    return this->Covered[static_cast<size_t>(j) * this->Width + i] != 0;
-  }
-};
-
-AOImage Read(vtkImageData* output)
-{
-  AOImage image;
-  int dims[3];
-  output->GetDimensions(dims);
-  image.Width = dims[0];
-  image.Height = dims[1];
-  auto* ao = vtkFloatArray::SafeDownCast(output->GetPointData()->GetArray("Occlusion"));
-  auto* covered = vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("Covered"));
-  EXPECT_NE(ao, nullptr);
-  EXPECT_NE(covered, nullptr);
-  if (ao && covered)
-  {
-    image.AO.assign(ao->GetPointer(0), ao->GetPointer(0) + dims[0] * dims[1]);
-    image.Covered.assign(covered->GetPointer(0), covered->GetPointer(0) + dims[0] * dims[1]);
-  }
-  return image;
-}
+using PostFXUnit::AOImage;
+using PostFXUnit::ReadAOImage;
 
 AOImage ScreenSpace(
   Scene& scene, int w, int h, double radius, int rays, double thickness = VTK_DOUBLE_MAX)
@@ -197,7 +171,7 @@ AOImage ScreenSpace(
   oracle->SetRadius(radius);
   oracle->SetRaysPerPixel(rays);
   EXPECT_TRUE(oracle->GetExecutive()->Update());
-  return Read(oracle->GetOutput());
+  return ReadAOImage(oracle->GetOutput());
 }
 
 AOImage RayTraced(Scene& scene, int w, int h, double radius, int rays)
@@ -208,7 +182,7 @@ AOImage RayTraced(Scene& scene, int w, int h, double radius, int rays)
   reference->SetRadius(radius);
   reference->SetRaysPerPixel(rays);
   EXPECT_TRUE(reference->GetExecutive()->Update());
-  return Read(reference->GetOutput());
+  return ReadAOImage(reference->GetOutput());
 }
 
 // AO on a floor at distance d from an infinite wall, radius r (docs/algorithms.md).
@@ -290,10 +264,10 @@ TEST_P(VisibleWall, MatchesClosedFormAndReference)
   };
   int count = 0;
   const double rmsClosedForm =
-    RMS([&](int i, int j) { return oracle.At(i, j) - WallAO(distance(j), ObliqueWall::Radius); },
+    RMS([&](int i, int j) { return oracle.AO(i, j) - WallAO(distance(j), ObliqueWall::Radius); },
       compared, w, h, count);
   const double rmsReference =
-    RMS([&](int i, int j) { return oracle.At(i, j) - reference.At(i, j); }, compared, w, h, count);
+    RMS([&](int i, int j) { return oracle.AO(i, j) - reference.AO(i, j); }, compared, w, h, count);
   double bias = 0.0;
   for (int j = 0; j < h; ++j)
   {
@@ -301,7 +275,7 @@ TEST_P(VisibleWall, MatchesClosedFormAndReference)
     {
       if (compared(i, j))
       {
-        bias += (oracle.At(i, j) - WallAO(distance(j), ObliqueWall::Radius)) / count;
+        bias += (oracle.AO(i, j) - WallAO(distance(j), ObliqueWall::Radius)) / count;
       }
     }
   }
@@ -357,6 +331,29 @@ struct FloatingBox
     const double d = std::hypot(dx, dy);
     return d > 0.03 && d < 0.5;
   }
+  // The sum and the largest of an image's AO over the pixels Beside() the box.
+  struct Floor
+  {
+    double Sum = 0.0, Max = 0.0;
+    int Count = 0;
+  };
+  static Floor FloorBeside(const AOImage& image)
+  {
+    Floor floor;
+    for (int j = 0; j < Size; ++j)
+    {
+      for (int i = 0; i < Size; ++i)
+      {
+        if (Beside(i, j))
+        {
+          floor.Sum += image.AO(i, j);
+          floor.Max = std::max(floor.Max, static_cast<double>(image.AO(i, j)));
+          ++floor.Count;
+        }
+      }
+    }
+    return floor;
+  }
 };
 
 // The occluders hidden: a box floating above the floor, seen from straight
@@ -376,22 +373,11 @@ TEST(PostFXScreenSpaceReferenceAO, HiddenOccluderMakesItLighter)
   const AOImage heightField = ScreenSpace(s, size, size, radius, rays);
   const AOImage reference = RayTraced(s, size, size, radius, rays);
   // Floor pixels within half a radius of the box's footprint.
-  double oracleSum = 0.0, referenceSum = 0.0, oracleMax = 0.0, heightFieldSum = 0.0;
-  int count = 0;
-  for (int j = 0; j < size; ++j)
-  {
-    for (int i = 0; i < size; ++i)
-    {
-      if (FloatingBox::Beside(i, j))
-      {
-        oracleSum += oracle.At(i, j);
-        referenceSum += reference.At(i, j);
-        heightFieldSum += heightField.At(i, j);
-        oracleMax = std::max(oracleMax, static_cast<double>(oracle.At(i, j)));
-        ++count;
-      }
-    }
-  }
+  const FloatingBox::Floor floor = FloatingBox::FloorBeside(oracle);
+  const double oracleSum = floor.Sum, oracleMax = floor.Max;
+  const double referenceSum = FloatingBox::FloorBeside(reference).Sum;
+  const double heightFieldSum = FloatingBox::FloorBeside(heightField).Sum;
+  const int count = floor.Count;
   std::cout << count << " floor pixels beside the box: mean AO screen-space limit "
             << oracleSum / count << " (max " << oracleMax << "), ray-traced "
             << referenceSum / count << ", as a height field " << heightFieldSum / count << "\n";
@@ -411,7 +397,7 @@ TEST(PostFXScreenSpaceReferenceAO, HiddenOccluderMakesItLighter)
       if (std::abs(x) < 0.45 && std::abs(y) < 0.45)
       {
         topDifference = std::max(
-          topDifference, static_cast<double>(std::abs(oracle.At(i, j) - reference.At(i, j))));
+          topDifference, static_cast<double>(std::abs(oracle.AO(i, j) - reference.AO(i, j))));
         ++top;
       }
     }
@@ -440,7 +426,7 @@ TEST(PostFXScreenSpaceReferenceAO, PlaneIsUnoccluded)
     for (int i = 0; i < 48; ++i)
     {
       covered += oracle.IsCovered(i, j);
-      most = std::max(most, oracle.At(i, j));
+      most = std::max(most, oracle.AO(i, j));
     }
   }
   EXPECT_GT(covered, 48 * 10);
@@ -510,24 +496,14 @@ TEST(PostFXScreenSpaceReferenceAO, SecondLayerRecoversHiddenBox)
   oracle->SetRadius(radius);
   oracle->SetRaysPerPixel(rays);
   ASSERT_TRUE(oracle->GetExecutive()->Update());
-  const AOImage twoLayers = Read(oracle->GetOutput());
+  const AOImage twoLayers = ReadAOImage(oracle->GetOutput());
   const AOImage heightField = ScreenSpace(s, size, size, radius, rays);
   const AOImage reference = RayTraced(s, size, size, radius, rays);
-  double twoLayerSum = 0.0, referenceSum = 0.0, heightFieldSum = 0.0;
-  int count = 0;
-  for (int j = 0; j < size; ++j)
-  {
-    for (int i = 0; i < size; ++i)
-    {
-      if (FloatingBox::Beside(i, j))
-      {
-        twoLayerSum += twoLayers.At(i, j);
-        referenceSum += reference.At(i, j);
-        heightFieldSum += heightField.At(i, j);
-        ++count;
-      }
-    }
-  }
+  const FloatingBox::Floor floor = FloatingBox::FloorBeside(twoLayers);
+  const double twoLayerSum = floor.Sum;
+  const double referenceSum = FloatingBox::FloorBeside(reference).Sum;
+  const double heightFieldSum = FloatingBox::FloorBeside(heightField).Sum;
+  const int count = floor.Count;
   std::cout << count << " floor pixels beside the box: mean AO over two layers "
             << twoLayerSum / count << ", ray-traced " << referenceSum / count
             << ", as a height field " << heightFieldSum / count << "\n";

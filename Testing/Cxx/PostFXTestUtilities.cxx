@@ -125,6 +125,27 @@ Statistics Measure(vtkImageData* image, int x0, int y0, int x1, int y1)
   return stats;
 }
 
+bool CheckOcclusionValues(vtkImageData* occlusion, vtkImageData* covered)
+{
+  int dims[3];
+  occlusion->GetDimensions(dims);
+  const Statistics all = Measure(occlusion, 0, 0, dims[0] - 1, dims[1] - 1);
+  const bool inRange =
+    Check(all.NonFinite == 0 && all.Min >= 0.0 && all.Max <= 1.0, "finite occlusion in [0, 1]");
+  vtkDataArray* mask = covered->GetPointData()->GetScalars();
+  vtkDataArray* values = occlusion->GetPointData()->GetScalars();
+  const vtkIdType pixels = std::min(occlusion->GetNumberOfPoints(), covered->GetNumberOfPoints());
+  double background = 0.0;
+  for (vtkIdType i = 0; i < pixels; ++i)
+  {
+    if (mask->GetComponent(i, 0) == 0)
+    {
+      background = std::max(background, values->GetComponent(i, 0));
+    }
+  }
+  return Check(background == 0.0, "no occlusion on the background") && inRange;
+}
+
 vtkSmartPointer<vtkImageData> ReadWindow(vtkRenderWindow* window)
 {
   const int* size = window->GetSize();

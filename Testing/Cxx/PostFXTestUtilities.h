@@ -51,6 +51,9 @@ struct Statistics
 };
 Statistics Measure(vtkImageData* image, int x0, int y0, int x1, int y1);
 
+/** Occlusion finite and in [0, 1], and 0 on the background (where `covered` is 0). */
+bool CheckOcclusionValues(vtkImageData* occlusion, vtkImageData* covered);
+
 /** The window's RGBA pixels as floats in [0, 1] (what the user sees). */
 vtkSmartPointer<vtkImageData> ReadWindow(vtkRenderWindow* window);
 

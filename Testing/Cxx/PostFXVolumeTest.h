@@ -57,6 +57,17 @@ struct VolumeImageTest
     return RunImageTest(argc, argv, renderer, top);
   }
 };
+
+// Most volume images set only the data, the preset and which way is up.
+inline int RunVolumeImageTest(
+  int argc, char* argv[], const std::string& data, const std::string& preset, int upSign)
+{
+  VolumeImageTest test;
+  test.Data = data;
+  test.Preset = preset;
+  test.UpSign = upSign;
+  return test.Run(argc, argv);
+}
 }
 
 #endif

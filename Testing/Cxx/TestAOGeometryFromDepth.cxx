@@ -70,24 +70,6 @@ double LargestRelativeDepthDifference(vtkImageData* mappers, vtkImageData* rebui
   }
   return largest;
 }
-
-bool CheckOcclusion(vtkImageData* occlusion, vtkImageData* covered)
-{
-  const PostFXTest::Statistics all = PostFXTest::Measure(occlusion, 0, 0, Width - 1, Height - 1);
-  bool ok = PostFXTest::Check(
-    all.NonFinite == 0 && all.Min >= 0.0 && all.Max <= 1.0, "finite occlusion in [0, 1]");
-  vtkDataArray* mask = covered->GetPointData()->GetScalars();
-  vtkDataArray* values = occlusion->GetPointData()->GetScalars();
-  double background = 0.0;
-  for (vtkIdType i = 0; i < Width * Height; ++i)
-  {
-    if (mask->GetComponent(i, 0) == 0)
-    {
-      background = std::max(background, values->GetComponent(i, 0));
-    }
-  }
-  return ok && PostFXTest::Check(background == 0.0, "no occlusion on the background");
-}
 }
 
 int TestAOGeometryFromDepth(int, char*[])
@@ -124,7 +106,7 @@ int TestAOGeometryFromDepth(int, char*[])
       scene.Window->Render();
       vtkNew<vtkImageData> occlusion;
       ok &= PostFXTest::Check(scene.AO->ReadOcclusion(occlusion), "occlusion read back");
-      ok &= CheckOcclusion(occlusion, scene.Reference.Covered);
+      ok &= PostFXTest::CheckOcclusionValues(occlusion, scene.Reference.Covered);
       rmse[rebuild] =
         PostFXTest::MaskedRMSE(occlusion, scene.Reference.Occlusion, scene.Reference.Covered);
     }

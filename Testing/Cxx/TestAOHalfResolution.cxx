@@ -115,20 +115,7 @@ Result Measure(vtkRenderWindow* window, vtkPostFXSSAOPass* ao, vtkImageData* ref
   int dims[3];
   occlusion->GetDimensions(dims);
   r.Valid &= PostFXTest::Check(dims[0] == Width && dims[1] == Height, "the viewport's size");
-  const PostFXTest::Statistics all = PostFXTest::Measure(occlusion, 0, 0, Width - 1, Height - 1);
-  r.Valid &= PostFXTest::Check(
-    all.NonFinite == 0 && all.Min >= 0.0 && all.Max <= 1.0, "finite occlusion in [0, 1]");
-  vtkDataArray* covered = mask->GetPointData()->GetScalars();
-  vtkDataArray* values = occlusion->GetPointData()->GetScalars();
-  double background = 0.0;
-  for (vtkIdType i = 0; i < Width * Height; ++i)
-  {
-    if (covered->GetComponent(i, 0) == 0)
-    {
-      background = std::max(background, values->GetComponent(i, 0));
-    }
-  }
-  r.Valid &= PostFXTest::Check(background == 0.0, "no occlusion on the background");
+  r.Valid &= PostFXTest::CheckOcclusionValues(occlusion, mask);
   r.RMSE = PostFXTest::MaskedRMSE(occlusion, reference, mask);
   r.SilhouetteRMSE = PostFXTest::MaskedRMSE(occlusion, reference, silhouettes);
   return r;

@@ -4,9 +4,5 @@
 
 int TestVolumeCTHeadBone(int argc, char* argv[])
 {
-  PostFXTest::VolumeImageTest test;
-  test.Data = "volumes/headsq/quarter.1";
-  test.Preset = "bone";
-  test.UpSign = -1;
-  return test.Run(argc, argv);
+  return PostFXTest::RunVolumeImageTest(argc, argv, "volumes/headsq/quarter.1", "bone", -1);
 }

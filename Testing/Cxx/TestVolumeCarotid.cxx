@@ -4,9 +4,5 @@
 
 int TestVolumeCarotid(int argc, char* argv[])
 {
-  PostFXTest::VolumeImageTest test;
-  test.Data = "volumes/carotid.vtk";
-  test.Preset = "bone";
-  test.UpSign = 1;
-  return test.Run(argc, argv);
+  return PostFXTest::RunVolumeImageTest(argc, argv, "volumes/carotid.vtk", "bone", 1);
 }

@@ -4,9 +4,5 @@
 
 int TestVolumeMRHeadSkin(int argc, char* argv[])
 {
-  PostFXTest::VolumeImageTest test;
-  test.Data = "volumes/HeadMRVolume.mhd";
-  test.Preset = "skin";
-  test.UpSign = 1;
-  return test.Run(argc, argv);
+  return PostFXTest::RunVolumeImageTest(argc, argv, "volumes/HeadMRVolume.mhd", "skin", 1);
 }

@@ -1,36 +1,20 @@
 """PostFX from Python: build the chain, render the crease scene offscreen, read
 the occlusion back and check that the crease is darker than the open floor."""
+import os
 import sys
 
 from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkFiltersSources import vtkPlaneSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
-                                         vtkRenderer)
 
 from postfx import vtkPostFXBloomPass, vtkPostFXSSAOPass
 
-
-def plane(origin, point1, point2):
-    source = vtkPlaneSource()
-    source.SetOrigin(origin)
-    source.SetPoint1(point1)
-    source.SetPoint2(point2)
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(source.GetOutputPort())
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    return actor
+# The scene is the pip tests' too; only vtk's modules are imported from there.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "pip"))
+from crease_scene import crease_renderer, floor_and_crease, render_offscreen  # noqa: E402
 
 
 def main():
-    renderer = vtkRenderer()
-    renderer.AddActor(plane((-5, 0, -5), (5, 0, -5), (-5, 0, 5)))
-    renderer.AddActor(plane((-5, 0, -2), (5, 0, -2), (-5, 6, -2)))
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0, 4, 8)
-    camera.SetFocalPoint(0, 0, -2)
-    renderer.ResetCameraClippingRange()
+    renderer = crease_renderer()
 
     steps = vtkRenderStepsPass()
     ao = vtkPostFXSSAOPass()
@@ -41,23 +25,13 @@ def main():
     bloom.SetDelegatePass(ao)
     renderer.SetPass(bloom)
 
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.SetSize(200, 200)
-    window.AddRenderer(renderer)
-    window.Render()
+    window = render_offscreen(renderer)
 
     occlusion = vtkImageData()
     if not ao.ReadOcclusion(occlusion):
         print("FAILED: no occlusion read back")
         return 1
-    values = occlusion.GetPointData().GetScalars()
-    width = occlusion.GetDimensions()[0]
-    row_mean = [sum(values.GetValue(y * width + x) for x in range(60, 140)) / 80.0
-                for y in range(200)]
-    open_floor = sum(row_mean[5:25]) / 20.0
-    darkest = max(row_mean)
+    open_floor, darkest = floor_and_crease(occlusion)
     print(f"open floor {open_floor:.4f}, most occluded row {darkest:.4f}")
     renderer.SetPass(None)
     bloom.ReleaseGraphicsResources(window)

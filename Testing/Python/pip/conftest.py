@@ -36,6 +36,15 @@ def meshes():
     ]
 
 
+def grid_plotter(window_size):
+    """An offscreen 2x2 plotter, one of meshes() on the ground in each subplot."""
+    pl = pyvista_module().Plotter(shape=(2, 2), off_screen=True, window_size=window_size)
+    for i, mesh in enumerate(meshes()):
+        pl.subplot(i // 2, i % 2)
+        ground_scene(pl, mesh)
+    return pl
+
+
 def screenshot(plotter):
     """Render now and read the window back as float RGB, row 0 at the top."""
     plotter.render()

@@ -6,11 +6,11 @@ import sysconfig
 import postfx
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL backend)
 from vtkmodules.vtkCommonCore import vtkVersion
-from vtkmodules.vtkFiltersSources import vtkPlaneSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
-                                         vtkRenderer)
+from vtkmodules.vtkRenderingCore import vtkRenderer
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+
+from crease_scene import crease_renderer, floor_and_crease, render_offscreen
 
 
 def test_installed_from_the_wheel():
@@ -42,46 +42,19 @@ def test_one_vtk_runtime():
     assert reference.GetRenderer() is renderer
 
 
-def plane(origin, point1, point2):
-    source = vtkPlaneSource()
-    source.SetOrigin(origin)
-    source.SetPoint1(point1)
-    source.SetPoint2(point2)
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(source.GetOutputPort())
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    return actor
-
-
 def test_render_occludes_the_crease():
     """A floor meeting a wall: the crease is occluded, the open floor is not."""
-    renderer = vtkRenderer()
-    renderer.AddActor(plane((-5, 0, -5), (5, 0, -5), (-5, 0, 5)))
-    renderer.AddActor(plane((-5, 0, -2), (5, 0, -2), (-5, 6, -2)))
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0, 4, 8)
-    camera.SetFocalPoint(0, 0, -2)
-    renderer.ResetCameraClippingRange()
+    renderer = crease_renderer()
     chain = postfx.vtkPostFXPass()
     chain.BloomOff()
     chain.GetSSAOPass().SetRadius(1.0)
     renderer.SetPass(chain)
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.SetSize(200, 200)
-    window.AddRenderer(renderer)
-    window.Render()
+    window = render_offscreen(renderer)
     occlusion = vtkImageData()
     assert chain.GetSSAOPass().ReadOcclusion(occlusion)
-    values = occlusion.GetPointData().GetScalars()
-    width = occlusion.GetDimensions()[0]
-    rows = [sum(values.GetValue(y * width + x) for x in range(60, 140)) / 80.0
-            for y in range(200)]
-    open_floor = sum(rows[5:25]) / 20.0
-    print("open floor %.4f, most occluded row %.4f" % (open_floor, max(rows)))
-    assert open_floor < 0.01 and max(rows) > 0.05
+    open_floor, darkest = floor_and_crease(occlusion)
+    print("open floor %.4f, most occluded row %.4f" % (open_floor, darkest))
+    assert open_floor < 0.01 and darkest > 0.05
     renderer.SetPass(None)
     chain.ReleaseGraphicsResources(window)
     window.Finalize()

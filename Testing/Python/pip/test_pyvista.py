@@ -8,7 +8,8 @@ import pytest
 pv = pytest.importorskip("pyvista")
 from postfx.pyvista import RADIUS_FRACTION, disable_postfx, enable_postfx, visible_diagonal  # noqa: E402
 
-from conftest import compare_with_baseline, ground_scene, meshes, screenshot  # noqa: E402
+from conftest import (compare_with_baseline, grid_plotter, ground_scene, meshes,  # noqa: E402
+                      screenshot)
 
 # RMS difference to a baseline, in 8-bit levels: llvmpipe is deterministic,
 # this leaves room for another Mesa's rounding, not for a lost effect.
@@ -33,10 +34,7 @@ def single():
 
 @pytest.fixture
 def grid():
-    pl = pv.Plotter(shape=(2, 2), off_screen=True, window_size=(600, 600))
-    for i, mesh in enumerate(meshes()):
-        pl.subplot(i // 2, i % 2)
-        ground_scene(pl, mesh)
+    pl = grid_plotter((600, 600))
     yield pl
     pl.close()
 

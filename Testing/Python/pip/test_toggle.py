@@ -6,7 +6,7 @@ import pytest
 pv = pytest.importorskip("pyvista")
 from postfx.pyvista import disable_postfx, enable_postfx  # noqa: E402
 
-from conftest import ground_scene, meshes, screenshot  # noqa: E402
+from conftest import grid_plotter, screenshot  # noqa: E402
 
 CYCLES = 100
 
@@ -42,10 +42,7 @@ def toggle(name, plotter, gl_objects, enable, disable):
 
 @pytest.fixture
 def grid():
-    pl = pv.Plotter(shape=(2, 2), off_screen=True, window_size=(300, 300))
-    for i, mesh in enumerate(meshes()):
-        pl.subplot(i // 2, i % 2)
-        ground_scene(pl, mesh)
+    pl = grid_plotter((300, 300))
     yield pl
     pl.close()
 

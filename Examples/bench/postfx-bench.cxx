@@ -56,6 +56,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 
 namespace
 {
@@ -82,6 +83,28 @@ int Usage(const std::string& problem)
   std::cerr << "postfx-bench: " << problem << "\n" << UsageText;
   return 2;
 }
+
+// The setting a flag without a value turns on, or nullptr.
+bool PostFXBench::Settings::*Switch(const std::string& flag)
+{
+  using Settings = PostFXBench::Settings;
+  static const std::pair<const char*, bool Settings::*> switches[] = {
+    { "--quick", &Settings::Quick },
+    { "--images", &Settings::Images },
+    { "--effects-only", &Settings::EffectsOnly },
+    { "--progressive-only", &Settings::ProgressiveOnly },
+    { "--profile", &Settings::Profile },
+    { "--preset-search", &Settings::PresetSearch },
+  };
+  for (const auto& entry : switches)
+  {
+    if (flag == entry.first)
+    {
+      return entry.second;
+    }
+  }
+  return nullptr;
+}
 }
 
 int main(int argc, char* argv[])
@@ -104,29 +127,9 @@ int main(int argc, char* argv[])
       }
       return 0;
     }
-    else if (flag == "--quick")
+    else if (bool PostFXBench::Settings::*on = Switch(flag))
     {
-      settings.Quick = true;
-    }
-    else if (flag == "--images")
-    {
-      settings.Images = true;
-    }
-    else if (flag == "--effects-only")
-    {
-      settings.EffectsOnly = true;
-    }
-    else if (flag == "--progressive-only")
-    {
-      settings.ProgressiveOnly = true;
-    }
-    else if (flag == "--profile")
-    {
-      settings.Profile = true;
-    }
-    else if (flag == "--preset-search")
-    {
-      settings.PresetSearch = true;
+      settings.*on = true;
     }
     else if (flag == "--methods" && i + 1 < argc)
     {

@@ -19,9 +19,11 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -30,6 +32,59 @@ std::string Lower(std::string text)
   std::transform(text.begin(), text.end(), text.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
+}
+
+// A named preset's points, at fractions of the scalar range: (fraction, opacity), (fraction, RGB).
+struct TransferFunctionPreset
+{
+  const char* Name;
+  const char* Base; // a preset whose points come first, or nullptr
+  std::vector<std::array<double, 2>> Opacity;
+  std::vector<std::array<double, 4>> Color;
+};
+
+const TransferFunctionPreset* FindPreset(const std::string& name)
+{
+  static const TransferFunctionPreset presets[] = {
+    { "ramp", nullptr, { { 0.1, 0.0 }, { 1.0, 0.8 } },
+      { { 0.1, 0.55, 0.45, 0.40 }, { 0.5, 0.85, 0.75, 0.65 }, { 1.0, 1.00, 0.98, 0.94 } } },
+    { "skin", nullptr, { { 0.08, 0.0 }, { 0.14, 0.6 }, { 1.0, 0.8 } },
+      { { 0.08, 0.80, 0.55, 0.45 }, { 0.3, 0.95, 0.78, 0.66 }, { 1.0, 1.00, 0.95, 0.90 } } },
+    // Dense material is left transparent, for a mesh inside it.
+    { "soft", nullptr, { { 0.08, 0.0 }, { 0.14, 0.08 }, { 0.28, 0.08 }, { 0.30, 0.0 } },
+      { { 0.08, 0.80, 0.55, 0.45 }, { 0.3, 0.95, 0.78, 0.66 } } },
+    { "bone", nullptr, { { 0.28, 0.0 }, { 0.34, 0.9 }, { 1.0, 1.0 } },
+      { { 0.28, 0.75, 0.62, 0.48 }, { 0.40, 0.95, 0.90, 0.80 }, { 1.0, 1.0, 1.0, 1.0 } } },
+    // Bone's surface dimmed, for a bright dense band that blooms.
+    { "glow", "bone", {},
+      { { 0.34, 0.45, 0.25, 0.12 }, { 0.45, 1.0, 0.55, 0.20 }, { 0.60, 1.0, 1.0, 1.0 } } },
+  };
+  for (const TransferFunctionPreset& preset : presets)
+  {
+    if (name == preset.Name)
+    {
+      return &preset;
+    }
+  }
+  return nullptr;
+}
+
+void AddPresetPoints(const TransferFunctionPreset& preset, const double range[2],
+  vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color)
+{
+  if (preset.Base)
+  {
+    AddPresetPoints(*FindPreset(preset.Base), range, opacity, color);
+  }
+  const double low = range[0], span = std::max(range[1] - range[0], 1e-30);
+  for (const auto& point : preset.Opacity)
+  {
+    opacity->AddPoint(low + point[0] * span, point[1]);
+  }
+  for (const auto& point : preset.Color)
+  {
+    color->AddRGBPoint(low + point[0] * span, point[1], point[2], point[3]);
+  }
 }
 }
 
@@ -43,51 +98,12 @@ const char* PostFXDemo::TransferFunctionPresets()
 bool PostFXDemo::ApplyTransferFunction(vtkVolumeProperty* property, const std::string& preset,
   const double range[2], std::string& problem)
 {
-  const double low = range[0], span = std::max(range[1] - range[0], 1e-30);
-  auto at = [&](double fraction) { return low + fraction * span; };
   vtkNew<vtkPiecewiseFunction> opacity;
   vtkNew<vtkColorTransferFunction> color;
   const std::string name = Lower(preset);
-  if (name.empty() || name == "ramp")
+  if (const TransferFunctionPreset* named = FindPreset(name.empty() ? "ramp" : name))
   {
-    opacity->AddPoint(at(0.1), 0.0);
-    opacity->AddPoint(at(1.0), 0.8);
-    color->AddRGBPoint(at(0.1), 0.55, 0.45, 0.40);
-    color->AddRGBPoint(at(0.5), 0.85, 0.75, 0.65);
-    color->AddRGBPoint(at(1.0), 1.00, 0.98, 0.94);
-  }
-  else if (name == "skin")
-  {
-    opacity->AddPoint(at(0.08), 0.0);
-    opacity->AddPoint(at(0.14), 0.6);
-    opacity->AddPoint(at(1.0), 0.8);
-    color->AddRGBPoint(at(0.08), 0.80, 0.55, 0.45);
-    color->AddRGBPoint(at(0.3), 0.95, 0.78, 0.66);
-    color->AddRGBPoint(at(1.0), 1.00, 0.95, 0.90);
-  }
-  else if (name == "soft")
-  {
-    opacity->AddPoint(at(0.08), 0.0);
-    opacity->AddPoint(at(0.14), 0.08);
-    opacity->AddPoint(at(0.28), 0.08);
-    opacity->AddPoint(at(0.30), 0.0); // dense material is left to a mesh inside
-    color->AddRGBPoint(at(0.08), 0.80, 0.55, 0.45);
-    color->AddRGBPoint(at(0.3), 0.95, 0.78, 0.66);
-  }
-  else if (name == "bone" || name == "glow")
-  {
-    opacity->AddPoint(at(0.28), 0.0);
-    opacity->AddPoint(at(0.34), 0.9);
-    opacity->AddPoint(at(1.0), 1.0);
-    color->AddRGBPoint(at(0.28), 0.75, 0.62, 0.48);
-    color->AddRGBPoint(at(0.40), 0.95, 0.90, 0.80);
-    if (name == "glow")
-    {
-      color->AddRGBPoint(at(0.34), 0.45, 0.25, 0.12); // dim surface, bright dense band
-      color->AddRGBPoint(at(0.45), 1.0, 0.55, 0.20);
-      color->AddRGBPoint(at(0.60), 1.0, 1.0, 1.0);
-    }
-    color->AddRGBPoint(at(1.0), 1.0, 1.0, 1.0);
+    AddPresetPoints(*named, range, opacity, color);
   }
   else if (name.rfind("points:", 0) == 0)
   {

@@ -52,14 +52,7 @@ int vtkPostFXBloomPass::GetNumberOfLevels(int width, int height) const
 //------------------------------------------------------------------------------
 vtkPostFXStatistics vtkPostFXBloomPass::GetStatistics() const
 {
-  const vtkPostFXBloomStage::Counters& counted = this->Stage->GetCounters();
-  vtkPostFXStatistics statistics;
-  statistics.CountedChains = counted.CountedChains;
-  statistics.SkippedChains = counted.SkippedChains;
-  statistics.ReusedBrightnessTests = counted.ReusedBrightnessTests;
-  statistics.FramesDarkByBound = counted.FramesDarkByBound;
-  statistics.FusedFrames = counted.FusedFrames;
-  statistics.LastLuminanceBound = counted.LastLuminanceBound;
+  vtkPostFXStatistics statistics = this->Stage->GetStatistics();
   statistics.ShaderBuilds =
     this->Stage->GetNumberOfShaderBuilds() + this->CompositeStage->GetNumberOfShaderBuilds();
   return statistics;
@@ -106,12 +99,8 @@ void vtkPostFXBloomPass::RenderEffect(const vtkPostFXFrame& frame)
   }
   const vtkPostFXBloomStage::Bloom bloom = this->Stage->Run(
     frame, color, nullptr, vtkPostFXBloomStage::Extraction::Always, false, settings, this);
-  vtkPostFXCompositeStage::Inputs inputs;
-  inputs.Color = color;
-  inputs.Depth = depth;
-  inputs.Bloom = bloom.Texture;
-  inputs.BloomStrength = bloom.Strength;
-  this->CompositeStage->Draw(frame, inputs, this);
+  this->CompositeStage->Draw(frame,
+    vtkPostFXCompositeStage::Inputs::WithBloom(color, depth, bloom.Texture, bloom.Strength), this);
 }
 
 //------------------------------------------------------------------------------

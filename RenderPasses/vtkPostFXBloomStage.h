@@ -13,7 +13,8 @@
 #ifndef vtkPostFXBloomStage_h
 #define vtkPostFXBloomStage_h
 
-#include "vtkType.h" // For vtkMTimeType
+#include "vtkPostFXStatistics.h" // For Count
+#include "vtkType.h"             // For vtkMTimeType
 
 #include <memory> // For std::unique_ptr
 #include <vector> // For std::vector
@@ -92,16 +93,8 @@ public:
   /** Wait for the last frame's test (for tests and benchmarks). */
   void CollectStatistics();
 
-  struct Counters
-  {
-    int SkippedChains = 0;
-    int CountedChains = 0;
-    int ReusedBrightnessTests = 0;
-    int FramesDarkByBound = 0;
-    int FusedFrames = 0;
-    double LastLuminanceBound = 0.0;
-  };
-  const Counters& GetCounters() const { return this->Count; }
+  /** Its fields of vtkPostFXStatistics (chains, brightness tests, the bound, fused frames). */
+  const vtkPostFXStatistics& GetStatistics() const { return this->Count; }
   void CountFusedFrame() { ++this->Count.FusedFrames; }
 
   int GetNumberOfShaderBuilds() const;
@@ -117,7 +110,7 @@ private:
     const vtkPostFXBloomSettings& settings, vtkObject* owner);
   void RenderChain(vtkOpenGLRenderWindow* renWin, int levels, vtkObject* owner);
 
-  Counters Count;
+  vtkPostFXStatistics Count;
   std::unique_ptr<vtkPostFXQuad> SeedQuad;
   std::unique_ptr<vtkPostFXQuad> PrefilterQuad;
   std::unique_ptr<vtkPostFXQuad> BrightnessTestQuad;

@@ -33,6 +33,18 @@ public:
     bool OcclusionOnly = false;   // show the accessibility as gray
     vtkTextureObject* Bloom = nullptr;
     double BloomStrength = 0.0;
+
+    /** The scene's color and depth, plus `strength` x `bloom` (a bloom without AO). */
+    static Inputs WithBloom(
+      vtkTextureObject* color, vtkTextureObject* depth, vtkTextureObject* bloom, double strength)
+    {
+      Inputs inputs;
+      inputs.Color = color;
+      inputs.Depth = depth;
+      inputs.Bloom = bloom;
+      inputs.BloomStrength = strength;
+      return inputs;
+    }
   };
 
   vtkPostFXCompositeStage();

@@ -262,12 +262,8 @@ void vtkPostFXPass::RenderBloomOverAOImage(
   }
   const vtkPostFXBloomStage::Bloom added = bloom->Stage->Run(image, color, nullptr,
     vtkPostFXBloomStage::Extraction::Always, false, bloomSettings, bloom);
-  vtkPostFXCompositeStage::Inputs bloomComposite;
-  bloomComposite.Color = color;
-  bloomComposite.Depth = depth;
-  bloomComposite.Bloom = added.Texture;
-  bloomComposite.BloomStrength = added.Strength;
-  this->CompositeStage->Draw(image, bloomComposite, this);
+  this->CompositeStage->Draw(image,
+    vtkPostFXCompositeStage::Inputs::WithBloom(color, depth, added.Texture, added.Strength), this);
 }
 
 //------------------------------------------------------------------------------

@@ -7,6 +7,8 @@ set(classes
 
 # Internal: neither installed nor wrapped.
 set(private_classes
+  vtkPostFXLuminanceBound
+  vtkPostFXQuad
   vtkPostFXAOStage
   vtkPostFXBloomStage
   vtkPostFXCompositeStage
@@ -23,9 +25,7 @@ set(private_headers
 
 set(nowrap_classes
   vtkPostFXFrame
-  vtkPostFXLuminanceBound
   vtkPostFXMath
-  vtkPostFXQuad
   vtkPostFXStageTimer)
 
 # Each shader stays a plain .glsl file and is embedded as a C string.

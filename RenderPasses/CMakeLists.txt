@@ -5,26 +5,42 @@ set(classes
   vtkPostFXPass
   vtkPostFXSSAOPass)
 
-set(nowrap_classes
+# Internal: neither installed nor wrapped.
+set(private_classes
   vtkPostFXLuminanceBound
-  vtkPostFXMath
   vtkPostFXQuad
+  vtkPostFXAOStage
+  vtkPostFXBloomStage
+  vtkPostFXCompositeStage
+  vtkPostFXFunctionPass
+  vtkPostFXGBufferFromDepthStage
+  vtkPostFXGBufferMeshCapture
+  vtkPostFXGBufferPeel
+  vtkPostFXGBufferTargets
+  vtkPostFXGBufferVolumeCapture)
+
+set(private_headers
+  vtkPostFXBoundTexture.h
+  vtkPostFXConstants.h)
+
+set(nowrap_classes
+  vtkPostFXFrame
+  vtkPostFXMath
   vtkPostFXStageTimer)
 
 # Each shader stays a plain .glsl file and is embedded as a C string.
 set(shaders
   vtkPostFXAOAccumulateFS
   vtkPostFXAOBlurFS
-  vtkPostFXAOCompositeFS
   vtkPostFXAOFS
   vtkPostFXAOHalfResolutionReadFS
   vtkPostFXAORandomMapFS
   vtkPostFXAOUpsampleFS
   vtkPostFXBloomBrightnessTestFS
-  vtkPostFXBloomCompositeFS
   vtkPostFXBloomDownsampleFS
   vtkPostFXBloomPrefilterFS
   vtkPostFXBloomUpsampleFS
+  vtkPostFXCompositeFS
   vtkPostFXCrytekAOFS
   vtkPostFXDepthOnlyAOFS
   vtkPostFXGBufferDepthCodeFS
@@ -52,9 +68,11 @@ endforeach ()
 
 vtk_module_add_module(PostFX::RenderPasses
   CLASSES         ${classes}
+  HEADERS         vtkPostFXSettingRule.h vtkPostFXStatistics.h
   NOWRAP_CLASSES  ${nowrap_classes}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES         ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  PRIVATE_HEADERS ${shader_headers} ${private_headers})
 # GLM (header-only) is used in vtkPostFXMath.cxx only, never in a header, so it
 # stays out of the exported targets.
 vtk_module_link(PostFX::RenderPasses PRIVATE "$<BUILD_INTERFACE:glm::glm>")

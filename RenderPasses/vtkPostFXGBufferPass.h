@@ -54,17 +54,20 @@
 
 #include "PostFXRenderPassesModule.h" // For export macro
 #include "vtkOpenGLRenderPass.h"
+#include "vtkPostFXSettingRule.h" // For SetVolumeOpacityThreshold
+#include "vtkPostFXStatistics.h"  // For GetStatistics
 #include "vtkTimeStamp.h" // For ShaderStageTime
 
 #include <memory> // For std::unique_ptr
 
 class vtkImageData;
-class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
-class vtkOpenGLRenderer;
+class vtkPostFXGBufferFromDepthStage;
+class vtkPostFXGBufferMeshCapture;
+class vtkPostFXGBufferPeel;
+class vtkPostFXGBufferTargets;
+class vtkPostFXGBufferVolumeCapture;
 class vtkRenderWindow;
-class vtkOpaquePass;
-class vtkPostFXQuad;
 class vtkTextureObject;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXGBufferPass : public vtkOpenGLRenderPass
@@ -120,14 +123,12 @@ public:
    */
   virtual void SetVolumeOpacityThreshold(double threshold)
   {
-    if (threshold == threshold) // not NaN
+    threshold =
+      vtkPostFXSettingRule::Apply(threshold, 0.01, 0.99, this->VolumeOpacityThreshold);
+    if (threshold != this->VolumeOpacityThreshold)
     {
-      threshold = threshold < 0.01 ? 0.01 : (threshold > 0.99 ? 0.99 : threshold);
-      if (threshold != this->VolumeOpacityThreshold)
-      {
-        this->VolumeOpacityThreshold = threshold;
-        this->Modified();
-      }
+      this->VolumeOpacityThreshold = threshold;
+      this->Modified();
     }
   }
   vtkGetMacro(VolumeOpacityThreshold, double);
@@ -160,6 +161,14 @@ public:
   void Render(const vtkRenderState* s) override;
 
   /**
+   * Render() for a caller that knows the scene and camera are those of the
+   * last capture (vtkPostFXSSAOPass's reuse test): with `keepSecondLayer`
+   * the last second depth layer is kept instead of peeled again, where it
+   * holds one of the current size.
+   */
+  void Capture(const vtkRenderState* s, bool keepSecondLayer);
+
+  /**
    * True when the last Render() produced a G-buffer (delegate set, non-empty
    * viewport, framebuffer complete).
    */
@@ -171,12 +180,12 @@ public:
    * the normal and view-depth textures, where their input was not captured
    * (such a target is not allocated).
    */
-  vtkTextureObject* GetColorTexture() { return this->ColorTexture; }
-  vtkTextureObject* GetNormalTexture() { return this->NormalTexture; }
-  vtkTextureObject* GetViewDepthTexture() { return this->ViewDepthTexture; }
-  vtkTextureObject* GetDepthTexture() { return this->DepthTexture; }
+  vtkTextureObject* GetColorTexture();
+  vtkTextureObject* GetNormalTexture();
+  vtkTextureObject* GetViewDepthTexture();
+  vtkTextureObject* GetDepthTexture();
   /** The second layer's view depth code (as the view depth's), or nullptr. */
-  vtkTextureObject* GetSecondViewDepthTexture() { return this->SecondViewDepthTexture; }
+  vtkTextureObject* GetSecondViewDepthTexture();
   ///@}
 
   /**
@@ -198,35 +207,14 @@ public:
   /**
    * Size of the last G-buffer in pixels.
    */
-  void GetSize(int size[2]) const
-  {
-    size[0] = this->Size[0];
-    size[1] = this->Size[1];
-  }
-
-  ///@{
-  /**
-   * Work done so far, to check that nothing is rebuilt per frame: textures
-   * created (once each, or again after ReleaseGraphicsResources) and size
-   * changes of the targets (once per viewport resize).
-   */
-  vtkGetMacro(NumberOfTargetCreations, int);
-  vtkGetMacro(NumberOfTargetResizes, int);
-  ///@}
-
-  /** Successful captures so far (one per Render() that produced a G-buffer). */
-  vtkGetMacro(NumberOfCaptures, int);
+  void GetSize(int size[2]) const;
 
   /**
-   * The next Render() keeps the last second depth layer instead of peeling
-   * again, where it holds one of the current size: for a reader that knows
-   * the scene and camera did not change (vtkPostFXSSAOPass). Cleared by
-   * Render(); not a setting (no Modified()).
+   * The work done so far (vtkPostFXStatistics: captures, one per Render()
+   * that produced a G-buffer; textures created; target resizes; second
+   * depth layers peeled), to check that nothing is rebuilt per frame.
    */
-  void KeepSecondLayerOnce() { this->KeepPeelOnce = true; }
-
-  /** Second depth layers peeled so far (SecondViewDepth captures). */
-  vtkGetMacro(NumberOfPeels, int);
+  vtkPostFXStatistics GetStatistics();
 
   /**
    * Region {x, y, width, height} that a pass rendering for state `s` covers in
@@ -258,28 +246,19 @@ protected:
   vtkPostFXGBufferPass();
   ~vtkPostFXGBufferPass() override;
 
-  bool AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
-  void AttachTargets();
+  void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
   bool CapturesGeometry() const { return (this->Inputs & Geometry) != 0; }
   bool CapturesNormals() const { return (this->Inputs & Normals) != 0; }
   bool CapturesSecondLayer() const
   {
     return (this->Inputs & SecondViewDepth) != 0 && !this->ReconstructGeometryFromDepth;
   }
-  void PeelSecondLayer(const vtkRenderState* fboState);
-  bool ReadDepthCodes(vtkTextureObject* codes, const char* name, vtkImageData* image);
-  bool IsBoundForDrawing() const;
-  void ClearTargets(int width, int height);
-  void ActivateTargets(bool geometry);
-  void BlendGeometryTargets(bool blend);
   bool DelegateUsesDualDepthPeeling() const;
   void RenderDelegate(const vtkRenderState* s);
-  bool InjectVolumeCapture(std::string& fragmentShader, vtkAbstractMapper* mapper);
   bool WritesGeometryFromMappers() const
   {
     return this->CapturesGeometry() && !this->ReconstructGeometryFromDepth;
   }
-  void RebuildGeometryFromDepth(vtkOpenGLRenderer* ren, vtkOpenGLRenderWindow* renWin);
 
   vtkRenderPass* DelegatePass = nullptr;
   int Inputs = Color | Normals | ViewDepth;
@@ -287,29 +266,14 @@ protected:
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
   bool ReconstructGeometryFromDepth = false;
-  std::unique_ptr<vtkPostFXQuad> FromDepthQuad; // RebuildGeometryFromDepth's program
-  int DepthFormat = 0;             // a vtkTextureObject depth format, chosen in AllocateTargets
-  int PeelDepthFormat = 0;         // the same, for PeelDepthTexture
-  bool CurrentParallel = false;    // camera projection of the frame being captured
-  float CurrentDepthTerms[2] = {}; // its vtkPostFXMath::Projection DepthA, DepthB
-  bool WarnedMultiVolume = false;
-  int NumberOfTargetCreations = 0;
   int NumberOfCaptures = 0;
-  int NumberOfTargetResizes = 0;
-  int Size[2] = { 0, 0 };
 
-  vtkOpenGLFramebufferObject* FrameBuffer = nullptr;
-  vtkTextureObject* ColorTexture = nullptr;
-  vtkTextureObject* NormalTexture = nullptr;
-  vtkTextureObject* ViewDepthTexture = nullptr;
-  vtkTextureObject* DepthTexture = nullptr;
-  vtkTextureObject* SecondViewDepthTexture = nullptr; // the peel's color target
-  vtkTextureObject* PeelDepthTexture = nullptr;       // the peel's depth target
-  vtkOpaquePass* PeelPass = nullptr;                  // draws the opaque props for the peel
-  bool Peeling = false;                               // the peel is being drawn
-  bool KeepPeelOnce = false;                          // KeepSecondLayerOnce()
-  bool PeelValid = false;                             // the peel target holds a layer
-  int NumberOfPeels = 0;
+  // One part per job; their headers are private, hence the pointers.
+  std::unique_ptr<vtkPostFXGBufferTargets> Targets;
+  std::unique_ptr<vtkPostFXGBufferMeshCapture> MeshCapture;
+  std::unique_ptr<vtkPostFXGBufferVolumeCapture> VolumeCapture;
+  std::unique_ptr<vtkPostFXGBufferFromDepthStage> FromDepthStage; // ReconstructGeometryFromDepth
+  std::unique_ptr<vtkPostFXGBufferPeel> Peel;                     // the second depth layer
 
 private:
   vtkPostFXGBufferPass(const vtkPostFXGBufferPass&) = delete;

@@ -13,7 +13,7 @@ include(GoogleTest)
 gtest_discover_tests(PostFXDataFilesTests TEST_PREFIX "PostFX.DataFiles." PROPERTIES LABELS "unit")
 
 # Damaged files of every format get a one-line error naming the file and a
-# non-zero exit, never a crash or a hang (issue #12): the driver makes damaged
+# non-zero exit, never a crash or a hang: the driver makes damaged
 # copies of the samples and runs postfx-view on each (docs/user-guide.md).
 if (POSTFX_BUILD_EXAMPLES)
   add_executable(postfx-damaged-files TestDamagedFiles.cxx)

@@ -1,4 +1,4 @@
-// Damaged input files get an error, not a crash (issue #12).
+// Damaged input files get an error, not a crash (docs/user-guide.md).
 //
 // Generates damaged copies of every format postfx-view reads, from the good
 // samples in Testing/Data and small samples made here (ASCII and big-endian

@@ -106,8 +106,8 @@ std::vector<Chain> Chains()
   chains.push_back({ "ao+bloom-reused",
     "vtkPostFXPass defaults, an unchanged frame (AO reused, the default)", false,
     [](vtkRenderPass* scene, double radius) { return Facade(scene, radius, true, false); } });
-  // The bloom targets of issue #15: bloom with nothing bright against the same
-  // AO alone, recomputed and reused, on the scene with nothing bright.
+  // The bloom targets (docs/benchmarks/targets.md): bloom with nothing bright
+  // against the same AO alone, recomputed and reused, on the scene with nothing bright.
   chains.push_back({ "ao-dark", "vtkPostFXSSAOPass defaults, nothing bright, recomputed", true,
     [](vtkRenderPass* scene, double radius) {
       return vtkSmartPointer<vtkRenderPass>(MakeAO(AOConfiguration(), scene, radius).Get());

@@ -1,4 +1,4 @@
-// The second-depth-layer experiment (issue #15; docs/algorithms.md, "A second
+// The second-depth-layer experiment (docs/algorithms.md, "A second
 // depth layer"): vtkPostFXGBufferPass's depth peel and Horizon over it.
 // 1. A unit sphere over an open floor, seen head-on from 8 units: the second
 //    layer at the sphere's centre pixel is its back (9 units away, the first

@@ -464,7 +464,7 @@ TEST(PostFXScreenSpaceReferenceAO, BadInputGivesErrors)
   EXPECT_NE(print.str().find("RaysPerPixel: 1"), std::string::npos);
 }
 
-// The same floating box with a second depth layer (issue #15's experiment):
+// The same floating box with a second depth layer (docs/algorithms.md):
 // behind the box's top the next surface along each ray is its bottom, so the
 // pixel's solid is exactly the box (gap included), and the screen-space limit
 // over two layers finds the reference's occlusion beside it, closer than the

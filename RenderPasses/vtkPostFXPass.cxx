@@ -14,6 +14,7 @@
 #include "vtkPostFXStageTimer.h"
 #include "vtkRenderStepsPass.h"
 
+#include <algorithm>
 #include <initializer_list>
 
 vtkStandardNewMacro(vtkPostFXPass);
@@ -99,6 +100,27 @@ void vtkPostFXPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+const vtkPostFXPass::Plan& vtkPostFXPass::UpdatePlan()
+{
+  const vtkMTimeType time =
+    std::max({ this->GetMTime(), this->SSAO->GetMTime(), this->BloomPass->GetMTime() });
+  if (time == this->FramePlan.Time)
+  {
+    return this->FramePlan;
+  }
+  Plan& plan = this->FramePlan;
+  plan.AO = this->AmbientOcclusion;
+  plan.Bloom = this->Bloom;
+  plan.MipChain = this->BloomPass->Method == vtkPostFXBloomPass::MipChain;
+  plan.OcclusionOnly = plan.AO && this->SSAO->OutputMode == vtkPostFXSSAOPass::OcclusionOnly;
+  plan.Fuse = plan.AO && plan.Bloom && plan.MipChain && this->BloomPass->FuseWithAO &&
+    !plan.OcclusionOnly && !this->SSAO->HalfResolution;
+  plan.AOInputs = this->SSAO->GetInputs();
+  plan.Time = time;
+  return plan;
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
@@ -107,7 +129,8 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
     this->NumberOfRenderedProps = this->ScenePass->GetNumberOfRenderedProps();
   };
   this->NumberOfRenderedProps = 0;
-  if (!this->AmbientOcclusion && !this->Bloom)
+  const Plan& plan = this->UpdatePlan();
+  if (!plan.AO && !plan.Bloom)
   {
     drawPlainScene();
     return;
@@ -129,11 +152,11 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
   vtkPostFXBloomPass* bloom = this->BloomPass;
   vtkPostFXBloomSettings bloomSettings;
   bloom->GetStageSettings(bloomSettings);
-  const bool aoOnlyDarkens = !this->AmbientOcclusion || ao->OutputMode == vtkPostFXSSAOPass::Composite;
-  const bool bloomOn = this->Bloom &&
-    !bloom->Stage->IsDarkByBound(frame, aoOnlyDarkens ? this->ScenePass : nullptr, bloomSettings);
-  const bool aoOn = this->AmbientOcclusion && ao->NeedsCapture(frame);
-  if (this->AmbientOcclusion && !aoOn)
+  const bool bloomOn = plan.Bloom &&
+    !bloom->Stage->IsDarkByBound(
+      frame, plan.OcclusionOnly ? nullptr : this->ScenePass, bloomSettings);
+  const bool aoOn = plan.AO && ao->NeedsCapture(frame);
+  if (plan.AO && !aoOn)
   {
     ao->RenderedWithoutCapture(frame);
   }
@@ -144,7 +167,7 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
   }
 
   // One capture, with what the effects that run read.
-  this->GBuffer->SetInputs(vtkPostFXGBufferPass::Color | (aoOn ? ao->GetInputs() : 0));
+  this->GBuffer->SetInputs(vtkPostFXGBufferPass::Color | (aoOn ? plan.AOInputs : 0));
   this->GBuffer->SetVolumeOpacityThreshold(aoOn ? ao->VolumeOpacityThreshold : 0.5);
   this->GBuffer->SetDelegatePass(this->ScenePass);
   vtkPostFXAOSettings aoSettings;
@@ -175,16 +198,14 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
     composite.Occlusion = occlusion.Texture;
     composite.OcclusionStride = occlusion.Stride;
     composite.OcclusionRadius = occlusion.Radius;
-    composite.OcclusionOnly = ao->OutputMode == vtkPostFXSSAOPass::OcclusionOnly;
+    composite.OcclusionOnly = plan.OcclusionOnly;
   }
-  const bool mipChain = bloom->Method == vtkPostFXBloomPass::MipChain;
-  if (bloomOn && !aoOn && !mipChain)
+  if (bloomOn && !aoOn && !plan.MipChain)
   {
     bloom->Stage->DrawSeed(frame, composite.Color, composite.Depth, bloomSettings, bloom);
     return;
   }
-  const bool fused = aoOn && mipChain && bloom->FuseWithAO &&
-    ao->OutputMode == vtkPostFXSSAOPass::Composite && !ao->HalfResolution;
+  const bool fused = aoOn && plan.Fuse;
   if (bloomOn && aoOn && !fused)
   {
     this->RenderBloomOverAOImage(frame, occlusion);
@@ -214,7 +235,6 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
 void vtkPostFXPass::RenderBloomOverAOImage(
   const vtkPostFXFrame& frame, const vtkPostFXOcclusion& occlusion)
 {
-  vtkPostFXSSAOPass* ao = this->SSAO;
   vtkPostFXBloomPass* bloom = this->BloomPass;
   vtkPostFXBloomSettings bloomSettings;
   bloom->GetStageSettings(bloomSettings);
@@ -224,8 +244,8 @@ void vtkPostFXPass::RenderBloomOverAOImage(
   aoComposite.Occlusion = occlusion.Texture;
   aoComposite.OcclusionStride = occlusion.Stride;
   aoComposite.OcclusionRadius = occlusion.Radius;
-  aoComposite.OcclusionOnly = ao->OutputMode == vtkPostFXSSAOPass::OcclusionOnly;
-  const bool mipChain = bloom->Method == vtkPostFXBloomPass::MipChain;
+  aoComposite.OcclusionOnly = this->FramePlan.OcclusionOnly;
+  const bool mipChain = this->FramePlan.MipChain;
   if (mipChain && bloom->Stage->LastTestFoundNothingBright())
   {
     // Nothing was bright: the AO straight to the output, and a test of this

@@ -5,7 +5,9 @@
  * The owner of the frame. It captures the scene pass (a vtkRenderStepsPass;
  * replace it with SetScenePass) once, into one G-buffer holding the union of
  * what the enabled effects read, then runs the AO stage, the bloom stage and
- * a single composite, and VTK's FXAA last. An effect that is off costs
+ * a single composite, and VTK's FXAA last. Its plan (which effects run, fused
+ * or not, what the capture holds) is rebuilt only when a setting changes;
+ * each frame only checks what the scene needs. An effect that is off costs
  * nothing, and a frame that needs no effect (nothing bright, no surface for
  * AO) is drawn without a capture. The stages know nothing of each other:
  * this pass hands each its textures (docs/design.md, "The frame"). Settings
@@ -112,6 +114,17 @@ protected:
   vtkRenderPass* AOImagePass = nullptr;     // draws it there
   std::unique_ptr<vtkPostFXCompositeStage> CompositeStage;
   bool CaptureUnsupported = false; // the G-buffer failed in this context
+
+  // What the settings make of every frame, rebuilt only when one changes.
+  struct Plan
+  {
+    bool AO = false, Bloom = false, MipChain = true, OcclusionOnly = false;
+    bool Fuse = false; // bloom folded into the AO composite, where the frame has AO
+    int AOInputs = 0;  // vtkPostFXGBufferPass::InputBits the AO reads
+    vtkMTimeType Time = 0;
+  };
+  Plan FramePlan;
+  const Plan& UpdatePlan();
 
   // One frame: capture, AO, bloom, composite (FXAA wraps it).
   void RenderFrame(const vtkRenderState* s);

@@ -19,33 +19,36 @@ class vtkTextureObject;
 class vtkWindow;
 struct vtkPostFXFrame;
 
+/** What one composite reads; each input is optional. */
+struct vtkPostFXCompositeInputs
+{
+  vtkTextureObject* Color = nullptr; // HDR scene color
+  vtkTextureObject* Depth = nullptr; // window depth, written out
+  // The occlusion at 1/OcclusionStride of the frame's size (none: not darkened).
+  vtkTextureObject* Occlusion = nullptr;
+  int OcclusionStride = 1;
+  double OcclusionRadius = 0.0; // the half-resolution upsample's depth tolerance
+  bool OcclusionOnly = false;   // show the accessibility as gray
+  vtkTextureObject* Bloom = nullptr;
+  double BloomStrength = 0.0;
+
+  /** The scene's color and depth, plus `strength` x `bloom` (a bloom without AO). */
+  static vtkPostFXCompositeInputs WithBloom(
+    vtkTextureObject* color, vtkTextureObject* depth, vtkTextureObject* bloom, double strength)
+  {
+    vtkPostFXCompositeInputs inputs;
+    inputs.Color = color;
+    inputs.Depth = depth;
+    inputs.Bloom = bloom;
+    inputs.BloomStrength = strength;
+    return inputs;
+  }
+};
+
 class vtkPostFXCompositeStage
 {
 public:
-  struct Inputs
-  {
-    vtkTextureObject* Color = nullptr; // HDR scene color
-    vtkTextureObject* Depth = nullptr; // window depth, written out
-    // The occlusion at 1/OcclusionStride of the frame's size (none: not darkened).
-    vtkTextureObject* Occlusion = nullptr;
-    int OcclusionStride = 1;
-    double OcclusionRadius = 0.0; // the half-resolution upsample's depth tolerance
-    bool OcclusionOnly = false;   // show the accessibility as gray
-    vtkTextureObject* Bloom = nullptr;
-    double BloomStrength = 0.0;
-
-    /** The scene's color and depth, plus `strength` x `bloom` (a bloom without AO). */
-    static Inputs WithBloom(
-      vtkTextureObject* color, vtkTextureObject* depth, vtkTextureObject* bloom, double strength)
-    {
-      Inputs inputs;
-      inputs.Color = color;
-      inputs.Depth = depth;
-      inputs.Bloom = bloom;
-      inputs.BloomStrength = strength;
-      return inputs;
-    }
-  };
+  using Inputs = vtkPostFXCompositeInputs;
 
   vtkPostFXCompositeStage();
   ~vtkPostFXCompositeStage();

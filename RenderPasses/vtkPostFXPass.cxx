@@ -208,7 +208,7 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
   const bool fused = aoOn && plan.Fuse;
   if (bloomOn && aoOn && !fused)
   {
-    this->RenderBloomOverAOImage(frame, occlusion);
+    this->RenderBloomOverAOImage(frame, composite, bloomSettings);
     return;
   }
   if (bloomOn)
@@ -232,19 +232,10 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXPass::RenderBloomOverAOImage(
-  const vtkPostFXFrame& frame, const vtkPostFXOcclusion& occlusion)
+void vtkPostFXPass::RenderBloomOverAOImage(const vtkPostFXFrame& frame,
+  const vtkPostFXCompositeInputs& aoComposite, const vtkPostFXBloomSettings& bloomSettings)
 {
   vtkPostFXBloomPass* bloom = this->BloomPass;
-  vtkPostFXBloomSettings bloomSettings;
-  bloom->GetStageSettings(bloomSettings);
-  vtkPostFXCompositeStage::Inputs aoComposite;
-  aoComposite.Color = this->GBuffer->GetColorTexture();
-  aoComposite.Depth = this->GBuffer->GetDepthTexture();
-  aoComposite.Occlusion = occlusion.Texture;
-  aoComposite.OcclusionStride = occlusion.Stride;
-  aoComposite.OcclusionRadius = occlusion.Radius;
-  aoComposite.OcclusionOnly = this->FramePlan.OcclusionOnly;
   const bool mipChain = this->FramePlan.MipChain;
   if (mipChain && bloom->Stage->LastTestFoundNothingBright())
   {

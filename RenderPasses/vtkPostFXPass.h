@@ -35,8 +35,9 @@ class vtkPostFXBloomPass;
 class vtkPostFXCompositeStage;
 class vtkPostFXGBufferPass;
 class vtkPostFXSSAOPass;
+struct vtkPostFXBloomSettings;
+struct vtkPostFXCompositeInputs;
 struct vtkPostFXFrame;
-struct vtkPostFXOcclusion;
 
 class POSTFXRENDERPASSES_EXPORT vtkPostFXPass : public vtkRenderPass
 {
@@ -128,8 +129,9 @@ protected:
 
   // One frame: capture, AO, bloom, composite (FXAA wraps it).
   void RenderFrame(const vtkRenderState* s);
-  // Bloom over the AO's composite, for frames that cannot fuse the two.
-  void RenderBloomOverAOImage(const vtkPostFXFrame& frame, const vtkPostFXOcclusion& ao);
+  // Bloom over the AO's composite (`aoComposite`), for frames that cannot fuse the two.
+  void RenderBloomOverAOImage(const vtkPostFXFrame& frame,
+    const vtkPostFXCompositeInputs& aoComposite, const vtkPostFXBloomSettings& bloomSettings);
 
 private:
   vtkPostFXPass(const vtkPostFXPass&) = delete;

@@ -126,45 +126,27 @@ void DecodePlyValue(
   {
     bits = (bits << 8) | b[i];
   }
-  switch (type)
+  if (type == PlyType::Float32)
   {
-    case PlyType::Int8:
-      integer = static_cast<std::int8_t>(bits);
-      break;
-    case PlyType::UInt8:
-      integer = static_cast<std::uint8_t>(bits);
-      break;
-    case PlyType::Int16:
-      integer = static_cast<std::int16_t>(bits);
-      break;
-    case PlyType::UInt16:
-      integer = static_cast<std::uint16_t>(bits);
-      break;
-    case PlyType::Int32:
-      integer = static_cast<std::int32_t>(bits);
-      break;
-    case PlyType::UInt32:
-      integer = static_cast<std::uint32_t>(bits);
-      break;
-    case PlyType::Float32:
-    {
-      const std::uint32_t word = static_cast<std::uint32_t>(bits);
-      float value;
-      std::memcpy(&value, &word, 4);
-      real = value;
-      integer = 0;
-      return;
-    }
-    case PlyType::Float64:
-    {
-      double value;
-      std::memcpy(&value, &bits, 8);
-      real = value;
-      integer = 0;
-      return;
-    }
-    default:
-      integer = 0;
+    const std::uint32_t word = static_cast<std::uint32_t>(bits);
+    float value;
+    std::memcpy(&value, &word, 4);
+    real = value;
+    integer = 0;
+    return;
+  }
+  if (type == PlyType::Float64)
+  {
+    std::memcpy(&real, &bits, 8);
+    integer = 0;
+    return;
+  }
+  const bool isSigned = type == PlyType::Int8 || type == PlyType::Int16 || type == PlyType::Int32;
+  const int width = 8 * size;
+  integer = static_cast<long long>(bits);
+  if (isSigned && width > 0 && ((bits >> (width - 1)) & 1u))
+  {
+    integer -= 1LL << width; // two's complement of a width-bit value
   }
   real = static_cast<double>(integer);
 }

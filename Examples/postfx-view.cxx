@@ -147,6 +147,12 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
       return true;
     };
     std::string v;
+    auto number = [&](double low, double high, const char* wanted, double& out) {
+      return value(v) && ParseNumber(flag, v, low, high, wanted, out, problem);
+    };
+    auto choice = [&](const auto& names, int& out) {
+      return value(v) && ParseChoice(flag, v, names, out, problem);
+    };
     if (flag == "--ao")
     {
       if (!value(v))
@@ -207,41 +213,35 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
       // vtkVolumeMapper's order: COMPOSITE, MAXIMUM_INTENSITY, MINIMUM_INTENSITY,
       // AVERAGE_INTENSITY.
       static const char* const names[] = { "composite", "mip", "minip", "average" };
-      if (!value(v) || !ParseChoice(flag, v, names, options.BlendMode, problem))
+      if (!choice(names, options.BlendMode))
         return false;
     }
     else if (flag == "--iso")
     {
-      if (!value(v) ||
-        !ParseNumber(
-          flag, v, -HUGE_VAL, HUGE_VAL, "a scalar value of the volume", options.IsoValue, problem))
+      if (!number(-HUGE_VAL, HUGE_VAL, "a scalar value of the volume", options.IsoValue))
         return false;
       options.Iso = true;
     }
     else if (flag == "--volume-threshold")
     {
-      if (!value(v) ||
-        !ParseNumber(
-          flag, v, 0.01, 0.99, "an opacity in [0.01, 0.99]", options.VolumeThreshold, problem))
+      if (!number(0.01, 0.99, "an opacity in [0.01, 0.99]", options.VolumeThreshold))
         return false;
     }
     else if (flag == "--bloom-threshold")
     {
-      if (!value(v) ||
-        !ParseNumber(flag, v, 0.0, 1e6, "a brightness >= 0", options.BloomThreshold, problem))
+      if (!number(0.0, 1e6, "a brightness >= 0", options.BloomThreshold))
         return false;
     }
     else if (flag == "--radius")
     {
-      if (!value(v) ||
-        !ParseNumber(flag, v, std::numeric_limits<double>::min(), HUGE_VAL,
-          "a positive length in world units", options.Radius, problem))
+      if (!number(std::numeric_limits<double>::min(), HUGE_VAL, "a positive length in world units",
+            options.Radius))
         return false;
     }
     else if (flag == "--quality")
     {
       static const char* const names[] = { "low", "medium", "high", "ultra" };
-      if (!value(v) || !ParseChoice(flag, v, names, options.Quality, problem))
+      if (!choice(names, options.Quality))
         return false;
     }
     else if (flag == "--up")

@@ -246,29 +246,38 @@ inline void SetRay(RTCRay& ray, const dvec3& origin, const dvec3& direction, dou
   ray.flags = 0;
 }
 
-/// The nearest hit along `rayHit.ray` (Embree 4 dropped the context argument).
+// Embree 4 dropped the intersection context argument.
+#if POSTFX_EMBREE_MAJOR >= 4
+/// The nearest hit along `rayHit.ray`.
 inline void Intersect(RTCScene scene, RTCRayHit& rayHit)
 {
-#if POSTFX_EMBREE_MAJOR >= 4
   rtcIntersect1(scene, &rayHit);
-#else
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  rtcIntersect1(scene, &context, &rayHit);
-#endif
 }
-
 /// Whether anything lies along `ray`: Embree sets its tfar to -inf if so.
 inline void Occluded(RTCScene scene, RTCRay& ray)
 {
-#if POSTFX_EMBREE_MAJOR >= 4
   rtcOccluded1(scene, &ray);
-#else
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  rtcOccluded1(scene, &context, &ray);
-#endif
 }
+#else
+/// An Embree 3 context with its defaults.
+struct DefaultContext
+{
+  DefaultContext() { rtcInitIntersectContext(&this->Context); }
+  RTCIntersectContext Context;
+};
+/// The nearest hit along `rayHit.ray`.
+inline void Intersect(RTCScene scene, RTCRayHit& rayHit)
+{
+  DefaultContext c;
+  rtcIntersect1(scene, &c.Context, &rayHit);
+}
+/// Whether anything lies along `ray`: Embree sets its tfar to -inf if so.
+inline void Occluded(RTCScene scene, RTCRay& ray)
+{
+  DefaultContext c;
+  rtcOccluded1(scene, &c.Context, &ray);
+}
+#endif
 
 /**
  * The occlusion rays of one point: `rays` cosine-distributed directions about

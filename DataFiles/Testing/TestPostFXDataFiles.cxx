@@ -54,6 +54,11 @@ protected:
     return path;
   }
 
+  // Writes the file, then asserts that `check` refuses it in one line that
+  // names the file and says `says`.
+  ::testing::AssertionResult Refuses(bool (*check)(const std::string&, std::string&),
+    const std::string& name, const std::string& bytes, const std::string& says = "");
+
   std::string Work;
 };
 
@@ -67,6 +72,27 @@ protected:
   if (problem.find(path) == std::string::npos)
   {
     return ::testing::AssertionFailure() << "'" << path << "' not named in: " << problem;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult Files::Refuses(bool (*check)(const std::string&, std::string&),
+  const std::string& name, const std::string& bytes, const std::string& says)
+{
+  const std::string path = this->Write(name, bytes);
+  std::string problem;
+  if (check(path, problem))
+  {
+    return ::testing::AssertionFailure() << name << " was accepted";
+  }
+  const ::testing::AssertionResult oneLine = OneLineNaming(problem, path);
+  if (!oneLine)
+  {
+    return oneLine;
+  }
+  if (problem.find(says) == std::string::npos)
+  {
+    return ::testing::AssertionFailure() << "'" << says << "' not said in: " << problem;
   }
   return ::testing::AssertionSuccess();
 }
@@ -161,10 +187,7 @@ TEST_F(Files, InputFileMustBeANonEmptyRegularFile)
   EXPECT_FALSE(CheckInputFile(this->Work, problem));
   EXPECT_NE(problem.find("it is a directory"), std::string::npos) << problem;
 
-  const std::string empty = this->Write("empty.ply", "");
-  EXPECT_FALSE(CheckInputFile(empty, problem));
-  EXPECT_TRUE(OneLineNaming(problem, empty));
-  EXPECT_NE(problem.find("the file is empty"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckInputFile, "empty.ply", "", "the file is empty"));
 }
 
 //------------------------------------------------------------------------------
@@ -206,21 +229,56 @@ TEST_F(Files, PlyBodyChecked)
     "good.ply", std::string(AsciiPlyHeader) + AsciiPlyVertices + "3 0 1 2\n");
   EXPECT_TRUE(CheckPlyFile(good, problem)) << problem;
 
-  const std::string index = this->Write(
-    "index.ply", std::string(AsciiPlyHeader) + AsciiPlyVertices + "3 0 1 5\n");
-  EXPECT_FALSE(CheckPlyFile(index, problem));
-  EXPECT_TRUE(OneLineNaming(problem, index));
-  EXPECT_NE(problem.find("a face names vertex 5 of 3"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckPlyFile, "index.ply",
+    std::string(AsciiPlyHeader) + AsciiPlyVertices + "3 0 1 5\n", "a face names vertex 5 of 3"));
 
-  const std::string cut = this->Write("cut.ply", std::string(AsciiPlyHeader) + "0 0 0\n1 0");
-  EXPECT_FALSE(CheckPlyFile(cut, problem));
-  EXPECT_TRUE(OneLineNaming(problem, cut));
-  EXPECT_NE(problem.find("bad PLY data"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(
+    CheckPlyFile, "cut.ply", std::string(AsciiPlyHeader) + "0 0 0\n1 0", "bad PLY data"));
 
-  const std::string nan = this->Write(
-    "nan.ply", std::string(AsciiPlyHeader) + "nan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  EXPECT_FALSE(CheckPlyFile(nan, problem));
-  EXPECT_NE(problem.find("not finite"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckPlyFile, "nan.ply",
+    std::string(AsciiPlyHeader) + "nan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "not finite"));
+}
+
+// A binary PLY triangle whose face lists int32 vertex `third` last.
+std::string BinaryPlyTriangle(bool bigEndian, std::int32_t third)
+{
+  std::string ply = std::string("ply\nformat binary_") + (bigEndian ? "big" : "little") +
+    "_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  auto append = [&](const void* value, size_t size) {
+    const char* bytes = static_cast<const char*>(value);
+    for (size_t i = 0; i < size; ++i)
+    {
+      ply += bytes[bigEndian ? size - 1 - i : i]; // this machine is little endian
+    }
+  };
+  const float corners[9] = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  for (const float c : corners)
+  {
+    append(&c, 4);
+  }
+  const unsigned char count = 3;
+  append(&count, 1);
+  for (const std::int32_t index : { 0, 1, third })
+  {
+    append(&index, 4);
+  }
+  return ply;
+}
+
+TEST_F(Files, PlyBinaryIndicesDecodedWithTheirSign)
+{
+  std::string problem;
+  for (const bool bigEndian : { false, true })
+  {
+    SCOPED_TRACE(bigEndian ? "big endian" : "little endian");
+    EXPECT_TRUE(CheckPlyFile(this->Write("good.ply", BinaryPlyTriangle(bigEndian, 2)), problem))
+      << problem;
+    EXPECT_TRUE(
+      this->Refuses(CheckPlyFile, "negative.ply", BinaryPlyTriangle(bigEndian, -1), "-1"));
+    EXPECT_TRUE(
+      this->Refuses(CheckPlyFile, "past.ply", BinaryPlyTriangle(bigEndian, 3), "vertex 3 of 3"));
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -232,22 +290,16 @@ TEST_F(Files, StlSizeAndCoordinatesChecked)
   EXPECT_TRUE(CheckStlFile(good, problem)) << problem;
 
   // vtkSTLReader sizes its arrays from the declared count.
-  const std::string count = this->Write("count.stl", BinaryStl(corners, 4000000));
-  EXPECT_FALSE(CheckStlFile(count, problem));
-  EXPECT_TRUE(OneLineNaming(problem, count));
-  EXPECT_NE(problem.find("declares 4000000 triangles"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(
+    CheckStlFile, "count.stl", BinaryStl(corners, 4000000), "declares 4000000 triangles"));
 
   const float infinite[9] = { 0, 0, 0, std::numeric_limits<float>::infinity(), 0, 0, 0, 1, 0 };
-  const std::string inf = this->Write("inf.stl", BinaryStl(infinite, 1));
-  EXPECT_FALSE(CheckStlFile(inf, problem));
-  EXPECT_NE(problem.find("not finite"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckStlFile, "inf.stl", BinaryStl(infinite, 1), "not finite"));
 
-  const std::string ascii = this->Write("ascii.stl",
+  EXPECT_TRUE(this->Refuses(CheckStlFile, "ascii.stl",
     "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 nan 0\nvertex 0 1 0\n"
-    "endloop\nendfacet\nendsolid t\n");
-  EXPECT_FALSE(CheckStlFile(ascii, problem));
-  EXPECT_TRUE(OneLineNaming(problem, ascii));
-  EXPECT_NE(problem.find("line 5"), std::string::npos) << problem;
+    "endloop\nendfacet\nendsolid t\n",
+    "line 5"));
 }
 
 //------------------------------------------------------------------------------
@@ -258,19 +310,14 @@ TEST_F(Files, ObjCornersNameExistingVertices)
   EXPECT_TRUE(CheckObjFile(this->Write("good.obj", vertices + "f 1 2 3\nf -3 -2 -1\n"), problem))
     << problem;
 
-  const std::string past = this->Write("past.obj", vertices + "f 1 2 4\n");
-  EXPECT_FALSE(CheckObjFile(past, problem));
-  EXPECT_TRUE(OneLineNaming(problem, past));
-  EXPECT_NE(problem.find("names vertex 4 of 3"), std::string::npos) << problem;
+  EXPECT_TRUE(
+    this->Refuses(CheckObjFile, "past.obj", vertices + "f 1 2 4\n", "names vertex 4 of 3"));
 
   // vtkOBJReader indexes texture coordinates unchecked.
-  const std::string texture = this->Write("texture.obj", vertices + "vt 0 0\nf 1/1 2/2 3/1\n");
-  EXPECT_FALSE(CheckObjFile(texture, problem));
-  EXPECT_TRUE(OneLineNaming(problem, texture));
+  EXPECT_TRUE(this->Refuses(CheckObjFile, "texture.obj", vertices + "vt 0 0\nf 1/1 2/2 3/1\n"));
 
-  const std::string before = this->Write("before.obj", vertices + "f -4 2 3\n");
-  EXPECT_FALSE(CheckObjFile(before, problem));
-  EXPECT_NE(problem.find("with only 3 before it"), std::string::npos) << problem;
+  EXPECT_TRUE(
+    this->Refuses(CheckObjFile, "before.obj", vertices + "f -4 2 3\n", "with only 3 before it"));
 }
 
 //------------------------------------------------------------------------------
@@ -282,20 +329,14 @@ TEST_F(Files, LegacySectionsWalked)
   EXPECT_TRUE(CheckLegacyFile(good, problem)) << problem;
 
   // VTK's reader would allocate and zero-fill 36 GB for this line.
-  const std::string huge = this->Write(
-    "huge.vtk", std::string(LegacyPolyData) + "POLYGONS 1 3000000000\n3 0 1 2\n");
-  EXPECT_FALSE(CheckLegacyFile(huge, problem));
-  EXPECT_TRUE(OneLineNaming(problem, huge));
+  EXPECT_TRUE(this->Refuses(
+    CheckLegacyFile, "huge.vtk", std::string(LegacyPolyData) + "POLYGONS 1 3000000000\n3 0 1 2\n"));
 
-  const std::string outside = this->Write(
-    "outside.vtk", std::string(LegacyPolyData) + "POLYGONS 1 4\n3 0 1 7\n");
-  EXPECT_FALSE(CheckLegacyFile(outside, problem));
-  EXPECT_TRUE(OneLineNaming(problem, outside));
-  EXPECT_NE(problem.find("point 7"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckLegacyFile, "outside.vtk",
+    std::string(LegacyPolyData) + "POLYGONS 1 4\n3 0 1 7\n", "point 7"));
 
-  const std::string header = this->Write("header.vtk", "# not vtk\n");
-  EXPECT_FALSE(CheckLegacyFile(header, problem));
-  EXPECT_NE(problem.find("# vtk DataFile Version"), std::string::npos) << problem;
+  EXPECT_TRUE(
+    this->Refuses(CheckLegacyFile, "header.vtk", "# not vtk\n", "# vtk DataFile Version"));
 }
 
 //------------------------------------------------------------------------------
@@ -309,30 +350,23 @@ TEST_F(Files, MetaImageDataFileHoldsTheDeclaredBytes)
   EXPECT_TRUE(CheckMetaImageFile(good, problem)) << problem;
 
   this->Write("short.raw", std::string(7, '\x01'));
-  const std::string shortData = this->Write("short.mhd",
-    "NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = short.raw\n");
-  EXPECT_FALSE(CheckMetaImageFile(shortData, problem));
-  EXPECT_TRUE(OneLineNaming(problem, shortData));
-  EXPECT_NE(problem.find("short.raw"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckMetaImageFile, "short.mhd",
+    "NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = short.raw\n",
+    "short.raw"));
 
   // MetaIO only notes a missing data file, then hands on an empty image.
-  const std::string missing = this->Write("missing.mhd",
-    "NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = none.raw\n");
-  EXPECT_FALSE(CheckMetaImageFile(missing, problem));
-  EXPECT_TRUE(OneLineNaming(problem, missing));
-  EXPECT_NE(problem.find("none.raw"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckMetaImageFile, "missing.mhd",
+    "NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = none.raw\n",
+    "none.raw"));
 
   // MetaIO allocates DimSize's product before it reads.
-  const std::string huge = this->Write("huge.mhd",
+  EXPECT_TRUE(this->Refuses(CheckMetaImageFile, "huge.mhd",
     "NDims = 3\nDimSize = 100000 100000 100000\nElementType = MET_UCHAR\n"
-    "ElementDataFile = a.raw\n");
-  EXPECT_FALSE(CheckMetaImageFile(huge, problem));
-  EXPECT_NE(problem.find("of memory"), std::string::npos) << problem;
+    "ElementDataFile = a.raw\n",
+    "of memory"));
 
-  const std::string flat =
-    this->Write("flat.mhd", "NDims = 2\nDimSize = 2 2\nElementType = MET_UCHAR\n");
-  EXPECT_FALSE(CheckMetaImageFile(flat, problem));
-  EXPECT_NE(problem.find("NDims = 2"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckMetaImageFile, "flat.mhd",
+    "NDims = 2\nDimSize = 2 2\nElementType = MET_UCHAR\n", "NDims = 2"));
 }
 
 //------------------------------------------------------------------------------
@@ -343,39 +377,30 @@ TEST_F(Files, NrrdFieldsAndDataChecked)
   const std::string good = this->Write("good.nrrd", header + std::string(8, '\x01'));
   EXPECT_TRUE(CheckNrrdFile(good, problem)) << problem;
 
-  const std::string cut = this->Write("cut.nrrd", header + std::string(5, '\x01'));
-  EXPECT_FALSE(CheckNrrdFile(cut, problem));
-  EXPECT_TRUE(OneLineNaming(problem, cut));
-  EXPECT_NE(problem.find("declares 8 values"), std::string::npos) << problem;
+  EXPECT_TRUE(
+    this->Refuses(CheckNrrdFile, "cut.nrrd", header + std::string(5, '\x01'), "declares 8 values"));
 
   // vtkNrrdReader indexes the sizes it was not given.
-  const std::string sizes = this->Write(
-    "sizes.nrrd", "NRRD0004\ntype: uchar\nsizes: 2 2 2\nencoding: raw\n\n" + std::string(8, '\1'));
-  EXPECT_FALSE(CheckNrrdFile(sizes, problem));
-  EXPECT_TRUE(OneLineNaming(problem, sizes));
+  EXPECT_TRUE(this->Refuses(CheckNrrdFile, "sizes.nrrd",
+    "NRRD0004\ntype: uchar\nsizes: 2 2 2\nencoding: raw\n\n" + std::string(8, '\1')));
 
   // vtkNrrdReader loops forever on a pattern's step 0.
-  const std::string step = this->Write("step.nhdr",
+  EXPECT_TRUE(this->Refuses(CheckNrrdFile, "step.nhdr",
     "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
-    "data file: slice%d.raw 1 2 0\n\n");
-  EXPECT_FALSE(CheckNrrdFile(step, problem));
-  EXPECT_NE(problem.find("a positive step"), std::string::npos) << problem;
+    "data file: slice%d.raw 1 2 0\n\n",
+    "a positive step"));
 }
 
 //------------------------------------------------------------------------------
 TEST_F(Files, XMLDeclaredSizeAgainstTheFile)
 {
   std::string problem;
-  const std::string huge = this->Write("huge.vtp",
+  EXPECT_TRUE(this->Refuses(CheckXMLDeclaredSize, "huge.vtp",
     "<VTKFile type=\"PolyData\" version=\"1.0\">\n<PolyData>\n"
     "<Piece NumberOfPoints=\"1000000000\" NumberOfPolys=\"0\">\n</Piece>\n</PolyData>\n"
-    "</VTKFile>\n");
-  EXPECT_FALSE(CheckXMLDeclaredSize(huge, problem));
-  EXPECT_TRUE(OneLineNaming(problem, huge));
+    "</VTKFile>\n"));
 
-  const std::string notXml = this->Write("not.vtp", "solid\n");
-  EXPECT_FALSE(CheckXMLDeclaredSize(notXml, problem));
-  EXPECT_NE(problem.find("not a VTK XML file"), std::string::npos) << problem;
+  EXPECT_TRUE(this->Refuses(CheckXMLDeclaredSize, "not.vtp", "solid\n", "not a VTK XML file"));
 
   EXPECT_TRUE(CheckXMLDeclaredSize(Data + "/meshes/horse.vtp", problem)) << problem;
 }

@@ -217,22 +217,7 @@ TEST(PostFXParameters, BloomDefaultsAndClamps)
   EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.1);
   EXPECT_TRUE(bloom->GetUseLuminanceBound());
   EXPECT_EQ(bloom->GetStatistics().FramesDarkByBound, 0);
-  bloom->SetThreshold(-1.0);
-  EXPECT_DOUBLE_EQ(bloom->GetThreshold(), 0.0);
-  bloom->SetKnee(2.0);
-  EXPECT_DOUBLE_EQ(bloom->GetKnee(), 1.0);
-  bloom->SetRadius(0.0);
-  EXPECT_DOUBLE_EQ(bloom->GetRadius(), 0.001);
-  bloom->SetRadius(5.0);
-  EXPECT_DOUBLE_EQ(bloom->GetRadius(), 1.0);
-  bloom->SetStrength(-1.0);
-  EXPECT_DOUBLE_EQ(bloom->GetStrength(), 0.0);
-  bloom->SetStrength(1e6);
-  EXPECT_DOUBLE_EQ(bloom->GetStrength(), 100.0);
-  bloom->SetSeedTapSpacing(1.0);
-  EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.05);
-  bloom->SetSeedTapSpacing(-1.0);
-  EXPECT_DOUBLE_EQ(bloom->GetSeedTapSpacing(), 0.0);
+  // The numeric clamps: BloomNumericSettersClampNegativeZeroHugeAndInfinite.
   bloom->SetMethod(3);
   EXPECT_EQ(bloom->GetMethod(), vtkPostFXBloomPass::MipChain);
   bloom->SetMethod(-3);

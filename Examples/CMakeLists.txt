@@ -37,6 +37,7 @@ vtk_encode_string(
 add_executable(postfx-bench
   bench/postfx-bench.cxx
   bench/PostFXBenchAccuracy.cxx
+  bench/PostFXBenchCameraPath.cxx
   bench/PostFXBenchConfigurations.cxx
   bench/PostFXBenchEffects.cxx
   bench/PostFXBenchPresetSearch.cxx

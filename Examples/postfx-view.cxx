@@ -44,6 +44,7 @@ struct Options
   bool SeedBloom = false; // --bloom seed: the report's kernel instead of the mip chain
   bool AOOnly = false;
   bool FXAA = true; // the PostFX targets are single-sampled: without it silhouettes are jagged
+  int Temporal = -1; // temporal AO: 1 on, 0 off, < 0: on in the window, off offscreen
   int Width = 1024;
   int Height = 768;
   double Radius = -1.0; // < 0: the scene's suggestion
@@ -116,13 +117,15 @@ void PrintUsage(std::ostream& out)
          "VOLUME.{vti,mhd,mha,nrrd,nhdr,vtk} | headsq/quarter.1]...\n"
       << "                   [--radius WORLD_UNITS] [--quality low|medium|high|ultra]\n"
       << "                   [--up [-]x|y|z] [--ao-only] [--fxaa | --no-fxaa]\n"
+      << "                   [--temporal | --no-temporal]\n"
       << "                   [--tf " << PostFXDemo::TransferFunctionPresets() << "]\n"
       << "                   [--blend composite|mip|minip|average] [--iso VALUE]\n"
       << "                   [--volume-threshold 0.01..0.99] [--bloom-threshold T]\n"
       << "Renders the procedural default scene, or the meshes and volume given with --input\n"
       << "(AO: a vtkPostFXSSAOPass method's command-line or class name, any case). FXAA is on\n"
-      << "unless --no-fxaa. With --output it renders once offscreen and writes the image;\n"
-      << "otherwise a window opens: a = cycle AO, b = cycle bloom, o = AO-only view, q = quit.\n";
+      << "unless --no-fxaa; temporal AO is on in the window unless --no-temporal. With\n"
+      << "--output it renders once offscreen and writes the image; otherwise a window opens:\n"
+      << "a = cycle AO, b = cycle bloom, o = AO-only view, t = temporal AO, q = quit.\n";
 }
 
 int Usage(const std::string& problem)
@@ -266,6 +269,10 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     {
       options.FXAA = flag == "--fxaa";
     }
+    else if (flag == "--temporal" || flag == "--no-temporal")
+    {
+      options.Temporal = flag == "--temporal" ? 1 : 0;
+    }
     else if (flag == "--help" || flag == "-h")
     {
       problem = "help";
@@ -365,6 +372,7 @@ void ApplyOptions(vtkPostFXPass* postfx, const Options& o)
     ao->SetMethod(o.AO);
   }
   ao->SetQuality(o.Quality);
+  ao->SetTemporal(o.Temporal > 0);
   ao->SetOutputMode(o.AOOnly ? vtkPostFXSSAOPass::OcclusionOnly : vtkPostFXSSAOPass::Composite);
   postfx->SetBloom(o.Bloom && !o.AOOnly);
   postfx->GetBloomPass()->SetMethod(
@@ -410,6 +418,10 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
   {
     o.AOOnly = !o.AOOnly;
   }
+  else if (key == "t")
+  {
+    o.Temporal = o.Temporal > 0 ? 0 : 1;
+  }
   else
   {
     return;
@@ -419,7 +431,8 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
             << (!o.Bloom         ? "off"
                    : o.SeedBloom ? "seed"
                                  : "mipchain")
-            << ", view: " << (o.AOOnly ? "AO only" : "composite") << std::endl;
+            << ", view: " << (o.AOOnly ? "AO only" : "composite")
+            << ", temporal AO: " << (o.Temporal > 0 ? "on" : "off") << std::endl;
   ApplyOptions(viewer->PostFX, o);
   interactor->Render();
 }
@@ -438,8 +451,12 @@ int main(int argc, char* argv[])
     }
     return Usage(problem);
   }
-  const Options& o = viewer.Settings;
+  Options& o = viewer.Settings;
   const bool offscreen = !o.Output.empty();
+  if (o.Temporal < 0)
+  {
+    o.Temporal = offscreen ? 0 : 1; // one offscreen frame has no history to use
+  }
   if (!offscreen && !std::getenv("DISPLAY"))
   {
     return Usage("no display: pass --output FILE.png to render offscreen (or run under xvfb-run)");
@@ -489,7 +506,7 @@ int main(int argc, char* argv[])
   keys->SetClientData(&viewer);
   interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
   std::cout << "keys: a = cycle AO (" << AOChoices("/", "/")
-            << "), b = cycle bloom (mipchain/seed/off), o = AO-only view, q = quit\n";
+            << "), b = cycle bloom (mipchain/seed/off), o = AO-only view, t = temporal AO, q = quit\n";
   window->Render();
   interactor->Start();
   return 0;

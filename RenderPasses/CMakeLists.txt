@@ -10,6 +10,7 @@ set(private_classes
   vtkPostFXLuminanceBound
   vtkPostFXQuad
   vtkPostFXAOStage
+  vtkPostFXAOTemporalStage
   vtkPostFXBloomStage
   vtkPostFXCompositeStage
   vtkPostFXFunctionPass
@@ -31,6 +32,7 @@ set(nowrap_classes
 # Each shader stays a plain .glsl file and is embedded as a C string.
 set(shaders
   vtkPostFXAOAccumulateFS
+  vtkPostFXAOTemporalFS
   vtkPostFXAOBlurFS
   vtkPostFXAOFS
   vtkPostFXAOHalfResolutionReadFS

@@ -1,5 +1,7 @@
 #include "vtkPostFXAOStage.h"
 
+#include "vtkPostFXAOTemporalStage.h"
+
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -87,6 +89,7 @@ vtkPostFXAOStage::vtkPostFXAOStage()
   , BlurQuad(new vtkPostFXQuad)
   , AccumulateQuad(new vtkPostFXQuad)
   , UpsampleQuad(new vtkPostFXQuad)
+  , Temporal(new vtkPostFXAOTemporalStage)
 {
 }
 
@@ -100,10 +103,17 @@ bool vtkPostFXAOStage::HoldsGraphicsResources() const
 }
 
 //------------------------------------------------------------------------------
+int vtkPostFXAOStage::GetNumberOfTemporalFrames() const
+{
+  return this->Current.Temporal ? this->Temporal->GetHistoryLength() : 0;
+}
+
+//------------------------------------------------------------------------------
 int vtkPostFXAOStage::GetNumberOfShaderBuilds() const
 {
   return this->OcclusionQuad->GetNumberOfBuilds() + this->BlurQuad->GetNumberOfBuilds() +
-    this->AccumulateQuad->GetNumberOfBuilds() + this->UpsampleQuad->GetNumberOfBuilds();
+    this->AccumulateQuad->GetNumberOfBuilds() + this->UpsampleQuad->GetNumberOfBuilds() +
+    this->Temporal->GetNumberOfShaderBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -236,6 +246,10 @@ vtkTextureObject* vtkPostFXAOStage::FrameOcclusion() const
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPostFXAOStage::AveragedOcclusion() const
 {
+  if (this->Current.Temporal && this->Temporal->GetResult())
+  {
+    return this->Temporal->GetResult();
+  }
   return this->Accumulates() && this->AverageTexture ? this->AverageTexture
                                                      : this->FrameOcclusion();
 }
@@ -277,12 +291,21 @@ vtkPostFXOcclusion vtkPostFXAOStage::Run(
     {
       this->NumberOfAccumulatedFrames = 0; // a change (or no progressive mode): start again
     }
+    // Only the camera may change under a temporal history: a moved or edited
+    // prop, new settings or a frame with nothing to occlude start it again.
+    this->TemporalReset = !this->Valid || !this->LastSignature.AnyOpaque ||
+      signature.Settings != this->LastSignature.Settings ||
+      signature.Props != this->LastSignature.Props;
     this->Compute(frame, owner);
     if (settings.Blur)
     {
       this->BlurOcclusion(frame, owner);
     }
-    if (this->Accumulates())
+    if (settings.Temporal)
+    {
+      this->BlendWithHistory(frame, refine, owner);
+    }
+    else if (this->Accumulates())
     {
       this->Accumulate(frame, owner);
     }
@@ -343,8 +366,11 @@ void vtkPostFXAOStage::SetMethodUniforms(vtkShaderProgram* program, const int si
   // program is given only the uniforms it declares.
   program->SetUniformf("radius", static_cast<float>(this->Current.Radius));
   program->SetUniformf("intensity", static_cast<float>(this->Current.Intensity));
-  // Progressive mode: new noise for each frame averaged (0 otherwise).
-  program->SetUniformi("frameIndex", this->NumberOfAccumulatedFrames);
+  // New noise for each frame averaged, progressive or temporal; 0 for a frame
+  // alone (or the first of a history), so that it is the plain frame.
+  const int temporalIndex = this->TemporalReset ? 0 : this->Temporal->GetHistoryLength();
+  program->SetUniformi(
+    "frameIndex", this->Current.Temporal ? temporalIndex : this->NumberOfAccumulatedFrames);
   auto setFloat = [program](const char* name, double value) {
     return !program->IsUniformUsed(name) || program->SetUniformf(name, static_cast<float>(value));
   };
@@ -406,6 +432,24 @@ void vtkPostFXAOStage::Accumulate(const vtkPostFXFrame& frame, vtkObject* owner)
   program->SetUniformf("frameWeight", 1.f / (this->NumberOfAccumulatedFrames + 1));
   this->AccumulateQuad->DrawInto(this->FrameBuffer, this->AverageTexture);
   ++this->NumberOfAccumulatedFrames;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXAOStage::BlendWithHistory(const vtkPostFXFrame& frame, bool still, vtkObject* owner)
+{
+  vtkPostFXAOTemporalStage::Input input;
+  input.Occlusion = this->FrameOcclusion();
+  input.Neighbourhood = this->OcclusionTexture;
+  input.Stride = this->Stride();
+  input.Radius = this->Current.Radius;
+  input.Feedback = this->Current.TemporalFeedback;
+  input.Reset = this->TemporalReset;
+  input.StillFrames = still ? this->NumberOfAccumulatedFrames + 1 : 0;
+  this->Temporal->Run(frame, input, owner);
+  if (still)
+  {
+    ++this->NumberOfAccumulatedFrames;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -483,6 +527,7 @@ void vtkPostFXAOStage::ReleaseGraphicsResources(vtkWindow* w)
   {
     quad->ReleaseGraphicsResources(w);
   }
+  this->Temporal->ReleaseGraphicsResources(w);
   vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
   for (vtkTextureObject** tex :
     { &this->RandomMap, &this->OcclusionTexture, &this->BlurredTexture, &this->HalfBlurredTexture,

@@ -5,7 +5,8 @@
  * Takes the scene's view depth and normals from the frame's G-buffer and gives
  * an occlusion texture (0 = open, 1 = occluded). It knows the AO methods and
  * their sample counts, reuses the last occlusion when nothing it depends on
- * changed, and averages still frames in progressive mode. It knows no other
+ * changed, and averages still frames in progressive mode; in temporal mode
+ * its vtkPostFXAOTemporalStage blends each frame with the last. It knows no other
  * stage: the composite reads what Run() returns. Not installed, not wrapped.
  */
 #ifndef vtkPostFXAOStage_h
@@ -20,6 +21,7 @@
 
 class vtkImageData;
 class vtkObject;
+class vtkPostFXAOTemporalStage;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkPostFXQuad;
@@ -39,6 +41,8 @@ struct vtkPostFXAOSettings
   bool HalfResolution = false;
   bool SecondLayer = false; // read the G-buffer's second depth layer (Horizon)
   int MaximumAccumulatedFrames = 64;
+  bool Temporal = false;         // blend with the last frames' occlusion, reprojected
+  double TemporalFeedback = 0.9; // the history's weight
   vtkMTimeType MTime = 0; // of everything above, and of the capture's settings
 };
 
@@ -92,6 +96,7 @@ public:
     vtkShaderProgram* program, const vtkPostFXFrame& frame, vtkTextureObject* depth, int stride);
 
   int GetNumberOfAccumulatedFrames() const { return this->NumberOfAccumulatedFrames; }
+  int GetNumberOfTemporalFrames() const;
   int GetNumberOfComputations() const { return this->NumberOfComputations; }
   int GetNumberOfReused() const { return this->NumberOfReused; }
   int GetNumberOfSkipped() const { return this->NumberOfSkipped; }
@@ -120,6 +125,7 @@ private:
   void Compute(const vtkPostFXFrame& frame, vtkObject* owner);
   void BlurOcclusion(const vtkPostFXFrame& frame, vtkObject* owner);
   void Accumulate(const vtkPostFXFrame& frame, vtkObject* owner);
+  void BlendWithHistory(const vtkPostFXFrame& frame, bool still, vtkObject* owner);
   void Clear();
   vtkTextureObject* Upsample(vtkObject* owner);
   vtkTextureObject* FrameOcclusion() const;
@@ -131,6 +137,7 @@ private:
   vtkPostFXAOSettings Current; // of the frame being drawn, or the last one
   Signature LastSignature;
   bool Valid = false;                 // the textures hold the occlusion of LastSignature
+  bool TemporalReset = false;         // this frame starts a new temporal history
   int SkippedFrameSize[2] = { 0, 0 }; // > 0: the last frame had no surface for AO
   int NumberOfAccumulatedFrames = 0;
   int NumberOfComputations = 0;
@@ -152,6 +159,7 @@ private:
   std::unique_ptr<vtkPostFXQuad> BlurQuad;
   std::unique_ptr<vtkPostFXQuad> AccumulateQuad;
   std::unique_ptr<vtkPostFXQuad> UpsampleQuad;
+  std::unique_ptr<vtkPostFXAOTemporalStage> Temporal;
 
   vtkPostFXAOStage(const vtkPostFXAOStage&) = delete;
   void operator=(const vtkPostFXAOStage&) = delete;

@@ -30,6 +30,13 @@ constexpr int HorizonUltra[2] = { 3, 16 };    // preset search, 2x k32
 // Samples fade out over the last 20% of the radius: no halo at its edge (docs/algorithms.md).
 constexpr double RadiusFalloff = 0.2;
 
+// Temporal AO: the history's default weight, about 10 frames' worth (docs/algorithms.md, "Temporal AO").
+constexpr double TemporalFeedback = 0.9;
+// Temporal AO: history farther than 0.25 radius + 2% of the depth from the expected depth is
+// another surface: planes seen at a slant stay within it, a disocclusion does not.
+constexpr double TemporalDepthToleranceRadii = 0.25;
+constexpr double TemporalDepthToleranceRelative = 0.02;
+
 // Bloom's brightness test reads one pixel per 4x4 block (docs/benchmarks/profiles.md).
 constexpr int BrightnessTestBlock = 4;
 // The luminance bound must stay below 0.999x the knee's start: margin for the GPU's rounding.

@@ -18,9 +18,10 @@ vtkPostFXFrame vtkPostFXFrame::Begin(const vtkRenderState* s)
   frame.Renderer = s->GetRenderer();
   frame.Window = vtkOpenGLRenderWindow::SafeDownCast(frame.Renderer->GetRenderWindow());
   vtkPostFXGBufferPass::GetTargetRegion(s, frame.Region);
-  frame.Projection =
-    vtkPostFXMath::ProjectionFromMatrix(frame.Renderer->GetActiveCamera()->GetProjectionTransformMatrix(
-      frame.Renderer->GetTiledAspectRatio(), -1, 1));
+  vtkCamera* camera = frame.Renderer->GetActiveCamera();
+  frame.Projection = vtkPostFXMath::ProjectionFromMatrix(
+    camera->GetProjectionTransformMatrix(frame.Renderer->GetTiledAspectRatio(), -1, 1));
+  vtkMatrix4x4::DeepCopy(frame.WorldToView, camera->GetViewTransformMatrix());
   for (int i = 0; i < s->GetPropArrayCount() && !frame.AnySurfaceForAO; ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];

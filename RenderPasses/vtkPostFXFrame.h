@@ -3,7 +3,7 @@
  * @brief   What the stages of one frame share, computed once per frame.
  *
  * The renderer, its OpenGL window, the region of the framebuffer the frame
- * covers, the camera's projection and the captured scene (a G-buffer). Passed
+ * covers, the camera's view and projection and the captured scene (a G-buffer). Passed
  * to every stage, and to vtkPostFXEffectPass::RenderEffect, so that no stage
  * recomputes them. Not wrapped.
  */
@@ -26,6 +26,7 @@ struct POSTFXRENDERPASSES_EXPORT vtkPostFXFrame
   vtkOpenGLRenderWindow* Window = nullptr;
   int Region[4] = { 0, 0, 0, 0 }; // x, y, width, height (vtkPostFXGBufferPass::GetTargetRegion)
   vtkPostFXMath::Projection Projection;
+  double WorldToView[16] = {};           // the camera's view transform, row-major
   bool AnySurfaceForAO = false;          // a visible prop puts a surface into the G-buffer
   vtkPostFXGBufferPass* Scene = nullptr; // the capture, once made
 

@@ -76,6 +76,7 @@ vtkPostFXStatistics vtkPostFXPass::GetStatistics()
   statistics.ReusedOcclusions = ao.ReusedOcclusions;
   statistics.SkippedOcclusions = ao.SkippedOcclusions;
   statistics.AccumulatedFrames = ao.AccumulatedFrames;
+  statistics.TemporalFrames = ao.TemporalFrames;
   statistics.ShaderBuilds += ao.ShaderBuilds + this->CompositeStage->GetNumberOfShaderBuilds();
   const vtkPostFXStatistics capture = this->GBuffer->GetStatistics();
   statistics.Captures = capture.Captures;

@@ -3,6 +3,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPostFXAOStage.h"
 #include "vtkPostFXCompositeStage.h"
+#include "vtkPostFXConstants.h"
 #include "vtkPostFXFrame.h"
 #include "vtkPostFXGBufferPass.h"
 #include "vtkProp.h"
@@ -14,6 +15,8 @@
 
 namespace
 {
+static_assert(vtkPostFXConstants::TemporalFeedback == 0.9, "the header's TemporalFeedback default");
+
 bool EqualIgnoringCase(const char* a, const char* b)
 {
   for (; *a && *b; ++a, ++b)
@@ -110,6 +113,8 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
   os << indent << "SecondDepthLayer: " << (this->SecondDepthLayer ? "On" : "Off") << "\n";
   os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
+  os << indent << "Temporal: " << (this->Temporal ? "On" : "Off") << "\n";
+  os << indent << "TemporalFeedback: " << this->TemporalFeedback << "\n";
   const vtkPostFXStatistics statistics = this->GetStatistics();
   os << indent << "Statistics: computed " << statistics.OcclusionComputations << ", reused "
      << statistics.ReusedOcclusions << ", skipped " << statistics.SkippedOcclusions
@@ -155,6 +160,7 @@ vtkPostFXStatistics vtkPostFXSSAOPass::GetStatistics() const
   statistics.ReusedOcclusions = this->Stage->GetNumberOfReused();
   statistics.SkippedOcclusions = this->Stage->GetNumberOfSkipped();
   statistics.AccumulatedFrames = this->Stage->GetNumberOfAccumulatedFrames();
+  statistics.TemporalFrames = this->Stage->GetNumberOfTemporalFrames();
   statistics.ShaderBuilds =
     this->Stage->GetNumberOfShaderBuilds() + this->CompositeStage->GetNumberOfShaderBuilds();
   return statistics;
@@ -176,6 +182,8 @@ void vtkPostFXSSAOPass::GetStageSettings(
   settings.HalfResolution = this->HalfResolution;
   settings.SecondLayer = this->ReadsSecondLayer();
   settings.MaximumAccumulatedFrames = this->MaximumAccumulatedFrames;
+  settings.Temporal = this->Temporal;
+  settings.TemporalFeedback = this->TemporalFeedback;
   // The capture's settings (inputs, geometry source) shape the occlusion too.
   settings.MTime = std::max(this->GetMTime(), capture->GetMTime());
 }
@@ -184,7 +192,7 @@ void vtkPostFXSSAOPass::GetStageSettings(
 void vtkPostFXSSAOPass::WarnAboutVolumesWithoutSurface(const vtkPostFXFrame& frame)
 {
   const vtkRenderState* s = frame.State;
-  for (int i = 0; i < s->GetPropArrayCount() && !this->WarnedVolumeBlendMode; ++i)
+  for (int i = 0; i < s->GetPropArrayCount() && !(this->Warned & WarnedVolumeBlendMode); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
     if (prop->GetVisibility() && vtkVolume::SafeDownCast(prop) &&
@@ -193,7 +201,7 @@ void vtkPostFXSSAOPass::WarnAboutVolumesWithoutSurface(const vtkPostFXFrame& fra
       vtkWarningMacro("A volume in MIP, MinIP, average, additive or slice blend mode has no "
                       "surface: it gets no ambient occlusion and casts none (composite or "
                       "isosurface blending get AO). Reported once.");
-      this->WarnedVolumeBlendMode = true;
+      this->Warned |= WarnedVolumeBlendMode;
     }
   }
 }
@@ -232,10 +240,10 @@ void vtkPostFXSSAOPass::RenderedWithoutCapture(const vtkPostFXFrame& frame)
 //------------------------------------------------------------------------------
 vtkPostFXOcclusion vtkPostFXSSAOPass::ComputeOcclusion(const vtkPostFXFrame& frame)
 {
-  if (!(this->Radius > 0.0) && !this->WarnedZeroRadius)
+  if (!(this->Radius > 0.0) && !(this->Warned & WarnedZeroRadius))
   {
     vtkWarningMacro("Radius is " << this->Radius << ": ambient occlusion has no effect.");
-    this->WarnedZeroRadius = true;
+    this->Warned |= WarnedZeroRadius;
   }
   vtkPostFXAOSettings settings;
   this->GetStageSettings(frame.Scene, settings);

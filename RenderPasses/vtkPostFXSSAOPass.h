@@ -288,6 +288,34 @@ public:
 
   ///@{
   /**
+   * Temporal AO, for a moving camera: each frame's occlusion (with new noise)
+   * is blended with the last result, reprojected into the new frame with the
+   * two cameras' view and projection matrices. The history is rejected where
+   * the depth it was computed at disagrees with the new frame's (a
+   * disocclusion) and clamped to the range of the new frame's 3x3
+   * neighbourhood (a shadow that moved). A moved or edited prop, a resize, a
+   * new viewport or projection type, or any other setting change starts the
+   * history again; with Progressive on, a still view turns it into a running
+   * average up to MaximumAccumulatedFrames. Works at half resolution.
+   * docs/algorithms.md ("Temporal AO") has the measured effect. Default off.
+   */
+  vtkSetMacro(Temporal, bool);
+  vtkGetMacro(Temporal, bool);
+  vtkBooleanMacro(Temporal, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Temporal AO's history weight: new = mix(frame, history, feedback) where
+   * the history is trusted. Higher is smoother and slower to follow a
+   * change. Default 0.9 (about 10 frames' worth); clamped to [0, 0.98].
+   */
+  vtkPostFXSetClampMacro(TemporalFeedback, double, 0.0, 0.98);
+  vtkGetMacro(TemporalFeedback, double);
+  ///@}
+
+  ///@{
+  /**
    * Frames averaged at most in progressive mode, after which a still view
    * costs what a reused frame costs. Default 64; clamped to [1, 65536].
    */
@@ -356,8 +384,15 @@ protected:
   bool HalfResolution = false;
   bool SecondDepthLayer = false;
   int MaximumAccumulatedFrames = 64;
-  bool WarnedZeroRadius = false;
-  bool WarnedVolumeBlendMode = false;
+  bool Temporal = false;
+  double TemporalFeedback = 0.9; // vtkPostFXConstants::TemporalFeedback
+  // The warnings given once: WarnedZeroRadius | WarnedVolumeBlendMode.
+  enum OnceWarning
+  {
+    WarnedZeroRadius = 1,
+    WarnedVolumeBlendMode = 2
+  };
+  int Warned = 0;
   std::unique_ptr<vtkPostFXAOStage> Stage;
   std::unique_ptr<vtkPostFXCompositeStage> CompositeStage;
 

@@ -23,6 +23,9 @@ struct vtkPostFXStatistics
   ///@}
   /** AO, progressive mode: frames averaged into the last occlusion (0 when off). */
   int AccumulatedFrames = 0;
+  /** AO, temporal mode: frames in the last occlusion's history, counting its
+   * own (1 right after a reset, 0 when off). */
+  int TemporalFrames = 0;
 
   ///@{
   /** Bloom (MipChain): chains whose query was answered, and of those the ones

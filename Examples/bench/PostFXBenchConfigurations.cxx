@@ -45,6 +45,7 @@ vtkSmartPointer<vtkPostFXSSAOPass> PostFXBench::MakeAO(
   {
     ao->ReuseUnchangedOcclusionOff();
   }
+  ao->SetTemporal(c.Temporal);
   ao->SetDelegatePass(delegate);
   return ao.Get();
 }

@@ -47,6 +47,7 @@ struct AOConfiguration
   bool SecondDepthLayer = false; // the experiment: Horizon over two depth layers
   bool ComputeEveryFrame = true;
   int ProgressiveFrames = 0;
+  bool Temporal = false; // temporal AO (vtkPostFXSSAOPass::SetTemporal)
 };
 
 /** The one AO factory: a vtkPostFXSSAOPass as `c` says, over `delegate`. */

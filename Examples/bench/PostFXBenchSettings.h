@@ -54,6 +54,11 @@ struct Settings
   // --scenes: only these scenes (of SceneNames()), e.g. the held-out "boxes",
   // which no default run includes; empty: the four benchmark scenes.
   std::vector<std::string> OnlyScenes;
+  // --camera-path: AO along a camera path, each frame against its reference
+  // (PostFXBenchCameraPath.h); empty: no path.
+  std::string CameraPath;
+  int PathFrames = 24;
+  int PathWidth = 256, PathHeight = 192;
   int ProgressiveFrames = 32;
   int ProgressiveReferenceRays = 1024; // its own noise floor must sit below the curves
 };

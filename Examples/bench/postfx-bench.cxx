@@ -2,8 +2,8 @@
 // reference, with VTK's own vtkSSAOPass as the yardstick, all in one process.
 //
 //   postfx-bench [--quick] [--images] [--effects-only | --progressive-only | --profile |
-//                --methods 'Method Preset,...'] [--scenes 'name,...'] [--rounds N]
-//                --output DIR [--data DIR]
+//                --methods 'Method Preset,...' | --camera-path orbit|dolly|pan [--frames N]]
+//                [--scenes 'name,...'] [--rounds N] --output DIR [--data DIR]
 //   postfx-bench --list-methods | --help
 //
 // Writes DIR/results.csv and PNG charts: pareto-<scene>.png (AO time against
@@ -17,6 +17,9 @@
 // DIR/passes.csv (full-screen passes per frame) and DIR/profile.png instead: the
 // glFinish-fenced self time of every stage of the default chains at 512x384,
 // 1280x720 and 1920x1080 (PostFXBenchProfile.h).
+// --camera-path writes DIR/temporal.csv and temporal-<scene>-<path>.png instead:
+// AO along a camera path, each frame against its own reference (temporal AO
+// against the frame alone; PostFXBenchCameraPath.h).
 // --list-methods prints the PostFX AO methods' names (the rows they get), one a line.
 //
 // AO time is the glFinish-fenced time of a frame with the AO pass minus that of
@@ -35,6 +38,7 @@
 // PostFXBenchTiming, PostFXBenchAccuracy, PostFXBenchReport (CSV and charts),
 // and one file per mode: PostFXBenchSweep, PostFXBenchPresetSearch,
 // PostFXBenchProgressive, PostFXBenchEffects. This file parses and dispatches.
+#include "PostFXBenchCameraPath.h"
 #include "PostFXBenchConfigurations.h"
 #include "PostFXBenchEffects.h"
 #include "PostFXBenchPresetSearch.h"
@@ -64,7 +68,7 @@ const char* const UsageText =
   "usage: postfx-bench [--quick] [--images] [--effects-only | --progressive-only |\n"
   "                    --profile | --preset-search | --methods 'Method Preset,...']\n"
   "                    [--scenes 'name,...'] [--limit-thickness T] [--limit-layers 1|2]\n"
-  "                    [--rounds N]\n"
+  "                    [--camera-path orbit|dolly|pan [--frames N]] [--rounds N]\n"
   "                    --output DIR [--data DIR]\n"
   "       postfx-bench --list-methods | --help\n"
   "  --rounds N  rounds of the sweep's AO timing: the configurations of a scene\n"
@@ -76,7 +80,10 @@ const char* const UsageText =
   "              visible patch solid T AO radii behind it (default 0: a shell;\n"
   "              'inf' for a height field)\n"
   "  --limit-layers 2  the screen-space limit over two depth layers: each pixel\n"
-  "              solid back to the second layer (T where nothing is behind)\n";
+  "              solid back to the second layer (T where nothing is behind)\n"
+  "  --camera-path P  AO in motion along path P, each frame against its own\n"
+  "              reference, temporal AO against the frame alone: temporal.csv\n"
+  "  --frames N  frames of the camera path (default 24; --quick: 8)\n";
 
 int Usage(const std::string& problem)
 {
@@ -111,6 +118,7 @@ int main(int argc, char* argv[])
 {
   PostFXBench::Settings settings;
   int rounds = 0; // --rounds, 0: the default
+  int frames = 0; // --frames, 0: the default
   for (int i = 1; i < argc; ++i)
   {
     const std::string flag = argv[i];
@@ -172,6 +180,23 @@ int main(int argc, char* argv[])
       }
       settings.LimitLayers = layers == "2" ? 2 : 1;
     }
+    else if (flag == "--camera-path" && i + 1 < argc)
+    {
+      settings.CameraPath = argv[++i];
+      if (settings.CameraPath != "orbit" && settings.CameraPath != "dolly" &&
+        settings.CameraPath != "pan")
+      {
+        return Usage("--camera-path needs orbit, dolly or pan, not '" + settings.CameraPath + "'");
+      }
+    }
+    else if (flag == "--frames" && i + 1 < argc)
+    {
+      frames = std::atoi(argv[++i]);
+      if (frames < 2 || frames > 10000)
+      {
+        return Usage("--frames needs 2 to 10000 frames, not '" + std::string(argv[i]) + "'");
+      }
+    }
     else if (flag == "--rounds" && i + 1 < argc)
     {
       rounds = std::atoi(argv[++i]);
@@ -207,6 +232,13 @@ int main(int argc, char* argv[])
     settings.TriangleCounts = { 1000, 10000 };
     settings.ProgressiveFrames = 4;
     settings.ProgressiveReferenceRays = 32;
+    settings.PathFrames = 8;
+    settings.PathWidth = 128;
+    settings.PathHeight = 96;
+  }
+  if (frames > 0)
+  {
+    settings.PathFrames = frames;
   }
   if (rounds > 0)
   {
@@ -224,6 +256,10 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
+  if (!settings.CameraPath.empty())
+  {
+    return PostFXBench::RunCameraPath(window, settings);
+  }
   if (settings.ProgressiveOnly)
   {
     return PostFXBench::RunProgressive(window, settings);

@@ -65,6 +65,17 @@
         <Documentation>AO strength (1: as computed).</Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="PostFXAOTemporal"
+                         command="SetPostFXAOTemporal"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Temporal AO: each frame's occlusion blended with the last ones, reprojected
+          with the camera (smoother while the camera moves).
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="PostFXBloom"
                          command="SetPostFXBloom"
                          number_of_elements="1"
@@ -95,6 +106,7 @@
         <Property name="PostFXAOQuality" />
         <Property name="PostFXAORadius" />
         <Property name="PostFXAOIntensity" />
+        <Property name="PostFXAOTemporal" />
         <Property name="PostFXBloom" />
         <Property name="PostFXBloomThreshold" />
         <Property name="PostFXBloomStrength" />

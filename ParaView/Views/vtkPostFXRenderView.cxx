@@ -78,6 +78,7 @@ vtkPostFXViewForward(PostFXAOMethod, int, vtkPostFXSSAOPass::Crytek, vtkPostFXSS
 vtkPostFXViewForward(PostFXAOQuality, int, vtkPostFXSSAOPass::Low, vtkPostFXSSAOPass::Ultra,
   GetSSAOPass(), Quality);
 vtkPostFXViewForward(PostFXAOIntensity, double, 0.0, 100.0, GetSSAOPass(), Intensity);
+vtkPostFXViewForward(PostFXAOTemporal, int, 0, 1, GetSSAOPass(), Temporal);
 vtkPostFXViewForward(PostFXBloomThreshold, double, 0.0, 1e6, GetBloomPass(), Threshold);
 vtkPostFXViewForward(PostFXBloomStrength, double, 0.0, 100.0, GetBloomPass(), Strength);
 
@@ -242,6 +243,7 @@ void vtkPostFXRenderView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PostFXAOMethod: " << vtkPostFXSSAOPass::GetMethodName(this->GetPostFXAOMethod())
      << "\n";
   os << indent << "PostFXAOQuality: " << this->GetPostFXAOQuality() << "\n";
+  os << indent << "PostFXAOTemporal: " << this->GetPostFXAOTemporal() << "\n";
   os << indent << "PostFXAORadius: " << this->PostFXAORadius << " (in use "
      << this->EffectiveAORadius << ")\n";
   os << indent << "PostFXAOIntensity: " << this->GetPostFXAOIntensity() << "\n";

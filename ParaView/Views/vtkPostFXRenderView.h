@@ -91,6 +91,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Temporal AO, vtkPostFXSSAOPass::SetTemporal: on (1) or off (0, default).
+   * It runs after compositing, on the composited image, so that the images
+   * are the same on any number of ranks.
+   */
+  void SetPostFXAOTemporal(int enabled);
+  int GetPostFXAOTemporal();
+  ///@}
+
+  ///@{
   /** Bloom on (1) or off (0, default). */
   void SetPostFXBloom(int enabled);
   int GetPostFXBloom();

@@ -32,6 +32,7 @@ set(math_tests
   TestAOHalfResolution
   TestAONoHaloOnDistantWall
   TestAOProgressiveConverges
+  TestAOTemporal
   TestBloomBandCoefficients
   TestBloomFusedIntoAO
   TestBloomLuminanceBound

@@ -11,7 +11,8 @@ Usage (run with /usr/bin/python3):
       images: the background the same to the bit on N ranks as on 1 (below)
 
 For each N: PSNR of np<N>-postfx.png against np1-postfx.png >= 55 dB, and
-the same for AO off. AO on vs off over the same ranks must differ visibly
+the same for AO off and for temporal AO after an orbit (which on 1 rank must
+differ from the same frame without history, and stay above 35 dB of it). AO on vs off over the same ranks must differ visibly
 (PSNR < 40 dB and at least 2% of the pixels darker by 4 levels or more).
 ParaView's own UseAmbientOcclusion is measured the same way and printed (its
 seam along the partition boundaries), not asserted.
@@ -153,8 +154,16 @@ for n in [1] + counts:
           % (n, psnr(on, off), 100 * darker))
     check(psnr(on, off) < 40 and darker >= 0.02, 'np %d: AO visibly changes the image' % n)
 
+# Temporal AO: the history is used (the image differs from the frame alone)
+# and follows the camera (no smear: close to the frame alone).
+temporal, moved = image(1, 'postfx-temporal'), image(1, 'postfx-moved')
+print('np 1: temporal vs the frame alone: PSNR %.1f dB, %.2f%% of pixels differ'
+      % (psnr(temporal, moved), 100 * differing(temporal, moved)))
+check(differing(temporal, moved) > 0.001, 'np 1: temporal AO uses its history')
+check(psnr(temporal, moved) > 35, 'np 1: temporal AO follows the camera')
+
 for n in counts:
-    for variant in ('postfx', 'postfx-off', 'plain', 'paraview'):
+    for variant in ('postfx', 'postfx-off', 'postfx-temporal', 'plain', 'paraview'):
         p = psnr(image(n, variant), image(1, variant))
         print('np %d vs np 1, %-10s: PSNR %5.1f dB, %.2f%% of pixels differ'
               % (n, variant, p, 100 * differing(image(n, variant), image(1, variant))))

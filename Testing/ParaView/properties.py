@@ -30,7 +30,7 @@ def expect(name, shown):
 
 
 defaults = {'PostFXAmbientOcclusion': 1, 'PostFXAOMethod': 'Horizon', 'PostFXAOQuality': 'High',
-            'PostFXAORadius': 0.0, 'PostFXBloom': 0}
+            'PostFXAORadius': 0.0, 'PostFXAOTemporal': 0, 'PostFXBloom': 0}
 for name, value in defaults.items():
     if getattr(view, name) != value:
         failures.append('default %s = %r, expected %r' % (name, getattr(view, name), value))
@@ -42,6 +42,7 @@ for name, value, shown in [
         ('PostFXAOMethod', 'Hemisphere', 'Hemisphere'), ('PostFXAOMethod', 'Horizon', 'Horizon'),
         ('PostFXAOQuality', 'Low', '0'), ('PostFXAOQuality', 'Ultra', '3'),
         ('PostFXAORadius', 0.25, '0.25'), ('PostFXAOIntensity', 2.5, '2.5'),
+        ('PostFXAOTemporal', 1, '1'), ('PostFXAOTemporal', 0, '0'),
         ('PostFXBloom', 1, '1'), ('PostFXBloomThreshold', 0.75, '0.75'),
         ('PostFXBloomStrength', 3.0, '3')]:
     setattr(view, name, value)

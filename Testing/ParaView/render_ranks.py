@@ -5,6 +5,8 @@ Usage: scripts/pvbatch.sh [-np N] render_ranks.py OUTPUT_DIR
 The scene of render_scene.py. Writes, for N ranks, OUTPUT_DIR/np<N>-<variant>.png:
   postfx     PostFXRenderView, AO on (Horizon, automatic radius)
   postfx-off PostFXRenderView, AO off (the plain image)
+  postfx-temporal  AO on with PostFXAOTemporal, after an orbit of 6 frames
+  postfx-moved     AO on without it, at the orbit's last camera
   paraview   RenderView with ParaView's own UseAmbientOcclusion
   plain      RenderView without AO
 and np<N>-ranks.txt with the number of ranks and pieces that had data.
@@ -37,6 +39,14 @@ postfx = setup(CreateView('PostFXRenderView'))
 save(postfx, 'postfx')
 postfx.PostFXAmbientOcclusion = 0
 save(postfx, 'postfx-off')
+postfx.PostFXAmbientOcclusion = 1
+postfx.PostFXAOTemporal = 1
+for frame in range(6):
+    postfx.GetActiveCamera().Azimuth(1.0)
+    Render(postfx)
+save(postfx, 'postfx-temporal')
+postfx.PostFXAOTemporal = 0
+save(postfx, 'postfx-moved')
 Delete(postfx)
 
 paraview_view = setup(CreateView('RenderView'))

@@ -123,7 +123,7 @@ def _observe(state, renderer):
 
 
 def enable_postfx(plotter_or_renderer, ao="horizon", quality="high", radius=None,
-                  bloom=False, fxaa=True):
+                  bloom=False, fxaa=True, temporal=False):
     """Turn PostFX on for a renderer, or for every renderer of a plotter.
 
     ao: 'horizon', 'hemisphere', 'crytek', 'depth', or None for no AO.
@@ -132,6 +132,8 @@ def enable_postfx(plotter_or_renderer, ao="horizon", quality="high", radius=None
         bounds (RADIUS_FRACTION of their diagonal, updated each render).
     bloom: add PostFX's bloom (light above display white spreads).
     fxaa: VTK's FXAA after the effects (PostFX's targets are single-sampled).
+    temporal: temporal AO (vtkPostFXSSAOPass.SetTemporal): each frame's AO
+        blended with the last ones, reprojected; smoother while the camera moves.
 
     Calling it again replaces the previous settings. Raises RuntimeError if
     PyVista's enable_ssao() or EDL is on for one of the renderers. Returns the
@@ -163,6 +165,7 @@ def enable_postfx(plotter_or_renderer, ao="horizon", quality="high", radius=None
             state.ao = vtkPostFXSSAOPass()
             state.ao.SetMethod(method)
             state.ao.SetQuality(level)
+            state.ao.SetTemporal(bool(temporal))
             state.auto_radius = radius is None
             if radius is not None:
                 state.ao.SetRadius(radius)

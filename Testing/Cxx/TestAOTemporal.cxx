@@ -1,0 +1,276 @@
+// Temporal AO on the default scene (160x120), Horizon Low, each frame
+// against its own ray-traced reference (vtkPostFXReferenceAO, 256 rays):
+// - a slow orbit (0.5 degree a frame, 16 frames): from the 6th frame on, the
+//   flicker (frame-to-frame change the reference did not make) is <= 0.7x the
+//   frame alone's and the mean per-frame error no higher (within 2.5%), at full
+//   and at half resolution;
+// - a moving actor (a ball rolling 0.1 a frame): the error where the reference
+//   changed (its trail and its new place) is no worse than without history;
+// - the history starts again (TemporalFrames = 1) on a resize, a new method,
+//   a moved actor and a new viewport, and grows by one each frame otherwise;
+//   the first frame of a history is the frame alone, to the bit;
+// - a still view with Progressive on keeps refining: AccumulatedFrames counts
+//   the still frames, the history keeps growing and the noise falls.
+#include "PostFXDemoScene.h"
+#include "PostFXTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPostFXSSAOPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+const int Width = 160, Height = 120;
+const int Frames = 16;
+const int WarmUpFrames = 5; // frames 1-5 fill the history and are left out of the means
+const int ReferenceRays = 256;
+
+// A pass over the scene's render steps: Horizon Low, temporal or not.
+vtkSmartPointer<vtkPostFXSSAOPass> MakeAO(vtkRenderStepsPass* steps, double radius, bool temporal)
+{
+  vtkNew<vtkPostFXSSAOPass> ao;
+  ao->SetDelegatePass(steps);
+  ao->SetRadius(radius);
+  ao->SetMethod(vtkPostFXSSAOPass::Horizon);
+  ao->SetQuality(vtkPostFXSSAOPass::Low);
+  ao->SetTemporal(temporal);
+  ao->ReuseUnchangedOcclusionOff(); // every frame is computed, as while the camera moves
+  return ao;
+}
+
+vtkSmartPointer<vtkImageData> RenderWith(vtkRenderer* renderer, vtkPostFXSSAOPass* ao)
+{
+  renderer->SetPass(ao);
+  renderer->GetRenderWindow()->Render();
+  return PostFXTest::Occlusion(ao);
+}
+
+// The error measures of a sequence of frames against their references.
+struct Sequence
+{
+  std::vector<vtkSmartPointer<vtkImageData>> Occlusion;
+  double MeanRMSE = 0.0;
+  double MeanFlicker = 0.0;
+  double MeanChangingRMSE = 0.0;
+};
+
+struct References
+{
+  std::vector<PostFXTest::ReferenceImages> Frames;
+};
+
+double Value(vtkImageData* image, vtkIdType i)
+{
+  return image->GetPointData()->GetScalars()->GetComponent(i, 0);
+}
+
+// rmse over the covered pixels; flicker: RMS of the change the reference did
+// not make, over pixels whose reference changed by <= 0.1; changing: RMSE over
+// the pixels whose reference changed by more (disocclusions, moving shadows).
+void Measure(Sequence& s, const References& r)
+{
+  int counted = 0;
+  for (size_t f = WarmUpFrames; f < s.Occlusion.size(); ++f)
+  {
+    const PostFXTest::ReferenceImages& now = r.Frames[f];
+    const PostFXTest::ReferenceImages& before = r.Frames[f - 1];
+    double flicker = 0.0, changing = 0.0;
+    int steady = 0, moving = 0;
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(Width) * Height; ++i)
+    {
+      if (Value(now.Covered, i) < 0.5 || Value(before.Covered, i) < 0.5)
+      {
+        continue;
+      }
+      const double truth = Value(now.Occlusion, i) - Value(before.Occlusion, i);
+      if (std::abs(truth) <= 0.1)
+      {
+        const double change = Value(s.Occlusion[f], i) - Value(s.Occlusion[f - 1], i);
+        flicker += (change - truth) * (change - truth);
+        ++steady;
+      }
+      else
+      {
+        const double error = Value(s.Occlusion[f], i) - Value(now.Occlusion, i);
+        changing += error * error;
+        ++moving;
+      }
+    }
+    s.MeanRMSE += PostFXTest::MaskedRMSE(s.Occlusion[f], now.Occlusion, now.Covered);
+    s.MeanFlicker += steady ? std::sqrt(flicker / steady) : 0.0;
+    s.MeanChangingRMSE += moving ? std::sqrt(changing / moving) : 0.0;
+    ++counted;
+  }
+  s.MeanRMSE /= counted;
+  s.MeanFlicker /= counted;
+  s.MeanChangingRMSE /= counted;
+}
+
+void Print(const char* what, const Sequence& s)
+{
+  std::cout << std::fixed << std::setprecision(4) << "  " << what << ": rmse " << s.MeanRMSE
+            << ", flicker " << s.MeanFlicker << ", changing rmse " << s.MeanChangingRMSE << "\n";
+}
+
+// Frames of a path: `step` moves the camera or an actor before each frame;
+// both passes render every frame, the reference is traced once per frame.
+void RunPath(vtkRenderer* renderer, vtkPostFXSSAOPass* temporal, vtkPostFXSSAOPass* plain,
+  double radius, const std::function<void()>& step, Sequence& withHistory, Sequence& without)
+{
+  References references;
+  for (int f = 0; f < Frames; ++f)
+  {
+    step();
+    withHistory.Occlusion.push_back(RenderWith(renderer, temporal));
+    without.Occlusion.push_back(RenderWith(renderer, plain));
+    references.Frames.push_back(
+      PostFXTest::ComputeReferenceAO(renderer, Width, Height, radius, ReferenceRays));
+  }
+  Measure(withHistory, references);
+  Measure(without, references);
+}
+
+bool CheckOrbit(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius, bool half)
+{
+  vtkSmartPointer<vtkPostFXSSAOPass> temporal = MakeAO(steps, radius, true);
+  vtkSmartPointer<vtkPostFXSSAOPass> plain = MakeAO(steps, radius, false);
+  temporal->SetHalfResolution(half);
+  plain->SetHalfResolution(half);
+  Sequence withHistory, without;
+  RunPath(renderer, temporal, plain, radius, [renderer] { renderer->GetActiveCamera()->Azimuth(0.5); },
+    withHistory, without);
+  renderer->GetActiveCamera()->Azimuth(-0.5 * Frames);
+  std::cout << (half ? "orbit, half resolution:\n" : "orbit:\n");
+  Print("temporal", withHistory);
+  Print("no history", without);
+  bool ok = PostFXTest::Check(temporal->GetStatistics().TemporalFrames == Frames,
+    "an orbit keeps one history (TemporalFrames counts every frame)");
+  ok &= PostFXTest::Check(plain->GetStatistics().TemporalFrames == 0, "off: no history");
+  // The error is mostly the method's bias, which no average removes
+  // (docs/algorithms.md, "Temporal AO"): the history must not add to it beyond
+  // the reprojection's resampling (measured: 1.000x, 1.019x at half resolution).
+  ok &= PostFXTest::Check(withHistory.MeanRMSE <= 1.025 * without.MeanRMSE,
+    "on an orbit the history adds no error (<= 1.025x the frame alone)");
+  ok &= PostFXTest::Check(withHistory.MeanFlicker <= 0.7 * without.MeanFlicker,
+    "on an orbit the history takes away >= 30% of the flicker");
+  temporal->ReleaseGraphicsResources(renderer->GetRenderWindow());
+  plain->ReleaseGraphicsResources(renderer->GetRenderWindow());
+  return ok;
+}
+
+bool CheckMovingActor(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius)
+{
+  vtkSmartPointer<vtkPostFXSSAOPass> temporal = MakeAO(steps, radius, true);
+  vtkSmartPointer<vtkPostFXSSAOPass> plain = MakeAO(steps, radius, false);
+  vtkActor* ball = vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(1));
+  double start[3];
+  ball->GetPosition(start);
+  Sequence withHistory, without;
+  RunPath(renderer, temporal, plain, radius,
+    [ball] { ball->AddPosition(0.1, 0.0, 0.0); }, withHistory, without);
+  ball->SetPosition(start);
+  std::cout << "moving actor:\n";
+  Print("temporal", withHistory);
+  Print("no history", without);
+  bool ok = PostFXTest::Check(temporal->GetStatistics().TemporalFrames == 1,
+    "a moved actor starts the history again");
+  ok &= PostFXTest::Check(withHistory.MeanChangingRMSE <= without.MeanChangingRMSE + 0.002,
+    "no ghost: where the reference changed, no worse than without history");
+  temporal->ReleaseGraphicsResources(renderer->GetRenderWindow());
+  plain->ReleaseGraphicsResources(renderer->GetRenderWindow());
+  return ok;
+}
+
+bool CheckResets(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius)
+{
+  vtkSmartPointer<vtkPostFXSSAOPass> ao = MakeAO(steps, radius, true);
+  renderer->SetPass(ao);
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  auto frames = [&ao] { return ao->GetStatistics().TemporalFrames; };
+  bool ok = true;
+  for (int f = 1; f <= 3; ++f)
+  {
+    renderer->GetActiveCamera()->Azimuth(0.5);
+    window->Render();
+    ok &= PostFXTest::Check(frames() == f, "each frame adds one to the history");
+  }
+  window->SetSize(Width + 8, Height);
+  window->Render();
+  ok &= PostFXTest::Check(frames() == 1, "a resize starts the history again");
+  window->SetSize(Width, Height);
+  window->Render();
+  window->Render();
+  ok &= PostFXTest::Check(frames() == 2, "then it grows again");
+  ao->SetMethod(vtkPostFXSSAOPass::Hemisphere);
+  window->Render();
+  ok &= PostFXTest::Check(frames() == 1, "a new method starts the history again");
+  vtkSmartPointer<vtkImageData> first = PostFXTest::Occlusion(ao);
+  vtkSmartPointer<vtkPostFXSSAOPass> alone = MakeAO(steps, radius, false);
+  alone->SetMethod(vtkPostFXSSAOPass::Hemisphere);
+  ok &= PostFXTest::Check(PostFXTest::MaxAbsDifference(first, RenderWith(renderer, alone)) == 0.0,
+    "the first frame of a history is the frame alone, to the bit");
+  alone->ReleaseGraphicsResources(window);
+  renderer->SetPass(ao);
+  renderer->SetViewport(0.0, 0.0, 0.75, 1.0);
+  window->Render();
+  ok &= PostFXTest::Check(frames() == 1, "a viewport of another size starts the history again");
+  window->Render();
+  renderer->SetViewport(0.25, 0.0, 1.0, 1.0);
+  window->Render();
+  ok &= PostFXTest::Check(frames() == 1, "a viewport moved in the window starts it again");
+  renderer->SetViewport(0.0, 0.0, 1.0, 1.0);
+  renderer->GetActiveCamera()->Azimuth(-1.5);
+
+  // A still view with Progressive on: a running average of the still frames.
+  ao->ProgressiveOn();
+  ao->ReuseUnchangedOcclusionOn();
+  window->Render();
+  window->Render();
+  const int history = frames();
+  std::vector<vtkSmartPointer<vtkImageData>> averages;
+  for (int f = 0; f < 24; ++f)
+  {
+    window->Render();
+    averages.push_back(PostFXTest::Occlusion(ao));
+  }
+  ok &= PostFXTest::Check(ao->GetStatistics().AccumulatedFrames == 25 && frames() == history + 24,
+    "a still view refines: one still frame more per render, one history");
+  const double early = PostFXTest::MaxAbsDifference(averages[1], averages[0]);
+  const double late = PostFXTest::MaxAbsDifference(averages[23], averages[22]);
+  std::cout << "still view: largest change per frame " << early << " (frame 2) -> " << late
+            << " (frame 24)\n";
+  ok &= PostFXTest::Check(late < 0.5 * early, "a still view settles: the changes shrink");
+  ao->ReleaseGraphicsResources(window);
+  return ok;
+}
+}
+
+int TestAOTemporal(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  const double radius = PostFXDemo::BuildDefaultScene(renderer);
+  vtkSmartPointer<vtkRenderWindow> window = PostFXTest::MakeWindow(renderer, Width, Height);
+  vtkNew<vtkRenderStepsPass> steps;
+
+  bool ok = CheckOrbit(renderer, steps, radius, false);
+  ok &= CheckOrbit(renderer, steps, radius, true);
+  ok &= CheckMovingActor(renderer, steps, radius);
+  ok &= CheckResets(renderer, steps, radius);
+  ok &= PostFXTest::CountGLErrors(window, "after rendering") == 0;
+  renderer->SetPass(nullptr);
+  return ok ? 0 : 1;
+}

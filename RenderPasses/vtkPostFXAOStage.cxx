@@ -354,13 +354,14 @@ void vtkPostFXAOStage::Compute(const vtkPostFXFrame& frame, vtkObject* owner)
   vtkPostFXBoundTexture secondLayer(program, "gbufferSecondDepth", second);
   int size[2] = { static_cast<int>(this->OcclusionTexture->GetWidth()),
     static_cast<int>(this->OcclusionTexture->GetHeight()) };
-  this->SetMethodUniforms(program, size);
+  this->SetMethodUniforms(program, frame, size);
   this->OcclusionQuad->DrawInto(this->FrameBuffer, this->OcclusionTexture);
   depth->Deactivate();
 }
 
 //------------------------------------------------------------------------------
-void vtkPostFXAOStage::SetMethodUniforms(vtkShaderProgram* program, const int size[2])
+void vtkPostFXAOStage::SetMethodUniforms(
+  vtkShaderProgram* program, const vtkPostFXFrame& frame, const int size[2])
 {
   // The entry shader's uniforms, then those of the method's file: each
   // program is given only the uniforms it declares.
@@ -368,9 +369,10 @@ void vtkPostFXAOStage::SetMethodUniforms(vtkShaderProgram* program, const int si
   program->SetUniformf("intensity", static_cast<float>(this->Current.Intensity));
   // New noise for each frame averaged, progressive or temporal; 0 for a frame
   // alone (or the first of a history), so that it is the plain frame.
-  const int temporalIndex = this->TemporalReset ? 0 : this->Temporal->GetHistoryLength();
-  program->SetUniformi(
-    "frameIndex", this->Current.Temporal ? temporalIndex : this->NumberOfAccumulatedFrames);
+  program->SetUniformi("frameIndex",
+    this->Current.Temporal
+      ? this->Temporal->GetNoiseIndex(frame, size[0], size[1], this->TemporalReset)
+      : this->NumberOfAccumulatedFrames);
   auto setFloat = [program](const char* name, double value) {
     return !program->IsUniformUsed(name) || program->SetUniformf(name, static_cast<float>(value));
   };

@@ -132,7 +132,7 @@ private:
   vtkTextureObject* AveragedOcclusion() const;
   bool Accumulates() const { return this->Current.Progressive && this->Current.ReuseUnchanged; }
   int Stride() const { return this->Current.HalfResolution ? 2 : 1; }
-  void SetMethodUniforms(vtkShaderProgram* program, const int size[2]);
+  void SetMethodUniforms(vtkShaderProgram* program, const vtkPostFXFrame& frame, const int size[2]);
 
   vtkPostFXAOSettings Current; // of the frame being drawn, or the last one
   Signature LastSignature;

@@ -48,6 +48,16 @@ public:
   /** The last result (nullptr before the first). */
   vtkTextureObject* GetResult() const { return this->HasHistory ? this->History[0] : nullptr; }
 
+  /**
+   * The noise index of the next frame of `frame`'s size (width x height): 0
+   * when it will start a new history (`reset`, or a new size, viewport or
+   * projection type), else the history's length, new each frame.
+   */
+  int GetNoiseIndex(const vtkPostFXFrame& frame, int width, int height, bool reset) const
+  {
+    return reset || !this->HistoryFits(frame, width, height) ? 0 : this->HistoryLength;
+  }
+
   /** Drop the history: the next frame starts again. */
   void Reset() { this->HasHistory = false; }
 

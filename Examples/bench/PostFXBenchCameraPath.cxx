@@ -315,8 +315,11 @@ void Chart(const std::string& dir, const std::string& scene, const std::string& 
 int PostFXBench::RunCameraPath(vtkRenderWindow* window, const Settings& given)
 {
   Settings settings = given;
-  settings.ErrorWidth = settings.PathWidth;
-  settings.ErrorHeight = settings.PathHeight;
+  if (!settings.Quick)
+  {
+    settings.ErrorWidth = settings.PathWidth;
+    settings.ErrorHeight = settings.PathHeight;
+  }
   std::vector<PathRow> rows;
   std::vector<Scene> scenes = Scenes(settings);
   for (Scene& scene : scenes)

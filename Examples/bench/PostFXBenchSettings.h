@@ -58,7 +58,7 @@ struct Settings
   // (PostFXBenchCameraPath.h); empty: no path.
   std::string CameraPath;
   int PathFrames = 24;
-  int PathWidth = 256, PathHeight = 192;
+  int PathWidth = 256, PathHeight = 192; // --quick: the error size
   int ProgressiveFrames = 32;
   int ProgressiveReferenceRays = 1024; // its own noise floor must sit below the curves
 };

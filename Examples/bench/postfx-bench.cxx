@@ -233,8 +233,6 @@ int main(int argc, char* argv[])
     settings.ProgressiveFrames = 4;
     settings.ProgressiveReferenceRays = 32;
     settings.PathFrames = 8;
-    settings.PathWidth = 128;
-    settings.PathHeight = 96;
   }
   if (frames > 0)
   {

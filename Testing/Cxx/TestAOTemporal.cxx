@@ -126,72 +126,75 @@ void Print(const char* what, const Sequence& s)
             << ", flicker " << s.MeanFlicker << ", changing rmse " << s.MeanChangingRMSE << "\n";
 }
 
-// Frames of a path: `step` moves the camera or an actor before each frame;
-// both passes render every frame, the reference is traced once per frame.
-void RunPath(vtkRenderer* renderer, vtkPostFXSSAOPass* temporal, vtkPostFXSSAOPass* plain,
-  double radius, const std::function<void()>& step, Sequence& withHistory, Sequence& without)
+// A path of Frames frames, `step` before each (a camera or actor move), with
+// and without history (Horizon Low, half resolution or not); the reference is
+// traced once per frame. Prints the measures under `title`.
+struct PathResult
 {
-  References references;
-  for (int f = 0; f < Frames; ++f)
-  {
-    step();
-    withHistory.Occlusion.push_back(RenderWith(renderer, temporal));
-    without.Occlusion.push_back(RenderWith(renderer, plain));
-    references.Frames.push_back(
-      PostFXTest::ComputeReferenceAO(renderer, Width, Height, radius, ReferenceRays));
-  }
-  Measure(withHistory, references);
-  Measure(without, references);
-}
+  Sequence WithHistory, Without;
+  int TemporalFrames = 0;      // of the temporal pass after the path
+  int PlainTemporalFrames = 0; // of the other: 0
+};
 
-bool CheckOrbit(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius, bool half)
+PathResult RunPath(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius, bool half,
+  const std::function<void()>& step, const char* title)
 {
   vtkSmartPointer<vtkPostFXSSAOPass> temporal = MakeAO(steps, radius, true);
   vtkSmartPointer<vtkPostFXSSAOPass> plain = MakeAO(steps, radius, false);
   temporal->SetHalfResolution(half);
   plain->SetHalfResolution(half);
-  Sequence withHistory, without;
-  RunPath(renderer, temporal, plain, radius, [renderer] { renderer->GetActiveCamera()->Azimuth(0.5); },
-    withHistory, without);
-  renderer->GetActiveCamera()->Azimuth(-0.5 * Frames);
-  std::cout << (half ? "orbit, half resolution:\n" : "orbit:\n");
-  Print("temporal", withHistory);
-  Print("no history", without);
-  bool ok = PostFXTest::Check(temporal->GetStatistics().TemporalFrames == Frames,
-    "an orbit keeps one history (TemporalFrames counts every frame)");
-  ok &= PostFXTest::Check(plain->GetStatistics().TemporalFrames == 0, "off: no history");
+  PathResult result;
+  References references;
+  for (int f = 0; f < Frames; ++f)
+  {
+    step();
+    result.WithHistory.Occlusion.push_back(RenderWith(renderer, temporal));
+    result.Without.Occlusion.push_back(RenderWith(renderer, plain));
+    references.Frames.push_back(
+      PostFXTest::ComputeReferenceAO(renderer, Width, Height, radius, ReferenceRays));
+  }
+  Measure(result.WithHistory, references);
+  Measure(result.Without, references);
+  std::cout << title << ":\n";
+  Print("temporal", result.WithHistory);
+  Print("no history", result.Without);
+  result.TemporalFrames = temporal->GetStatistics().TemporalFrames;
+  result.PlainTemporalFrames = plain->GetStatistics().TemporalFrames;
+  temporal->ReleaseGraphicsResources(renderer->GetRenderWindow());
+  plain->ReleaseGraphicsResources(renderer->GetRenderWindow());
+  return result;
+}
+
+bool CheckOrbit(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius, bool half)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const PathResult r = RunPath(renderer, steps, radius, half, [camera] { camera->Azimuth(0.5); },
+    half ? "orbit, half resolution" : "orbit");
+  camera->Azimuth(-0.5 * Frames);
+  bool ok = PostFXTest::Check(
+    r.TemporalFrames == Frames, "an orbit keeps one history (TemporalFrames counts every frame)");
+  ok &= PostFXTest::Check(r.PlainTemporalFrames == 0, "off: no history");
   // The error is mostly the method's bias, which no average removes
   // (docs/algorithms.md, "Temporal AO"): the history must not add to it beyond
   // the reprojection's resampling (measured: 1.000x, 1.019x at half resolution).
-  ok &= PostFXTest::Check(withHistory.MeanRMSE <= 1.025 * without.MeanRMSE,
+  ok &= PostFXTest::Check(r.WithHistory.MeanRMSE <= 1.025 * r.Without.MeanRMSE,
     "on an orbit the history adds no error (<= 1.025x the frame alone)");
-  ok &= PostFXTest::Check(withHistory.MeanFlicker <= 0.7 * without.MeanFlicker,
+  ok &= PostFXTest::Check(r.WithHistory.MeanFlicker <= 0.7 * r.Without.MeanFlicker,
     "on an orbit the history takes away >= 30% of the flicker");
-  temporal->ReleaseGraphicsResources(renderer->GetRenderWindow());
-  plain->ReleaseGraphicsResources(renderer->GetRenderWindow());
   return ok;
 }
 
 bool CheckMovingActor(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius)
 {
-  vtkSmartPointer<vtkPostFXSSAOPass> temporal = MakeAO(steps, radius, true);
-  vtkSmartPointer<vtkPostFXSSAOPass> plain = MakeAO(steps, radius, false);
   vtkActor* ball = vtkActor::SafeDownCast(renderer->GetActors()->GetItemAsObject(1));
   double start[3];
   ball->GetPosition(start);
-  Sequence withHistory, without;
-  RunPath(renderer, temporal, plain, radius,
-    [ball] { ball->AddPosition(0.1, 0.0, 0.0); }, withHistory, without);
+  const PathResult r = RunPath(
+    renderer, steps, radius, false, [ball] { ball->AddPosition(0.1, 0.0, 0.0); }, "moving actor");
   ball->SetPosition(start);
-  std::cout << "moving actor:\n";
-  Print("temporal", withHistory);
-  Print("no history", without);
-  bool ok = PostFXTest::Check(temporal->GetStatistics().TemporalFrames == 1,
-    "a moved actor starts the history again");
-  ok &= PostFXTest::Check(withHistory.MeanChangingRMSE <= without.MeanChangingRMSE + 0.002,
+  bool ok = PostFXTest::Check(r.TemporalFrames == 1, "a moved actor starts the history again");
+  ok &= PostFXTest::Check(r.WithHistory.MeanChangingRMSE <= r.Without.MeanChangingRMSE + 0.002,
     "no ghost: where the reference changed, no worse than without history");
-  temporal->ReleaseGraphicsResources(renderer->GetRenderWindow());
-  plain->ReleaseGraphicsResources(renderer->GetRenderWindow());
   return ok;
 }
 

@@ -33,6 +33,13 @@ def main():
         return 1
     open_floor, darkest = floor_and_crease(occlusion)
     print(f"open floor {open_floor:.4f}, most occluded row {darkest:.4f}")
+    # Temporal AO's settings are wrapped, with their clamp.
+    ao.TemporalOn()
+    ao.SetTemporalFeedback(5.0)
+    window.Render()
+    if not ao.GetTemporal() or ao.GetTemporalFeedback() != 0.98:
+        print("FAILED: temporal AO settings: %s, %s" % (ao.GetTemporal(), ao.GetTemporalFeedback()))
+        return 1
     renderer.SetPass(None)
     bloom.ReleaseGraphicsResources(window)
     if not (open_floor < 0.01 and darkest > 0.05):

@@ -94,6 +94,22 @@ def test_chain_order_with_pyvista_passes(single):
     assert [single.renderer.GetPass().GetClassName()] == ["vtkSSAAPass"]
 
 
+def test_temporal(single):
+    """temporal=True keeps a history while the camera moves; it follows the camera."""
+    (ao,) = enable_postfx(single, temporal=True)
+    assert ao.GetTemporal()
+    for _ in range(5):
+        single.camera.azimuth += 1.0
+        screenshot(single)
+    moving = screenshot(single)
+    (ao,) = enable_postfx(single)
+    assert not ao.GetTemporal()
+    alone = screenshot(single)
+    difference = np.abs(moving - alone).mean()
+    print("temporal vs the frame alone: mean difference %.3f levels" % difference)
+    assert 0.0 < difference < 1.0
+
+
 def test_bad_arguments(single):
     with pytest.raises(ValueError, match="ao="):
         enable_postfx(single, ao="gtao")

@@ -121,7 +121,10 @@ vtkPostFXAOStage::Signature vtkPostFXAOStage::CurrentSignature(
   const vtkPostFXFrame& frame, const vtkPostFXAOSettings& settings)
 {
   Signature signature;
-  signature.Camera = frame.Renderer->GetActiveCamera()->GetMTime();
+  const vtkPostFXMath::Projection& p = frame.Projection;
+  signature.Camera.assign(frame.WorldToView, frame.WorldToView + 16);
+  signature.Camera.insert(signature.Camera.end(),
+    { p.XScale, p.YScale, p.DepthA, p.DepthB, p.XCenter, p.YCenter, p.Parallel ? 1.0 : 0.0 });
   signature.Settings = settings.MTime;
   signature.Size[0] = frame.Region[2];
   signature.Size[1] = frame.Region[3];

@@ -109,7 +109,9 @@ private:
   // What the occlusion of a frame depends on (see ReuseUnchangedOcclusion).
   struct Signature
   {
-    vtkMTimeType Camera = 0;
+    // The camera as the frame sees it, not its MTime: a camera modified to
+    // the same view (a parallel screenshot's clipping reset) is unchanged.
+    std::vector<double> Camera;
     vtkMTimeType Settings = 0;
     int Size[2] = { 0, 0 };
     std::vector<std::pair<const void*, vtkMTimeType>> Props;

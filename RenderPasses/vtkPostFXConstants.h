@@ -32,10 +32,10 @@ constexpr double RadiusFalloff = 0.2;
 
 // Temporal AO: the history's default weight, about 10 frames' worth (docs/algorithms.md, "Temporal AO").
 constexpr double TemporalFeedback = 0.9;
-// Temporal AO: history farther than 0.25 radius + 2% of the depth from the expected depth is
-// another surface: planes seen at a slant stay within it, a disocclusion does not.
-constexpr double TemporalDepthToleranceRadii = 0.25;
-constexpr double TemporalDepthToleranceRelative = 0.02;
+// Temporal AO: history farther than 0.1 radius + 0.5% of the depth from the expected depth is
+// another surface (camera-path bench: 0.25 R + 2% let the meshes' disocclusions through).
+constexpr double TemporalDepthToleranceRadii = 0.1;
+constexpr double TemporalDepthToleranceRelative = 0.005;
 
 // Bloom's brightness test reads one pixel per 4x4 block (docs/benchmarks/profiles.md).
 constexpr int BrightnessTestBlock = 4;

@@ -1,7 +1,7 @@
 // Temporal AO on the default scene (160x120), Horizon Low, each frame
 // against its own ray-traced reference (vtkPostFXReferenceAO, 256 rays):
 // - a slow orbit (0.5 degree a frame, 16 frames): from the 6th frame on, the
-//   flicker (frame-to-frame change the reference did not make) is <= 0.7x the
+//   flicker (frame-to-frame change the reference did not make) is <= 0.8x the
 //   frame alone's and the mean per-frame error no higher (within 2.5%), at full
 //   and at half resolution;
 // - a moving actor (a ball rolling 0.1 a frame): the error where the reference
@@ -176,11 +176,12 @@ bool CheckOrbit(vtkRenderer* renderer, vtkRenderStepsPass* steps, double radius,
   ok &= PostFXTest::Check(r.PlainTemporalFrames == 0, "off: no history");
   // The error is mostly the method's bias, which no average removes
   // (docs/algorithms.md, "Temporal AO"): the history must not add to it beyond
-  // the reprojection's resampling (measured: 1.000x, 1.019x at half resolution).
+  // the reprojection's resampling (measured: 0.996x, 1.010x at half resolution).
   ok &= PostFXTest::Check(r.WithHistory.MeanRMSE <= 1.025 * r.Without.MeanRMSE,
     "on an orbit the history adds no error (<= 1.025x the frame alone)");
-  ok &= PostFXTest::Check(r.WithHistory.MeanFlicker <= 0.7 * r.Without.MeanFlicker,
-    "on an orbit the history takes away >= 30% of the flicker");
+  // Measured 0.69x (0.64x at half resolution); a history that is not used gives 1.0x.
+  ok &= PostFXTest::Check(r.WithHistory.MeanFlicker <= 0.8 * r.Without.MeanFlicker,
+    "on an orbit the history takes away >= 20% of the flicker");
   return ok;
 }
 

@@ -71,6 +71,13 @@ std::vector<PathConfig> MakeConfigs(vtkRenderPass* steps, double radius)
       configs.push_back({ name, MakeAO(c, steps, radius).Get(), nullptr });
     }
   }
+  // The cheapest candidate: a quarter of the pixels, and of the temporal pass's.
+  AOConfiguration half;
+  half.Method = vtkPostFXSSAOPass::Horizon;
+  half.Quality = vtkPostFXSSAOPass::Low;
+  half.HalfResolution = true;
+  half.Temporal = true;
+  configs.push_back({ "Horizon Low-half + Temporal", MakeAO(half, steps, radius).Get(), nullptr });
   return configs;
 }
 

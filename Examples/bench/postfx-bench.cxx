@@ -37,7 +37,8 @@
 // (the AO configurations and their one factory), PostFXBenchScenes,
 // PostFXBenchTiming, PostFXBenchAccuracy, PostFXBenchReport (CSV and charts),
 // and one file per mode: PostFXBenchSweep, PostFXBenchPresetSearch,
-// PostFXBenchProgressive, PostFXBenchEffects. This file parses and dispatches.
+// PostFXBenchProgressive, PostFXBenchEffects, PostFXBenchProfile, PostFXBenchCameraPath.
+// This file parses and dispatches.
 #include "PostFXBenchCameraPath.h"
 #include "PostFXBenchConfigurations.h"
 #include "PostFXBenchEffects.h"

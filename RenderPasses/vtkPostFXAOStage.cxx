@@ -443,6 +443,7 @@ void vtkPostFXAOStage::Accumulate(const vtkPostFXFrame& frame, vtkObject* owner)
 void vtkPostFXAOStage::BlendWithHistory(const vtkPostFXFrame& frame, bool still, vtkObject* owner)
 {
   vtkPostFXAOTemporalStage::Input input;
+  input.FrameBuffer = this->FrameBuffer;
   input.Occlusion = this->FrameOcclusion();
   input.Neighbourhood = this->OcclusionTexture;
   input.Stride = this->Stride();

@@ -2,7 +2,6 @@
 
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPostFXAOStage.h"
 #include "vtkPostFXBoundTexture.h"
@@ -52,11 +51,6 @@ vtkTextureObject* vtkPostFXAOTemporalStage::Run(
   vtkPostFXStageTimer::Scope stage("ao.temporal");
   const int width = static_cast<int>(input.Occlusion->GetWidth());
   const int height = static_cast<int>(input.Occlusion->GetHeight());
-  if (!this->FrameBuffer)
-  {
-    this->FrameBuffer = vtkOpenGLFramebufferObject::New();
-    this->FrameBuffer->SetContext(frame.Window);
-  }
   for (vtkTextureObject*& history : this->History)
   {
     if (!history)
@@ -94,13 +88,8 @@ vtkTextureObject* vtkPostFXAOTemporalStage::Run(
     rows[i] = static_cast<float>(currentToPrevious->GetElement(i / 4, i % 4));
   }
   program->SetUniform4fv("currentToPreviousView", 3, rows);
-  const vtkPostFXMath::Projection& p = this->Projection;
-  const float scaleDepth[4] = { static_cast<float>(p.XScale), static_cast<float>(p.YScale),
-    static_cast<float>(p.DepthA), static_cast<float>(p.DepthB) };
-  const float center[2] = { static_cast<float>(p.XCenter), static_cast<float>(p.YCenter) };
-  program->SetUniform4f("previousScaleDepth", scaleDepth);
-  program->SetUniform2f("previousCenter", center);
-  program->SetUniformi("previousParallel", p.Parallel ? 1 : 0);
+  vtkPostFXQuad::SetProjectionUniforms(
+    program, this->Projection, "previousScaleDepth", "previousCenter", "previousParallel");
   const float tolerance[2] = { static_cast<float>(K::TemporalDepthToleranceRadii * input.Radius),
     static_cast<float>(K::TemporalDepthToleranceRelative) };
   program->SetUniform2f("depthTolerance", tolerance);
@@ -113,7 +102,7 @@ vtkTextureObject* vtkPostFXAOTemporalStage::Run(
                             : input.Feedback;
   program->SetUniformf("historyWeight", static_cast<float>(weight));
   program->SetUniformi("clampHistory", input.StillFrames > 0 ? 0 : 1);
-  this->Quad->DrawInto(this->FrameBuffer, this->History[1]);
+  this->Quad->DrawInto(input.FrameBuffer, this->History[1]);
   depth->Deactivate();
 
   std::swap(this->History[0], this->History[1]);
@@ -130,7 +119,6 @@ void vtkPostFXAOTemporalStage::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->HasHistory = false;
   this->Quad->ReleaseGraphicsResources(w);
-  vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
   for (vtkTextureObject*& history : this->History)
   {
     vtkPostFXQuad::ReleaseAndDelete(history, w);

@@ -30,6 +30,7 @@ public:
   /** This frame's occlusion and how to blend it. */
   struct Input
   {
+    vtkOpenGLFramebufferObject* FrameBuffer = nullptr; // the AO stage's, to draw through
     vtkTextureObject* Occlusion = nullptr;     // denoised, (occlusion, depth code)
     vtkTextureObject* Neighbourhood = nullptr; // before the denoise: the clamp's range
     int Stride = 1;
@@ -71,7 +72,6 @@ private:
   bool HistoryFits(const vtkPostFXFrame& frame, int width, int height) const;
 
   vtkTextureObject* History[2] = { nullptr, nullptr }; // [0] the last result, [1] written next
-  vtkOpenGLFramebufferObject* FrameBuffer = nullptr;
   std::unique_ptr<vtkPostFXQuad> Quad;
   bool HasHistory = false;
   int HistoryLength = 0;

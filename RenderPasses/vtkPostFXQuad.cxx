@@ -105,14 +105,23 @@ void vtkPostFXQuad::SetGBufferUniforms(vtkShaderProgram* program,
   const vtkPostFXMath::Projection& p, vtkTextureObject* depth, const int size[2])
 {
   program->SetUniformi("gbufferDepth", depth->GetTextureUnit());
-  float scaleDepth[4] = { static_cast<float>(p.XScale), static_cast<float>(p.YScale),
-    static_cast<float>(p.DepthA), static_cast<float>(p.DepthB) };
-  program->SetUniform4f("projectionScaleDepth", scaleDepth);
-  float center[2] = { static_cast<float>(p.XCenter), static_cast<float>(p.YCenter) };
-  program->SetUniform2f("projectionCenter", center);
-  program->SetUniformi("projectionParallel", p.Parallel ? 1 : 0);
+  SetProjectionUniforms(
+    program, p, "projectionScaleDepth", "projectionCenter", "projectionParallel");
   float texel[2] = { 1.f / size[0], 1.f / size[1] };
   program->SetUniform2f("gbufferTexelSize", texel);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXQuad::SetProjectionUniforms(vtkShaderProgram* program,
+  const vtkPostFXMath::Projection& p, const char* scaleDepth, const char* center,
+  const char* parallel)
+{
+  const float terms[4] = { static_cast<float>(p.XScale), static_cast<float>(p.YScale),
+    static_cast<float>(p.DepthA), static_cast<float>(p.DepthB) };
+  program->SetUniform4f(scaleDepth, terms);
+  const float offset[2] = { static_cast<float>(p.XCenter), static_cast<float>(p.YCenter) };
+  program->SetUniform2f(center, offset);
+  program->SetUniformi(parallel, p.Parallel ? 1 : 0);
 }
 
 //------------------------------------------------------------------------------

@@ -60,6 +60,13 @@ public:
     vtkTextureObject* depth, const int size[2]);
 
   /**
+   * Upload projection terms as GBufferRead's are packed: `scaleDepth` (P00, P11,
+   * P22, P23), `center` and `parallel`, under the names given.
+   */
+  static void SetProjectionUniforms(vtkShaderProgram* program, const vtkPostFXMath::Projection& p,
+    const char* scaleDepth, const char* center, const char* parallel);
+
+  /**
    * Draw with the current program into `target` (a texture the size of the
    * G-buffer), through `fbo`; restores the caller's framebuffer and viewport.
    */

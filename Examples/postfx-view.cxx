@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -128,6 +129,23 @@ void PrintUsage(std::ostream& out)
       << "a = cycle AO, b = cycle bloom, o = AO-only view, t = temporal AO, q = quit.\n";
 }
 
+// The flags that take a number in a range, and where it goes.
+struct NumberFlag
+{
+  const char* Name;
+  double Low;
+  double High;
+  const char* Wanted;
+  double Options::*Value;
+};
+const NumberFlag NumberFlags[] = {
+  { "--iso", -HUGE_VAL, HUGE_VAL, "a scalar value of the volume", &Options::IsoValue },
+  { "--volume-threshold", 0.01, 0.99, "an opacity in [0.01, 0.99]", &Options::VolumeThreshold },
+  { "--bloom-threshold", 0.0, 1e6, "a brightness >= 0", &Options::BloomThreshold },
+  { "--radius", std::numeric_limits<double>::min(), HUGE_VAL, "a positive length in world units",
+    &Options::Radius },
+};
+
 int Usage(const std::string& problem)
 {
   std::cerr << "postfx-view: " << problem << "\n";
@@ -156,7 +174,15 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     auto choice = [&](const auto& names, int& out) {
       return value(v) && ParseChoice(flag, v, names, out, problem);
     };
-    if (flag == "--ao")
+    const NumberFlag* numeric = std::find_if(std::begin(NumberFlags), std::end(NumberFlags),
+      [&flag](const NumberFlag& f) { return flag == f.Name; });
+    if (numeric != std::end(NumberFlags))
+    {
+      if (!number(numeric->Low, numeric->High, numeric->Wanted, options.*(numeric->Value)))
+        return false;
+      options.Iso = options.Iso || flag == "--iso";
+    }
+    else if (flag == "--ao")
     {
       if (!value(v))
         return false;
@@ -217,28 +243,6 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
       // AVERAGE_INTENSITY.
       static const char* const names[] = { "composite", "mip", "minip", "average" };
       if (!choice(names, options.BlendMode))
-        return false;
-    }
-    else if (flag == "--iso")
-    {
-      if (!number(-HUGE_VAL, HUGE_VAL, "a scalar value of the volume", options.IsoValue))
-        return false;
-      options.Iso = true;
-    }
-    else if (flag == "--volume-threshold")
-    {
-      if (!number(0.01, 0.99, "an opacity in [0.01, 0.99]", options.VolumeThreshold))
-        return false;
-    }
-    else if (flag == "--bloom-threshold")
-    {
-      if (!number(0.0, 1e6, "a brightness >= 0", options.BloomThreshold))
-        return false;
-    }
-    else if (flag == "--radius")
-    {
-      if (!number(std::numeric_limits<double>::min(), HUGE_VAL, "a positive length in world units",
-            options.Radius))
         return false;
     }
     else if (flag == "--quality")

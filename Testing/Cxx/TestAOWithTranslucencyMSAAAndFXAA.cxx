@@ -3,14 +3,14 @@
 // 1. Depth peeling on, nothing translucent, both ways VTK offers it (the
 //    renderer's SetUseDepthPeeling(1), which a pass chain ignores; a
 //    vtkDualDepthPeelingPass as the render steps' translucent pass): occlusion
-//    within 1e-6 of the reference, pixels within 1/255.
+//    within 1e-4 of the reference, pixels within 1/255.
 // 2. A translucent plane (opacity 0.4) in front of the left of the scene, with
 //    plain blending and both kinds of peeling, each AO method. Documented
 //    behaviour (vtkPostFXSSAOPass.h): the occlusion is that of the opaque
-//    geometry alone (within 1e-6), and the picture is VTK's own picture of the
+//    geometry alone (within 1e-4), and the picture is VTK's own picture of the
 //    scene with the plane, darkened by that occlusion: |PostFX - VTK x (1 -
 //    occlusion)| <= 2/255 per channel (channels VTK saturates are skipped).
-// 3. MSAA: SetMultiSamples(8) against 0: occlusion within 1e-6, pixels within
+// 3. MSAA: SetMultiSamples(8) against 0: occlusion within 1e-4, pixels within
 //    1/255 (PostFX captures into single-sample targets, so MSAA neither helps
 //    nor harms the AO; the output quad covers whole pixels).
 // 4. vtkOpenGLFXAAPass over SSAO: not black (mean red > 0.05), mean
@@ -51,7 +51,10 @@ namespace
 {
 constexpr int Width = 160;
 constexpr int Height = 120;
-constexpr double OcclusionBound = 1e-6;
+// Mesa 25's llvmpipe (Debian 13) renders the same scene twice with the
+// occlusion up to 8e-6 apart (same depth; one AO texel, spread by the blur):
+// 1e-4 is above that and far below the G-buffer damage this test catches (0.86).
+constexpr double OcclusionBound = 1e-4;
 constexpr double PixelBound = 1.0 / 255.0 + 1e-9;
 constexpr double DarkenedBound = 2.0 / 255.0 + 1e-9;
 

@@ -1,7 +1,8 @@
 set(classes
   vtkPostFXImageError
   vtkPostFXReferenceAO
-  vtkPostFXScreenSpaceReferenceAO)
+  vtkPostFXScreenSpaceReferenceAO
+  vtkPostFXVolumeReferenceAO)
 
 vtk_module_add_module(PostFX::Filters
   CLASSES         ${classes}

@@ -7,7 +7,8 @@ add_executable(PostFXUnitTests
   TestPostFXMath.cxx
   TestPostFXParameters.cxx
   TestPostFXReferenceAO.cxx
-  TestPostFXScreenSpaceReferenceAO.cxx)
+  TestPostFXScreenSpaceReferenceAO.cxx
+  TestPostFXVolumeReferenceAO.cxx)
 target_include_directories(PostFXUnitTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
 target_link_libraries(PostFXUnitTests PRIVATE
   PostFXDemoScene PostFX::RenderPasses PostFX::Filters VTK::CommonCore VTK::CommonMath VTK::CommonDataModel

@@ -1,0 +1,338 @@
+#include "vtkPostFXVolumeReferenceAO.h"
+
+#include "vtkPostFXAOTracing.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVolumeProperty.h"
+
+#include <array>
+
+vtkStandardNewMacro(vtkPostFXVolumeReferenceAO);
+vtkCxxSetObjectMacro(vtkPostFXVolumeReferenceAO, VolumeProperty, vtkVolumeProperty);
+vtkCxxSetObjectMacro(vtkPostFXVolumeReferenceAO, Camera, vtkCamera);
+
+namespace
+{
+using namespace vtkPostFXAOTracing;
+
+// The volume as the marches read it: trilinear scalars, opacity through a
+// table of the transfer function (vtkPiecewiseFunction is not read from threads).
+struct Volume
+{
+  std::vector<float> Scalars;
+  int Dims[3] = { 0, 0, 0 };
+  dvec3 Origin{ 0.0 }, Spacing{ 1.0 }, Low{ 0.0 }, High{ 0.0 };
+  std::vector<double> OpacityTable;
+  double Range[2] = { 0.0, 1.0 };
+  double Step = 1.0;         // world units
+  double UnitDistance = 1.0; // vtkVolumeProperty::GetScalarOpacityUnitDistance
+
+  bool Inside(const dvec3& p) const
+  {
+    return p.x >= Low.x && p.y >= Low.y && p.z >= Low.z && p.x <= High.x && p.y <= High.y &&
+      p.z <= High.z;
+  }
+
+  double Scalar(const dvec3& p) const
+  {
+    const dvec3 g = glm::clamp((p - Origin) / Spacing, dvec3(0.0), dvec3(Dims[0] - 1, Dims[1] - 1, Dims[2] - 1));
+    const int i = std::min(static_cast<int>(g.x), std::max(Dims[0] - 2, 0));
+    const int j = std::min(static_cast<int>(g.y), std::max(Dims[1] - 2, 0));
+    const int k = std::min(static_cast<int>(g.z), std::max(Dims[2] - 2, 0));
+    const dvec3 f = g - dvec3(i, j, k);
+    auto at = [this](int x, int y, int z) {
+      x = std::min(x, Dims[0] - 1);
+      y = std::min(y, Dims[1] - 1);
+      z = std::min(z, Dims[2] - 1);
+      return static_cast<double>(Scalars[(static_cast<size_t>(z) * Dims[1] + y) * Dims[0] + x]);
+    };
+    const double c00 = at(i, j, k) * (1 - f.x) + at(i + 1, j, k) * f.x;
+    const double c10 = at(i, j + 1, k) * (1 - f.x) + at(i + 1, j + 1, k) * f.x;
+    const double c01 = at(i, j, k + 1) * (1 - f.x) + at(i + 1, j, k + 1) * f.x;
+    const double c11 = at(i, j + 1, k + 1) * (1 - f.x) + at(i + 1, j + 1, k + 1) * f.x;
+    return (c00 * (1 - f.y) + c10 * f.y) * (1 - f.z) + (c01 * (1 - f.y) + c11 * f.y) * f.z;
+  }
+
+  // The transfer function's opacity at p (0 outside the volume).
+  double Opacity(const dvec3& p) const
+  {
+    if (!Inside(p))
+    {
+      return 0.0;
+    }
+    const double span = Range[1] > Range[0] ? Range[1] - Range[0] : 1.0;
+    const double x = glm::clamp((Scalar(p) - Range[0]) / span, 0.0, 1.0) * (OpacityTable.size() - 1);
+    const size_t i = std::min(static_cast<size_t>(x), OpacityTable.size() - 2);
+    const double f = x - i;
+    return OpacityTable[i] * (1 - f) + OpacityTable[i + 1] * f;
+  }
+
+  // A sample's opacity over a step of `length`, as the ray casters correct it.
+  double StepOpacity(const dvec3& p, double length) const
+  {
+    const double a = Opacity(p);
+    return a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, length / UnitDistance);
+  }
+
+  // Transmittance along w over `length` from p, midpoint samples of Step.
+  double Transmittance(const dvec3& p, const dvec3& w, double length) const
+  {
+    double t = 1.0;
+    for (double s = 0.0; s < length && t > 0.0; s += Step)
+    {
+      const double l = std::min(Step, length - s);
+      t *= 1.0 - StepOpacity(p + (s + 0.5 * l) * w, l);
+    }
+    return t;
+  }
+
+  // Outward normal: minus the opacity gradient; (0, 0, 0) where it is flat.
+  dvec3 Normal(const dvec3& p) const
+  {
+    dvec3 g;
+    for (int a = 0; a < 3; ++a)
+    {
+      dvec3 h(0.0);
+      h[a] = Spacing[a];
+      g[a] = Opacity(p + h) - Opacity(p - h);
+    }
+    const double length = glm::length(g);
+    return length > 1e-12 ? -g / length : dvec3(0.0);
+  }
+};
+
+// The entry and exit distances of a ray in the box [low, high], false if it misses.
+bool ClipToBox(const dvec3& o, const dvec3& d, const dvec3& low, const dvec3& high, double& t0,
+  double& t1)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (std::abs(d[a]) < 1e-300)
+    {
+      if (o[a] < low[a] || o[a] > high[a])
+      {
+        return false;
+      }
+      continue;
+    }
+    double n = (low[a] - o[a]) / d[a], f = (high[a] - o[a]) / d[a];
+    if (n > f)
+    {
+      std::swap(n, f);
+    }
+    t0 = std::max(t0, n);
+    t1 = std::min(t1, f);
+  }
+  return t0 <= t1;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXVolumeReferenceAO::vtkPostFXVolumeReferenceAO()
+{
+  this->SetNumberOfInputPorts(1);
+}
+
+//------------------------------------------------------------------------------
+vtkPostFXVolumeReferenceAO::~vtkPostFXVolumeReferenceAO()
+{
+  this->SetVolumeProperty(nullptr);
+  this->SetCamera(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkPostFXVolumeReferenceAO::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (vtkObject* o : { static_cast<vtkObject*>(this->Camera),
+         static_cast<vtkObject*>(this->VolumeProperty) })
+  {
+    t = o ? std::max(t, o->GetMTime()) : t;
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXVolumeReferenceAO::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXVolumeReferenceAO::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1)
+  {
+    vtkErrorMacro("ImageSize " << this->ImageSize[0] << "x" << this->ImageSize[1]
+                               << ": both must be positive.");
+    return 0;
+  }
+  const int extent[6] = { 0, this->ImageSize[0] - 1, 0, this->ImageSize[1] - 1, 0, 0 };
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXVolumeReferenceAO::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole volume, whatever part of the image is asked for.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPostFXVolumeReferenceAO::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  int extent[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  const int width = extent[1] - extent[0] + 1;
+  const int height = extent[3] - extent[2] + 1;
+  const OcclusionOutput values = AllocateOcclusionOutput(output, extent);
+
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  if (!this->Camera || !this->VolumeProperty || !this->VolumeProperty->GetScalarOpacity(0))
+  {
+    vtkErrorMacro("No camera or no volume property with a scalar opacity.");
+    return 0;
+  }
+  int dims[3] = { 0, 0, 0 };
+  if (input)
+  {
+    input->GetDimensions(dims);
+  }
+  if (!scalars || dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    vtkWarningMacro("The volume has no scalars or fewer than 2 samples along an axis: "
+                    "the image is empty (no occlusion, nothing covered).");
+    return 1;
+  }
+
+  Volume v;
+  std::copy(dims, dims + 3, v.Dims);
+  v.Scalars.resize(static_cast<size_t>(scalars->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    v.Scalars[i] = static_cast<float>(scalars->GetComponent(i, 0));
+  }
+  double origin[3], spacing[3], bounds[6];
+  input->GetOrigin(origin);
+  input->GetSpacing(spacing);
+  input->GetBounds(bounds);
+  v.Origin = glm::make_vec3(origin);
+  v.Spacing = glm::abs(glm::make_vec3(spacing));
+  v.Low = dvec3(bounds[0], bounds[2], bounds[4]);
+  v.High = dvec3(bounds[1], bounds[3], bounds[5]);
+  scalars->GetRange(v.Range, 0);
+  v.OpacityTable.resize(4096);
+  this->VolumeProperty->GetScalarOpacity(0)->GetTable(
+    v.Range[0], v.Range[1] > v.Range[0] ? v.Range[1] : v.Range[0] + 1.0,
+    static_cast<int>(v.OpacityTable.size()), v.OpacityTable.data());
+  v.UnitDistance = std::max(this->VolumeProperty->GetScalarOpacityUnitDistance(0), 1e-30);
+  v.Step = this->SampleDistance > 0.0
+    ? this->SampleDistance
+    : 0.5 * std::min({ v.Spacing.x, v.Spacing.y, v.Spacing.z });
+
+  vtkNew<vtkMatrix4x4> ndcToWorld;
+  ndcToWorld->DeepCopy(
+    this->Camera->GetCompositeProjectionTransformMatrix(static_cast<double>(width) / height, -1, 1));
+  ndcToWorld->Invert();
+  const double threshold = this->OpacityThreshold;
+  const double radius = this->Radius;
+  const int rays = this->RaysPerPixel;
+  const unsigned int seed = this->Seed;
+
+  auto trace = [&](vtkIdType pixel) {
+    const int i = static_cast<int>(pixel % width), j = static_cast<int>(pixel / width);
+    dvec3 ends[2];
+    for (int e = 0; e < 2; ++e)
+    {
+      const double ndc[4] = { 2.0 * (i + 0.5) / width - 1.0, 2.0 * (j + 0.5) / height - 1.0,
+        e == 0 ? -1.0 : 1.0, 1.0 };
+      double world[4];
+      ndcToWorld->MultiplyPoint(ndc, world);
+      ends[e] = dvec3(world[0], world[1], world[2]) / world[3];
+    }
+    const dvec3 d = glm::normalize(ends[1] - ends[0]);
+    double t0 = 0.0, t1 = glm::length(ends[1] - ends[0]);
+    if (!ClipToBox(ends[0], d, v.Low, v.High, t0, t1))
+    {
+      return;
+    }
+    double accumulated = 0.0;
+    for (double t = t0; t <= t1; t += v.Step)
+    {
+      const dvec3 p = ends[0] + t * d;
+      accumulated += (1.0 - accumulated) * v.StepOpacity(p, v.Step);
+      if (accumulated < threshold)
+      {
+        continue;
+      }
+      dvec3 n = v.Normal(p);
+      if (glm::dot(n, -d) <= 0.0)
+      {
+        n = glm::dot(n, n) > 0.0 ? -n : -d; // flat opacity: face the viewer
+      }
+      const glm::dmat3 frame = TangentFrame(n);
+      SplitMix64 random(
+        SplitMix64::Mix(SplitMix64::Mix(seed) + static_cast<std::uint64_t>(pixel)));
+      double occlusion = 0.0;
+      for (int k = 0; k < rays; ++k)
+      {
+        const double u1 = random.NextDouble(), u2 = random.NextDouble();
+        const double r = std::sqrt(u1), phi = 2.0 * vtkMath::Pi() * u2;
+        const dvec3 w = frame * dvec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(1.0 - u1));
+        occlusion += 1.0 - v.Transmittance(p, w, radius);
+      }
+      values.Occlusion[pixel] = static_cast<float>(occlusion / rays);
+      values.Covered[pixel] = 1;
+      return;
+    }
+  };
+  const int rowsPerChunk = 8;
+  for (int row = 0; row < height && !this->GetAbortExecute(); row += rowsPerChunk)
+  {
+    const int endRow = std::min(row + rowsPerChunk, height);
+    vtkSMPTools::For(static_cast<vtkIdType>(row) * width, static_cast<vtkIdType>(endRow) * width,
+      [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType pixel = begin; pixel < end; ++pixel)
+        {
+          trace(pixel);
+        }
+      });
+    this->UpdateProgress(static_cast<double>(endRow) / height);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXVolumeReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  PrintObject(os, indent, "VolumeProperty", this->VolumeProperty);
+  PrintObject(os, indent, "Camera", this->Camera);
+  os << indent << "ImageSize: " << this->ImageSize[0] << "x" << this->ImageSize[1] << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "RaysPerPixel: " << this->RaysPerPixel << "\n";
+  os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance
+     << (this->SampleDistance > 0.0 ? "" : " (half the smallest spacing)") << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

@@ -1,0 +1,126 @@
+/**
+ * @class   vtkPostFXVolumeReferenceAO
+ * @brief   Ray-marched ambient occlusion of a volume's first surface: the reference for volume AO.
+ *
+ * The input is a vtkImageData (axis-aligned: its direction matrix is ignored)
+ * rendered with a vtkVolumeProperty's scalar opacity (composite blending). For
+ * every pixel of the camera's view the primary ray is marched with
+ * SampleDistance; each sample's opacity is the transfer function's, corrected
+ * for the step as VTK's ray casters do, 1 - (1 - a)^(step / unit distance),
+ * and accumulated front to back. The first sample where the accumulated
+ * opacity reaches OpacityThreshold is the visible point p (what PostFX's
+ * volume capture gives the screen-space methods), with the normal n = minus
+ * the scalar gradient, turned to the viewer. Its occlusion is
+ *
+ *   AO(p) = (1/pi) * integral over the hemisphere about n of (1 - T_R(p, w)) (n . w) dw
+ *
+ * with T_R the transmittance through the opacity along w over Radius, marched
+ * with the same SampleDistance, estimated with RaysPerPixel cosine-distributed
+ * rays (unbiased for the marched transmittance). Volume AO after Hernell,
+ * Ljung and Ynnerman, "Local Ambient Occlusion in Direct Volume Rendering",
+ * TVCG 2010. docs/algorithms.md has the estimator and the closed forms the
+ * tests check.
+ *
+ * Output: ImageSize pixels, row 0 at the bottom, point data "Occlusion"
+ * (scalars, float, 0 where no surface) and "Covered" (1 where the threshold
+ * was reached). Each pixel draws from its own random sequence (Seed, pixel):
+ * results do not depend on the number of threads. Rows are traced in chunks,
+ * in parallel with vtkSMPTools, with progress and AbortExecute between chunks.
+ */
+#ifndef vtkPostFXVolumeReferenceAO_h
+#define vtkPostFXVolumeReferenceAO_h
+
+#include "PostFXFiltersModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+class vtkCamera;
+class vtkVolumeProperty;
+
+class POSTFXFILTERS_EXPORT vtkPostFXVolumeReferenceAO : public vtkImageAlgorithm
+{
+public:
+  static vtkPostFXVolumeReferenceAO* New();
+  vtkTypeMacro(vtkPostFXVolumeReferenceAO, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The transfer functions (the scalar opacity is read). Default none (an error). */
+  virtual void SetVolumeProperty(vtkVolumeProperty* property);
+  vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
+  ///@}
+
+  ///@{
+  /** The camera the volume is seen with. Default none (an error). */
+  virtual void SetCamera(vtkCamera* camera);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /** Output size in pixels; both must be positive. Default 256x256. */
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /** Occlusion radius in world units. Default 0.5; clamped to [0, 1e30]. */
+  vtkSetClampMacro(Radius, double, 0.0, 1e30);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /** Occlusion rays per pixel. Default 64; clamped to [1, 65536]. */
+  vtkSetClampMacro(RaysPerPixel, int, 1, 1 << 16);
+  vtkGetMacro(RaysPerPixel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Accumulated opacity at which a camera ray has its surface (as
+   * vtkPostFXSSAOPass::SetVolumeOpacityThreshold). Default 0.5; clamped to [0.01, 0.99].
+   */
+  vtkSetClampMacro(OpacityThreshold, double, 0.01, 0.99);
+  vtkGetMacro(OpacityThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Step of every march, in world units; 0 (default): half the smallest
+   * spacing, as vtkGPUVolumeRayCastMapper's automatic sample distance.
+   */
+  vtkSetClampMacro(SampleDistance, double, 0.0, 1e30);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /** Seed of the per-pixel random sequences. Default 1. */
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+  /** Includes the camera and the volume property. */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPostFXVolumeReferenceAO();
+  ~vtkPostFXVolumeReferenceAO() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkVolumeProperty* VolumeProperty = nullptr;
+  vtkCamera* Camera = nullptr;
+  int ImageSize[2] = { 256, 256 };
+  double Radius = 0.5;
+  int RaysPerPixel = 64;
+  double OpacityThreshold = 0.5;
+  double SampleDistance = 0.0;
+  unsigned int Seed = 1;
+
+private:
+  vtkPostFXVolumeReferenceAO(const vtkPostFXVolumeReferenceAO&) = delete;
+  void operator=(const vtkPostFXVolumeReferenceAO&) = delete;
+};
+
+#endif

@@ -2,6 +2,7 @@ set(classes
   vtkPostFXImageError
   vtkPostFXReferenceAO
   vtkPostFXScreenSpaceReferenceAO
+  vtkPostFXTracedAO
   vtkPostFXVolumeReferenceAO)
 
 vtk_module_add_module(PostFX::Filters

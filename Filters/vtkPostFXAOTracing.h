@@ -308,29 +308,6 @@ inline int CountOccludingRays(RTCScene scene, const dvec3& start, const dvec3& n
   return hits;
 }
 
-/** The output's arrays as raw pointers, which the tracing threads write. */
-struct OcclusionOutput
-{
-  float* Occlusion;
-  unsigned char* Covered;
-};
-
-/** Both filters' output: "Occlusion" (float scalars) and "Covered", 0 where not traced. */
-inline OcclusionOutput AllocateOcclusionOutput(vtkImageData* output, const int extent[6])
-{
-  output->SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]);
-  output->AllocateScalars(VTK_FLOAT, 1);
-  auto* occlusion = vtkFloatArray::SafeDownCast(output->GetPointData()->GetScalars());
-  occlusion->SetName("Occlusion");
-  occlusion->FillValue(0.0f);
-  vtkNew<vtkUnsignedCharArray> covered;
-  covered->SetName("Covered");
-  covered->SetNumberOfTuples(output->GetNumberOfPoints());
-  covered->FillValue(0);
-  output->GetPointData()->AddArray(covered);
-  return { occlusion->GetPointer(0), covered->GetPointer(0) };
-}
-
 /** PrintSelf's line for an object setting, "(none)" rather than a null address. */
 inline void PrintObject(std::ostream& os, vtkIndent indent, const char* name, vtkObject* object)
 {

@@ -19,7 +19,6 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTriangleFilter.h"
@@ -261,12 +260,7 @@ int vtkPostFXReferenceAO::RequestInformation(
   {
     return 0;
   }
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int extent[6] = { 0, size[0] - 1, 0, size[1] - 1, 0, 0 };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  outInfo->Set(vtkDataObject::SPACING(), 1.0, 1.0, 1.0);
-  outInfo->Set(vtkDataObject::ORIGIN(), 0.0, 0.0, 0.0);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  SetOutputImageInformation(outputVector->GetInformationObject(0), size[0], size[1]);
   return 1;
 }
 
@@ -274,13 +268,8 @@ int vtkPostFXReferenceAO::RequestInformation(
 int vtkPostFXReferenceAO::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* output = vtkImageData::GetData(outInfo);
-  int extent[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  const int width = extent[1] - extent[0] + 1;
-  const int height = extent[3] - extent[2] + 1;
-  const OcclusionOutput values = AllocateOcclusionOutput(output, extent);
+  const OcclusionImage values = AllocateOutput(outputVector);
+  const int width = values.Width, height = values.Height;
 
   vtkRenderer* renderer = this->Renderer;
   if (!renderer || !renderer->IsActiveCameraCreated())
@@ -337,21 +326,9 @@ int vtkPostFXReferenceAO::RequestData(
   tracer.Rays = this->RaysPerPixel;
   tracer.Seed = this->Seed;
 
-  // Chunks of rows, traced in parallel pixel by pixel; progress and abort are
-  // handled here, on the calling thread, between chunks.
-  const int rowsPerChunk = 16;
-  for (int row = 0; row < height && !this->GetAbortExecute(); row += rowsPerChunk)
-  {
-    const int endRow = std::min(row + rowsPerChunk, height);
-    vtkSMPTools::For(static_cast<vtkIdType>(row) * width, static_cast<vtkIdType>(endRow) * width,
-      [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType pixel = begin; pixel < end; ++pixel)
-        {
-          tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]);
-        }
-      });
-    this->UpdateProgress(static_cast<double>(endRow) / height);
-  }
+  this->TraceRows(width, height, 16, [&](vtkIdType pixel) {
+    tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]);
+  });
   return 1;
 }
 
@@ -362,7 +339,4 @@ void vtkPostFXReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
   PrintObject(os, indent, "Renderer", this->Renderer);
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1]
      << (this->ImageSize[0] == 0 && this->ImageSize[1] == 0 ? " (the viewport's size)\n" : "\n");
-  os << indent << "Radius: " << this->Radius << "\n";
-  os << indent << "RaysPerPixel: " << this->RaysPerPixel << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
 }

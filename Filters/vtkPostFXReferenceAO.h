@@ -45,15 +45,15 @@
 #define vtkPostFXReferenceAO_h
 
 #include "PostFXFiltersModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkPostFXTracedAO.h"
 
 class vtkRenderer;
 
-class POSTFXFILTERS_EXPORT vtkPostFXReferenceAO : public vtkImageAlgorithm
+class POSTFXFILTERS_EXPORT vtkPostFXReferenceAO : public vtkPostFXTracedAO
 {
 public:
   static vtkPostFXReferenceAO* New();
-  vtkTypeMacro(vtkPostFXReferenceAO, vtkImageAlgorithm);
+  vtkTypeMacro(vtkPostFXReferenceAO, vtkPostFXTracedAO);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -71,24 +71,6 @@ public:
   vtkGetVector2Macro(ImageSize, int);
   ///@}
 
-  ///@{
-  /** Occlusion radius in world units. Default 0.5; clamped to [0, 1e30]; 0 gives no occlusion. */
-  vtkSetClampMacro(Radius, double, 0.0, 1e30);
-  vtkGetMacro(Radius, double);
-  ///@}
-
-  ///@{
-  /** Occlusion rays per pixel. Default 64; clamped to [1, 65536]. Noise falls as 1/sqrt(rays). */
-  vtkSetClampMacro(RaysPerPixel, int, 1, 1 << 16);
-  vtkGetMacro(RaysPerPixel, int);
-  ///@}
-
-  ///@{
-  /** Seed of the per-pixel random sequences. Default 1; equal seeds give identical images. */
-  vtkSetMacro(Seed, unsigned int);
-  vtkGetMacro(Seed, unsigned int);
-  ///@}
-
   /** Includes the renderer, its props, camera, actors, mappers and their inputs. */
   vtkMTimeType GetMTime() override;
 
@@ -101,9 +83,6 @@ protected:
 
   vtkRenderer* Renderer = nullptr;
   int ImageSize[2] = { 0, 0 };
-  double Radius = 0.5;
-  int RaysPerPixel = 64;
-  unsigned int Seed = 1;
 
 private:
   vtkPostFXReferenceAO(const vtkPostFXReferenceAO&) = delete;

@@ -8,7 +8,6 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "vtkPostFXAOTracing.h"
@@ -99,8 +98,7 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
     return 0;
   }
   const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
-  const int extent[6] = { 0, width - 1, 0, height - 1, 0, 0 };
-  const OcclusionOutput values = AllocateOcclusionOutput(output, extent);
+  const OcclusionImage values = AllocateOutput(output, width, height);
 
   ViewRays rays;
   rays.Width = width;
@@ -227,25 +225,22 @@ int vtkPostFXScreenSpaceReferenceAO::RequestData(
   const int count = this->RaysPerPixel;
   const unsigned int seed = this->Seed;
   RTCScene scene = bvh.Get();
-  vtkSMPTools::For(0, pixels, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType pixel = begin; pixel < end; ++pixel)
+  this->TraceRows(width, height, 16, [&](vtkIdType pixel) {
+    const dvec3& n = normal[pixel];
+    if (n == dvec3(0.0))
     {
-      const dvec3& n = normal[pixel];
-      if (n == dvec3(0.0))
-      {
-        continue; // no depth, or no normal: not covered
-      }
-      values.Covered[pixel] = 1;
-      if (radius <= 0.0)
-      {
-        continue;
-      }
-      // The reference's offset (docs/algorithms.md, "Ray offset").
-      const double epsilon = 1e-4 * radius + 0x1.0p-20 * scale[pixel];
-      const int hits =
-        CountOccludingRays(scene, position[pixel] + epsilon * n, n, radius, count, seed, pixel);
-      values.Occlusion[pixel] = static_cast<float>(static_cast<double>(hits) / count);
+      return; // no depth, or no normal: not covered
     }
+    values.Covered[pixel] = 1;
+    if (radius <= 0.0)
+    {
+      return;
+    }
+    // The reference's offset (docs/algorithms.md, "Ray offset").
+    const double epsilon = 1e-4 * radius + 0x1.0p-20 * scale[pixel];
+    const int hits =
+      CountOccludingRays(scene, position[pixel] + epsilon * n, n, radius, count, seed, pixel);
+    values.Occlusion[pixel] = static_cast<float>(static_cast<double>(hits) / count);
   });
   return 1;
 }
@@ -255,8 +250,5 @@ void vtkPostFXScreenSpaceReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   PrintObject(os, indent, "Camera", this->Camera);
-  os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Thickness: " << this->Thickness << "\n";
-  os << indent << "RaysPerPixel: " << this->RaysPerPixel << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
 }

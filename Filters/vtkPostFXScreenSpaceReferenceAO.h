@@ -55,27 +55,21 @@
 #define vtkPostFXScreenSpaceReferenceAO_h
 
 #include "PostFXFiltersModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkPostFXTracedAO.h"
 
 class vtkCamera;
 
-class POSTFXFILTERS_EXPORT vtkPostFXScreenSpaceReferenceAO : public vtkImageAlgorithm
+class POSTFXFILTERS_EXPORT vtkPostFXScreenSpaceReferenceAO : public vtkPostFXTracedAO
 {
 public:
   static vtkPostFXScreenSpaceReferenceAO* New();
-  vtkTypeMacro(vtkPostFXScreenSpaceReferenceAO, vtkImageAlgorithm);
+  vtkTypeMacro(vtkPostFXScreenSpaceReferenceAO, vtkPostFXTracedAO);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
   /** The camera the G-buffer was rendered with. Default none (an error). */
   virtual void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
-  ///@}
-
-  ///@{
-  /** Occlusion radius in world units. Default 0.5; clamped to [0, 1e30]; 0 gives no occlusion. */
-  vtkSetClampMacro(Radius, double, 0.0, 1e30);
-  vtkGetMacro(Radius, double);
   ///@}
 
   ///@{
@@ -86,18 +80,6 @@ public:
    */
   vtkSetClampMacro(Thickness, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Thickness, double);
-  ///@}
-
-  ///@{
-  /** Occlusion rays per pixel. Default 64; clamped to [1, 65536]. Noise falls as 1/sqrt(rays). */
-  vtkSetClampMacro(RaysPerPixel, int, 1, 1 << 16);
-  vtkGetMacro(RaysPerPixel, int);
-  ///@}
-
-  ///@{
-  /** Seed of the per-pixel random sequences (as vtkPostFXReferenceAO's). Default 1. */
-  vtkSetMacro(Seed, unsigned int);
-  vtkGetMacro(Seed, unsigned int);
   ///@}
 
   /** Includes the camera's. */
@@ -111,10 +93,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkCamera* Camera = nullptr;
-  double Radius = 0.5;
   double Thickness = 0.0;
-  int RaysPerPixel = 64;
-  unsigned int Seed = 1;
 
 private:
   vtkPostFXScreenSpaceReferenceAO(const vtkPostFXScreenSpaceReferenceAO&) = delete;

@@ -8,7 +8,6 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeProperty.h"
 
@@ -176,10 +175,8 @@ int vtkPostFXVolumeReferenceAO::RequestInformation(
                                << ": both must be positive.");
     return 0;
   }
-  const int extent[6] = { 0, this->ImageSize[0] - 1, 0, this->ImageSize[1] - 1, 0, 0 };
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  SetOutputImageInformation(
+    outputVector->GetInformationObject(0), this->ImageSize[0], this->ImageSize[1]);
   return 1;
 }
 
@@ -198,13 +195,8 @@ int vtkPostFXVolumeReferenceAO::RequestUpdateExtent(
 int vtkPostFXVolumeReferenceAO::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* output = vtkImageData::GetData(outInfo);
-  int extent[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  const int width = extent[1] - extent[0] + 1;
-  const int height = extent[3] - extent[2] + 1;
-  const OcclusionOutput values = AllocateOcclusionOutput(output, extent);
+  const OcclusionImage values = AllocateOutput(outputVector);
+  const int width = values.Width, height = values.Height;
 
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
@@ -306,19 +298,7 @@ int vtkPostFXVolumeReferenceAO::RequestData(
       return;
     }
   };
-  const int rowsPerChunk = 8;
-  for (int row = 0; row < height && !this->GetAbortExecute(); row += rowsPerChunk)
-  {
-    const int endRow = std::min(row + rowsPerChunk, height);
-    vtkSMPTools::For(static_cast<vtkIdType>(row) * width, static_cast<vtkIdType>(endRow) * width,
-      [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType pixel = begin; pixel < end; ++pixel)
-        {
-          trace(pixel);
-        }
-      });
-    this->UpdateProgress(static_cast<double>(endRow) / height);
-  }
+  this->TraceRows(width, height, 8, trace);
   return 1;
 }
 
@@ -329,10 +309,7 @@ void vtkPostFXVolumeReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
   PrintObject(os, indent, "VolumeProperty", this->VolumeProperty);
   PrintObject(os, indent, "Camera", this->Camera);
   os << indent << "ImageSize: " << this->ImageSize[0] << "x" << this->ImageSize[1] << "\n";
-  os << indent << "Radius: " << this->Radius << "\n";
-  os << indent << "RaysPerPixel: " << this->RaysPerPixel << "\n";
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance > 0.0 ? "" : " (half the smallest spacing)") << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
 }

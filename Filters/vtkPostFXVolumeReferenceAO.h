@@ -31,16 +31,16 @@
 #define vtkPostFXVolumeReferenceAO_h
 
 #include "PostFXFiltersModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkPostFXTracedAO.h"
 
 class vtkCamera;
 class vtkVolumeProperty;
 
-class POSTFXFILTERS_EXPORT vtkPostFXVolumeReferenceAO : public vtkImageAlgorithm
+class POSTFXFILTERS_EXPORT vtkPostFXVolumeReferenceAO : public vtkPostFXTracedAO
 {
 public:
   static vtkPostFXVolumeReferenceAO* New();
-  vtkTypeMacro(vtkPostFXVolumeReferenceAO, vtkImageAlgorithm);
+  vtkTypeMacro(vtkPostFXVolumeReferenceAO, vtkPostFXTracedAO);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -62,18 +62,6 @@ public:
   ///@}
 
   ///@{
-  /** Occlusion radius in world units. Default 0.5; clamped to [0, 1e30]. */
-  vtkSetClampMacro(Radius, double, 0.0, 1e30);
-  vtkGetMacro(Radius, double);
-  ///@}
-
-  ///@{
-  /** Occlusion rays per pixel. Default 64; clamped to [1, 65536]. */
-  vtkSetClampMacro(RaysPerPixel, int, 1, 1 << 16);
-  vtkGetMacro(RaysPerPixel, int);
-  ///@}
-
-  ///@{
   /**
    * Accumulated opacity at which a camera ray has its surface (as
    * vtkPostFXSSAOPass::SetVolumeOpacityThreshold). Default 0.5; clamped to [0.01, 0.99].
@@ -91,12 +79,6 @@ public:
   vtkGetMacro(SampleDistance, double);
   ///@}
 
-  ///@{
-  /** Seed of the per-pixel random sequences. Default 1. */
-  vtkSetMacro(Seed, unsigned int);
-  vtkGetMacro(Seed, unsigned int);
-  ///@}
-
   /** Includes the camera and the volume property. */
   vtkMTimeType GetMTime() override;
 
@@ -112,11 +94,8 @@ protected:
   vtkVolumeProperty* VolumeProperty = nullptr;
   vtkCamera* Camera = nullptr;
   int ImageSize[2] = { 256, 256 };
-  double Radius = 0.5;
-  int RaysPerPixel = 64;
   double OpacityThreshold = 0.5;
   double SampleDistance = 0.0;
-  unsigned int Seed = 1;
 
 private:
   vtkPostFXVolumeReferenceAO(const vtkPostFXVolumeReferenceAO&) = delete;

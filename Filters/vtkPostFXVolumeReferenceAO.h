@@ -44,6 +44,12 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
+  /** Output size in pixels; both must be positive. Default 256x256. */
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
   /** The transfer functions (the scalar opacity is read). Default none (an error). */
   virtual void SetVolumeProperty(vtkVolumeProperty* property);
   vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
@@ -53,12 +59,6 @@ public:
   /** The camera the volume is seen with. Default none (an error). */
   virtual void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
-  ///@}
-
-  ///@{
-  /** Output size in pixels; both must be positive. Default 256x256. */
-  vtkSetVector2Macro(ImageSize, int);
-  vtkGetVector2Macro(ImageSize, int);
   ///@}
 
   ///@{
@@ -93,9 +93,9 @@ protected:
 
   vtkVolumeProperty* VolumeProperty = nullptr;
   vtkCamera* Camera = nullptr;
-  int ImageSize[2] = { 256, 256 };
   double OpacityThreshold = 0.5;
   double SampleDistance = 0.0;
+  int ImageSize[2] = { 256, 256 };
 
 private:
   vtkPostFXVolumeReferenceAO(const vtkPostFXVolumeReferenceAO&) = delete;

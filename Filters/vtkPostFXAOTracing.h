@@ -1,14 +1,16 @@
 /**
- * Internal to PostFX::Filters (not installed): what the two reference AO
- * filters share, vtkPostFXReferenceAO (the scene's triangles) and
- * vtkPostFXScreenSpaceReferenceAO (the G-buffer's visible surface): the
- * random numbers, the tangent frame, the Embree BVH of a triangle mesh and
- * the occlusion rays of one point. See docs/algorithms.md, "Reference ambient
+ * Internal to PostFX::Filters (not installed): what the reference AO
+ * filters share, vtkPostFXReferenceAO (the scene's triangles),
+ * vtkPostFXScreenSpaceReferenceAO (the G-buffer's visible surface) and
+ * vtkPostFXVolumeReferenceAO (a volume's isosurface): the random numbers, the
+ * tangent frame, the Embree BVH of a triangle mesh, the occlusion rays of one
+ * point and the camera rays that find the points. See docs/algorithms.md, "Reference ambient
  * occlusion".
  */
 #ifndef vtkPostFXAOTracing_h
 #define vtkPostFXAOTracing_h
 
+#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkFloatArray.h"
@@ -307,6 +309,104 @@ inline int CountOccludingRays(RTCScene scene, const dvec3& start, const dvec3& n
   }
   return hits;
 }
+
+/** Traces one pixel: its primary ray, then the occlusion rays from the point it hits. */
+struct PixelTracer
+{
+  RTCScene Scene;
+  const TriangleMesh* Mesh;
+  double NDCToWorld[16];
+  int Width;
+  int Height;
+  double Radius;
+  int Rays;
+  unsigned int Seed;
+
+  /** The camera's rays through the pixel centres of a width x height image. */
+  void SetCamera(vtkCamera* camera, int width, int height)
+  {
+    vtkMatrix4x4* worldToNDC = camera->GetCompositeProjectionTransformMatrix(
+      static_cast<double>(width) / height, -1.0, 1.0);
+    vtkMatrix4x4::Invert(worldToNDC->GetData(), this->NDCToWorld);
+    this->Width = width;
+    this->Height = height;
+  }
+
+  /**
+   * World position of the normalized device coordinates (x, y, z). The product
+   * is VTK's, like the inverse: GLM's mat4 * vec4 adds the four terms pairwise,
+   * which would move the rays by an ulp (docs/design.md, "Dependencies").
+   */
+  dvec3 Unproject(double x, double y, double z) const
+  {
+    const double ndc[4] = { x, y, z, 1.0 };
+    glm::dvec4 world;
+    vtkMatrix4x4::MultiplyPoint(this->NDCToWorld, ndc, glm::value_ptr(world));
+    return dvec3(world) / world.w;
+  }
+
+  void Trace(vtkIdType pixel, float& occlusion, unsigned char& covered) const
+  {
+    const int i = static_cast<int>(pixel % this->Width);
+    const int j = static_cast<int>(pixel / this->Width);
+    const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
+    const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
+    // From the near to the far clipping plane, as the GPU sees it.
+    const dvec3 origin = this->Unproject(x, y, -1.0);
+    const dvec3 segment = this->Unproject(x, y, 1.0) - origin;
+    const double length = glm::length(segment);
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      return;
+    }
+    const dvec3 direction = glm::normalize(segment);
+
+    RTCRayHit primary;
+    SetRay(primary.ray, origin, direction, length);
+    primary.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    primary.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    Intersect(this->Scene, primary);
+    if (primary.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    {
+      return;
+    }
+    covered = 1;
+
+    const dvec3 geometric(primary.hit.Ng_x, primary.hit.Ng_y, primary.hit.Ng_z);
+    const double normalLength = glm::length(geometric);
+    if (!(normalLength > 0.0) || this->Radius <= 0.0)
+    {
+      return; // no usable normal, or no radius: no occlusion
+    }
+    // Unit length, turned to face the viewer (the sign taken before scaling).
+    const double facing = glm::dot(geometric, direction) > 0.0 ? -1.0 : 1.0;
+    const dvec3 normal = (facing / normalLength) * geometric;
+    const double t = primary.ray.tfar;
+    const dvec3 p = origin + t * direction;
+
+    // Lift the occlusion rays off the surface so that they cannot hit the
+    // triangle they start on. Embree works in float: the hit point, and each
+    // ray's test against its own triangle, are off by about a float ulp
+    // (2^-23 relative) of the coordinates involved: p, the distance travelled
+    // from the camera, and the triangle's vertices relative to p (a large
+    // triangle is only as precise as its corners). Self-hits were measured to
+    // start below 2^-23 times that scale (planes far from the origin, huge
+    // triangles); 2^-20 leaves a factor 8. The 1e-4 Radius term covers scenes
+    // where all of those are tiny. Geometry closer to p than epsilon is
+    // ignored, a change in AO of order epsilon / Radius.
+    double scale = std::max(MaxAbs(p), t);
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      scale = std::max(scale, MaxAbs(this->Mesh->Vertex(primary.hit.primID, corner) - p));
+    }
+    const double epsilon = 1e-4 * this->Radius + 0x1.0p-20 * scale;
+    const dvec3 start = p + epsilon * normal;
+
+    const int hits =
+      CountOccludingRays(this->Scene, start, normal, this->Radius, this->Rays, this->Seed, pixel);
+    occlusion = static_cast<float>(static_cast<double>(hits) / this->Rays);
+  }
+};
 
 /** PrintSelf's line for an object setting, "(none)" rather than a null address. */
 inline void PrintObject(std::ostream& os, vtkIndent indent, const char* name, vtkObject* object)

@@ -4,6 +4,7 @@
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -80,19 +81,30 @@ struct Volume
     return a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, length / UnitDistance);
   }
 
-  // Transmittance along w over `length` from p, midpoint samples of Step.
-  double Transmittance(const dvec3& p, const dvec3& w, double length) const
+  // Transmittance along w over `length` from p (within the box), midpoint samples of Step.
+  double Transmittance(const dvec3& p, const dvec3& w, double length) const;
+
+  // The scalar where the opacity table first crosses `threshold` going up the
+  // range (linear between table entries); NaN if it never does.
+  double IsoValue(double threshold) const
   {
-    double t = 1.0;
-    for (double s = 0.0; s < length && t > 0.0; s += Step)
+    const double span = Range[1] > Range[0] ? Range[1] - Range[0] : 1.0;
+    for (size_t i = 1; i < OpacityTable.size(); ++i)
     {
-      const double l = std::min(Step, length - s);
-      t *= 1.0 - StepOpacity(p + (s + 0.5 * l) * w, l);
+      const double low = OpacityTable[i - 1], high = OpacityTable[i];
+      if ((low < threshold) != (high < threshold))
+      {
+        const double f = (i - 1 + (threshold - low) / (high - low)) / (OpacityTable.size() - 1);
+        return Range[0] + f * span;
+      }
     }
-    return t;
+    return std::numeric_limits<double>::quiet_NaN();
   }
 
-  // Outward normal: minus the opacity gradient; (0, 0, 0) where it is flat.
+  // The scalar gradient's direction (central differences, one spacing),
+  // (0, 0, 0) where the scalars are flat; the caller turns it to the viewer.
+  // The opacity's gradient would be as good on smooth data but is quantized
+  // where the transfer function is a step.
   dvec3 Normal(const dvec3& p) const
   {
     dvec3 g;
@@ -100,10 +112,10 @@ struct Volume
     {
       dvec3 h(0.0);
       h[a] = Spacing[a];
-      g[a] = Opacity(p + h) - Opacity(p - h);
+      g[a] = Scalar(p + h) - Scalar(p - h);
     }
     const double length = glm::length(g);
-    return length > 1e-12 ? -g / length : dvec3(0.0);
+    return length > 1e-12 ? g / length : dvec3(0.0);
   }
 };
 
@@ -130,6 +142,22 @@ bool ClipToBox(const dvec3& o, const dvec3& d, const dvec3& low, const dvec3& hi
     t1 = std::min(t1, f);
   }
   return t0 <= t1;
+}
+
+double Volume::Transmittance(const dvec3& p, const dvec3& w, double length) const
+{
+  double enter = 0.0, exit = length;
+  if (!ClipToBox(p, w, Low, High, enter, exit))
+  {
+    return 1.0; // the ray never enters the volume
+  }
+  double t = 1.0;
+  for (double s = enter; s < exit && t > 0.0; s += Step)
+  {
+    const double l = std::min(Step, exit - s);
+    t *= 1.0 - StepOpacity(p + (s + 0.5 * l) * w, l);
+  }
+  return t;
 }
 }
 
@@ -242,6 +270,12 @@ int vtkPostFXVolumeReferenceAO::RequestData(
     ? this->SampleDistance
     : 0.5 * std::min({ v.Spacing.x, v.Spacing.y, v.Spacing.z });
 
+  if (this->Estimator == BinaryIsosurface)
+  {
+    this->IsoValue = v.IsoValue(this->OpacityThreshold);
+    return this->TraceIsosurface(input, values) ? 1 : 0;
+  }
+
   vtkNew<vtkMatrix4x4> ndcToWorld;
   ndcToWorld->DeepCopy(
     this->Camera->GetCompositeProjectionTransformMatrix(static_cast<double>(width) / height, -1, 1));
@@ -280,8 +314,11 @@ int vtkPostFXVolumeReferenceAO::RequestData(
       dvec3 n = v.Normal(p);
       if (glm::dot(n, -d) <= 0.0)
       {
-        n = glm::dot(n, n) > 0.0 ? -n : -d; // flat opacity: face the viewer
+        n = glm::dot(n, n) > 0.0 ? -n : -d; // flat scalars: face the viewer
       }
+      // p lies up to one step inside the material that stopped the camera
+      // ray: the rays start a step above it, as the mesh reference's offset.
+      const dvec3 start = p + v.Step * n;
       const glm::dmat3 frame = TangentFrame(n);
       SplitMix64 random(
         SplitMix64::Mix(SplitMix64::Mix(seed) + static_cast<std::uint64_t>(pixel)));
@@ -291,7 +328,7 @@ int vtkPostFXVolumeReferenceAO::RequestData(
         const double u1 = random.NextDouble(), u2 = random.NextDouble();
         const double r = std::sqrt(u1), phi = 2.0 * vtkMath::Pi() * u2;
         const dvec3 w = frame * dvec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(1.0 - u1));
-        occlusion += 1.0 - v.Transmittance(p, w, radius);
+        occlusion += 1.0 - v.Transmittance(start, w, radius);
       }
       values.Occlusion[pixel] = static_cast<float>(occlusion / rays);
       values.Covered[pixel] = 1;
@@ -300,6 +337,54 @@ int vtkPostFXVolumeReferenceAO::RequestData(
   };
   this->TraceRows(width, height, 8, trace);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPostFXVolumeReferenceAO::TraceIsosurface(vtkImageData* input, const OcclusionImage& values)
+{
+  if (std::isnan(this->IsoValue))
+  {
+    vtkWarningMacro("The opacity never crosses OpacityThreshold over the scalar range: no "
+                    "isosurface, the image is empty (no occlusion, nothing covered).");
+    return true;
+  }
+  vtkNew<vtkImageData> volume;
+  volume->ShallowCopy(input);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(volume);
+  contour->SetValue(0, this->IsoValue);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  TriangleMesh mesh;
+  vtkNew<vtkMatrix4x4> identity;
+  if (!mesh.Append(contour->GetOutput(), identity))
+  {
+    vtkErrorMacro("The isosurface has more than 2^32 vertices, more than Embree's indices address.");
+    return false;
+  }
+  if (mesh.Triangles.empty())
+  {
+    return true; // nothing at the isovalue: nothing covered
+  }
+  EmbreeScene bvh;
+  if (!bvh.Build(mesh))
+  {
+    vtkErrorMacro("Embree could not build the isosurface: " << bvh.GetError());
+    return false;
+  }
+  PixelTracer tracer;
+  tracer.Scene = bvh.Get();
+  tracer.Mesh = &mesh;
+  tracer.SetCamera(this->Camera, values.Width, values.Height);
+  tracer.Radius = this->Radius;
+  tracer.Rays = this->RaysPerPixel;
+  tracer.Seed = this->Seed;
+  this->TraceRows(values.Width, values.Height, 16, [&](vtkIdType pixel) {
+    tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]);
+  });
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -312,4 +397,7 @@ void vtkPostFXVolumeReferenceAO::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance > 0.0 ? "" : " (half the smallest spacing)") << "\n";
+  os << indent << "Estimator: " << (this->Estimator == Surface ? "Surface" : "BinaryIsosurface")
+     << "\n";
+  os << indent << "IsoValue: " << this->IsoValue << "\n";
 }

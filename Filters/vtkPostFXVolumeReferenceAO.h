@@ -9,17 +9,26 @@
  * for the step as VTK's ray casters do, 1 - (1 - a)^(step / unit distance),
  * and accumulated front to back. The first sample where the accumulated
  * opacity reaches OpacityThreshold is the visible point p (what PostFX's
- * volume capture gives the screen-space methods), with the normal n = minus
+ * volume capture gives the screen-space methods), with the normal n along
  * the scalar gradient, turned to the viewer. Its occlusion is
  *
  *   AO(p) = (1/pi) * integral over the hemisphere about n of (1 - T_R(p, w)) (n . w) dw
  *
  * with T_R the transmittance through the opacity along w over Radius, marched
  * with the same SampleDistance, estimated with RaysPerPixel cosine-distributed
- * rays (unbiased for the marched transmittance). Volume AO after Hernell,
- * Ljung and Ynnerman, "Local Ambient Occlusion in Direct Volume Rendering",
- * TVCG 2010. docs/algorithms.md has the estimator and the closed forms the
- * tests check.
+ * rays (unbiased for the marched transmittance). The rays start one
+ * SampleDistance above p along n: p lies up to a step inside the material that
+ * stopped the camera ray, which would otherwise occlude its own surface (the
+ * volume's counterpart of the mesh reference's ray offset). Volume AO after
+ * Hernell, Ljung and Ynnerman, "Local Ambient Occlusion in Direct Volume
+ * Rendering", TVCG 2010. This is the Surface estimator (the default).
+ *
+ * The BinaryIsosurface estimator applies the mesh reference's rule instead:
+ * the isosurface at the scalar where the transfer function's opacity first
+ * crosses OpacityThreshold (IsoValue; vtkFlyingEdges3D), traced with Embree as
+ * vtkPostFXReferenceAO traces triangles, with binary visibility within Radius.
+ * Semi-transparent material below the threshold neither occludes nor is seen.
+ * docs/algorithms.md has both estimators and the closed forms the tests check.
  *
  * Output: ImageSize pixels, row 0 at the bottom, point data "Occlusion"
  * (scalars, float, 0 where no surface) and "Covered" (1 where the threshold
@@ -31,6 +40,7 @@
 #define vtkPostFXVolumeReferenceAO_h
 
 #include "PostFXFiltersModule.h" // For export macro
+#include "vtkMath.h" // For vtkMath::Nan
 #include "vtkPostFXTracedAO.h"
 
 class vtkCamera;
@@ -79,6 +89,29 @@ public:
   vtkGetMacro(SampleDistance, double);
   ///@}
 
+  /** The two estimators (see the class description). */
+  enum EstimatorType
+  {
+    Surface = 0,         // 1 - transmittance from the first surface, through the opacity
+    BinaryIsosurface = 1 // binary visibility of the isosurface, traced with Embree
+  };
+
+  ///@{
+  /** Which estimator runs. Default Surface. */
+  vtkSetClampMacro(Estimator, int, Surface, BinaryIsosurface);
+  vtkGetMacro(Estimator, int);
+  void SetEstimatorToSurface() { this->SetEstimator(Surface); }
+  void SetEstimatorToBinaryIsosurface() { this->SetEstimator(BinaryIsosurface); }
+  ///@}
+
+  /**
+   * The scalar of the last BinaryIsosurface run's isosurface: where the
+   * transfer function's opacity first crosses OpacityThreshold going up the
+   * scalar range (either way: a solid may be the low scalars). NaN before a
+   * run, or when the opacity never crosses it.
+   */
+  vtkGetMacro(IsoValue, double);
+
   /** Includes the camera and the volume property. */
   vtkMTimeType GetMTime() override;
 
@@ -91,10 +124,15 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  // The BinaryIsosurface estimator: the isosurface at IsoValue, traced as the mesh reference traces.
+  bool TraceIsosurface(vtkImageData* input, const OcclusionImage& values);
+
   vtkVolumeProperty* VolumeProperty = nullptr;
   vtkCamera* Camera = nullptr;
   double OpacityThreshold = 0.5;
   double SampleDistance = 0.0;
+  int Estimator = Surface;
+  double IsoValue = vtkMath::Nan();
   int ImageSize[2] = { 256, 256 };
 
 private:

@@ -1,6 +1,8 @@
 // vtkPostFXVolumeReferenceAO against closed forms: a uniform fog, where the
-// first surface's depth and every ray's transmittance are known; an empty
-// volume; results that do not depend on the ray count where the answer is exact.
+// first surface's depth and every ray's transmittance are known; a fog slab
+// over an opaque floor (the transmittance integrated over the hemisphere by
+// quadrature); a sphere floating over a floor (its cosine-weighted solid angle,
+// for both estimators); an empty volume.
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
@@ -14,7 +16,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 
 namespace
 {
@@ -51,6 +56,33 @@ vtkSmartPointer<vtkCamera> FrontCamera()
   camera->SetViewUp(0, 1, 0);
   camera->SetParallelScale(4.0);
   camera->SetClippingRange(1.0, 5.0 * Size);
+  return camera;
+}
+
+// A box of dims[0] x dims[1] x dims[2] samples, spacing 1, from a field of (x, y, z).
+vtkSmartPointer<vtkImageData> Box(const int dims[3], const std::function<double(double, double, double)>& field)
+{
+  vtkNew<vtkImageData> box;
+  box->SetDimensions(dims[0], dims[1], dims[2]);
+  box->AllocateScalars(VTK_FLOAT, 1);
+  vtkDataArray* scalars = box->GetPointData()->GetScalars();
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+        scalars->SetComponent((static_cast<vtkIdType>(k) * dims[1] + j) * dims[0] + i, 0, field(i, j, k));
+  return box;
+}
+
+// Parallel rays straight down -z onto (x, y), `halfHeight` units each side.
+vtkSmartPointer<vtkCamera> DownCamera(double x, double y, double top, double halfHeight)
+{
+  vtkNew<vtkCamera> camera;
+  camera->ParallelProjectionOn();
+  camera->SetPosition(x, y, top + 10.0);
+  camera->SetFocalPoint(x, y, 0.0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(halfHeight);
+  camera->SetClippingRange(1.0, top + 20.0);
   return camera;
 }
 
@@ -110,4 +142,217 @@ TEST(PostFXVolumeReferenceAO, MissingInputsAreErrorsNotCrashes)
   ao->Update(); // no camera, no property
   EXPECT_GE(errors, 1);
   EXPECT_EQ(ao->GetOutput()->GetPointData()->GetArray("Covered")->GetRange(0)[1], 0.0);
+}
+
+namespace
+{
+// Per-pixel AO of a floor point under an opaque sphere (centre `height` above
+// the floor, radius r) at horizontal distance rho: the sphere's cosine-weighted
+// solid angle, height r^2 / D^3, D the distance to its centre.
+double SphereOverFloor(double rho, double height, double r)
+{
+  const double d = std::sqrt(rho * rho + height * height);
+  return height * r * r / (d * d * d);
+}
+
+// Sphere of radius 5 centred 10 above a floor at z = 4, in a 40-unit box:
+// opaque where the field max(4 - z, 5 - |x - c|) is positive.
+struct FloatingSphere
+{
+  static constexpr double Floor = 4.0, Height = 10.0, R = 5.0, Centre = 20.0;
+  static constexpr int Pixels = 24;
+  static constexpr double HalfView = 18.0; // the image covers [2, 38] in x and y
+
+  vtkSmartPointer<vtkImageData> Volume()
+  {
+    const int dims[3] = { 41, 41, 41 };
+    return Box(dims, [](double x, double y, double z) {
+      const double toCentre = std::sqrt((x - Centre) * (x - Centre) + (y - Centre) * (y - Centre) +
+        (z - Floor - Height) * (z - Floor - Height));
+      return std::max(Floor - z, R - toCentre);
+    });
+  }
+
+  // Opaque (1) above 0.01, empty below 0: a hard surface at the field's zero.
+  vtkSmartPointer<vtkVolumeProperty> Property()
+  {
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(-100.0, 0.0);
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(0.01, 1.0);
+    opacity->AddPoint(100.0, 1.0);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetScalarOpacity(opacity);
+    property->SetScalarOpacityUnitDistance(1.0);
+    return property;
+  }
+
+  vtkSmartPointer<vtkImageData> Trace(int estimator, double& isoValue)
+  {
+    vtkNew<vtkPostFXVolumeReferenceAO> ao;
+    ao->SetInputData(this->Volume());
+    ao->SetVolumeProperty(this->Property());
+    ao->SetCamera(DownCamera(Centre, Centre, 40.0, HalfView));
+    ao->SetImageSize(Pixels, Pixels);
+    ao->SetRadius(40.0); // beyond the sphere's far side from every floor point
+    ao->SetRaysPerPixel(256);
+    ao->SetSampleDistance(0.25);
+    ao->SetEstimator(estimator);
+    ao->Update();
+    isoValue = ao->GetIsoValue();
+    return ao->GetOutput();
+  }
+};
+
+void ExpectSphereOverFloor(int estimator)
+{
+  FloatingSphere scene;
+  double isoValue = 0.0;
+  vtkSmartPointer<vtkImageData> image = scene.Trace(estimator, isoValue);
+  vtkDataArray* occlusion = image->GetPointData()->GetArray("Occlusion");
+  vtkDataArray* covered = image->GetPointData()->GetArray("Covered");
+  double sum = 0.0, worst = 0.0, top = 0.0;
+  int floor = 0, tops = 0;
+  for (int j = 0; j < FloatingSphere::Pixels; ++j)
+  {
+    for (int i = 0; i < FloatingSphere::Pixels; ++i)
+    {
+      const vtkIdType pixel = static_cast<vtkIdType>(j) * FloatingSphere::Pixels + i;
+      ASSERT_EQ(covered->GetComponent(pixel, 0), 1) << "pixel " << i << ", " << j;
+      const double scale = 2.0 * FloatingSphere::HalfView / FloatingSphere::Pixels;
+      const double x = FloatingSphere::Centre - FloatingSphere::HalfView + (i + 0.5) * scale;
+      const double y = FloatingSphere::Centre - FloatingSphere::HalfView + (j + 0.5) * scale;
+      const double rho = std::hypot(x - FloatingSphere::Centre, y - FloatingSphere::Centre);
+      const double ao = occlusion->GetComponent(pixel, 0);
+      if (rho < 2.0)
+      {
+        top += ao; // the sphere's top: nothing above it
+        ++tops;
+      }
+      if (rho < FloatingSphere::R + 1.5)
+      {
+        continue; // the sphere and its silhouette
+      }
+      const double expected =
+        SphereOverFloor(rho, FloatingSphere::Height, FloatingSphere::R);
+      // 256 binary rays: standard deviation sqrt(e (1 - e) / 256).
+      const double sigma = std::sqrt(expected * (1.0 - expected) / 256.0);
+      EXPECT_NEAR(ao, expected, 5.0 * sigma + 0.01) << "floor pixel " << i << ", " << j;
+      sum += ao - expected;
+      worst = std::max(worst, std::abs(ao - expected));
+      ++floor;
+    }
+  }
+  std::printf("estimator %d: %d floor pixels, mean error %+.4f, largest %.4f; sphere top AO %.4f\n",
+    estimator, floor, sum / floor, worst, top / tops);
+  EXPECT_GT(floor, 300);
+  EXPECT_LT(std::abs(sum / floor), 0.006); // 4 sigma of the mean, plus the voxels' bias
+  EXPECT_LT(top / tops, 0.01);             // no self-occlusion on an open surface
+  if (estimator == vtkPostFXVolumeReferenceAO::BinaryIsosurface)
+  {
+    EXPECT_NEAR(isoValue, 0.005, 0.001); // where the opacity ramp crosses 0.5
+  }
+}
+
+// A fog layer (opacity 0.1 per unit) 4 to 8 units above an opaque floor at z = 4.
+struct FogOverFloor
+{
+  static constexpr double Fog = 0.1;
+  static constexpr double Radius = 20.0;
+
+  static double Field(double z) { return z <= 4.0 ? -1.0 : (z >= 8.0 && z <= 12.0 ? 1.0 : 0.0); }
+
+  // Opaque at -1 (the floor), empty at 0, fog at 1.
+  static vtkSmartPointer<vtkVolumeProperty> Property()
+  {
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(-1.0, 1.0);
+    opacity->AddPoint(-0.98, 1.0);
+    opacity->AddPoint(-0.97, 0.0);
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(1.0, Fog);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetScalarOpacity(opacity);
+    property->SetScalarOpacityUnitDistance(1.0);
+    return property;
+  }
+
+  // The hemisphere integral of 1 - transmittance from height z0, by
+  // quadrature of the field as the volume interpolates it (linear in z).
+  static double Expected(vtkVolumeProperty* property, double z0)
+  {
+    auto extinction = [property](double z) {
+      const double k = std::floor(z), f = z - k;
+      const double s = Field(k) * (1.0 - f) + Field(k + 1.0) * f;
+      return -std::log(1.0 - std::min(property->GetScalarOpacity()->GetValue(s), 0.999999));
+    };
+    const int cosines = 400;
+    const double dt = 0.005;
+    double ao = 0.0;
+    for (int c = 0; c < cosines; ++c)
+    {
+      const double mu = (c + 0.5) / cosines;
+      double depth = 0.0;
+      for (double t = 0.5 * dt; t < Radius; t += dt)
+      {
+        const double z = z0 + t * mu;
+        if (z > 13.0)
+          break;
+        depth += extinction(z) * dt;
+      }
+      ao += (1.0 - std::exp(-depth)) * 2.0 * mu / cosines;
+    }
+    return ao;
+  }
+};
+}
+
+TEST(PostFXVolumeReferenceAO, SphereOverFloorGivesItsSolidAngle)
+{
+  ExpectSphereOverFloor(vtkPostFXVolumeReferenceAO::Surface);
+}
+
+TEST(PostFXVolumeReferenceAO, BinaryIsosurfaceOfTheSphereOverFloorGivesItsSolidAngle)
+{
+  ExpectSphereOverFloor(vtkPostFXVolumeReferenceAO::BinaryIsosurface);
+}
+
+TEST(PostFXVolumeReferenceAO, FogSlabTransmitsAsIntegrated)
+{
+  const int dims[3] = { 61, 61, 21 };
+  vtkSmartPointer<vtkImageData> volume =
+    Box(dims, [](double, double, double z) { return FogOverFloor::Field(z); });
+  vtkSmartPointer<vtkVolumeProperty> property = FogOverFloor::Property();
+  for (int estimator : { static_cast<int>(vtkPostFXVolumeReferenceAO::Surface),
+         static_cast<int>(vtkPostFXVolumeReferenceAO::BinaryIsosurface) })
+  {
+    vtkNew<vtkPostFXVolumeReferenceAO> ao;
+    ao->SetInputData(volume);
+    ao->SetVolumeProperty(property);
+    ao->SetCamera(DownCamera(30.0, 30.0, 20.0, 2.0));
+    ao->SetImageSize(8, 8);
+    ao->SetRadius(FogOverFloor::Radius);
+    ao->SetRaysPerPixel(256);
+    ao->SetSampleDistance(0.25);
+    ao->SetEstimator(estimator);
+    ao->Update();
+    vtkDataArray* occlusion = ao->GetOutput()->GetPointData()->GetArray("Occlusion");
+    vtkDataArray* covered = ao->GetOutput()->GetPointData()->GetArray("Covered");
+    // The camera rays cross the fog (accumulating 0.41 < 0.5) to the floor at
+    // z = 4.025; the rays start up to a step (0.25) above it.
+    const double expected = estimator == vtkPostFXVolumeReferenceAO::Surface
+      ? FogOverFloor::Expected(property, 4.15)
+      : 0.0; // the isosurface is the floor alone: the fog is below the threshold
+    double sum = 0.0;
+    for (vtkIdType i = 0; i < occlusion->GetNumberOfTuples(); ++i)
+    {
+      ASSERT_EQ(covered->GetComponent(i, 0), 1) << "pixel " << i;
+      EXPECT_NEAR(occlusion->GetComponent(i, 0), expected, 0.06) << "pixel " << i;
+      sum += occlusion->GetComponent(i, 0);
+    }
+    const double mean = sum / occlusion->GetNumberOfTuples();
+    std::printf("estimator %d: fog slab AO %.4f, integrated %.4f\n", estimator, mean, expected);
+    EXPECT_NEAR(mean, expected, 0.01);
+  }
+  EXPECT_GT(FogOverFloor::Expected(property, 4.15), 0.2); // the fog does occlude
 }

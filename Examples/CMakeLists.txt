@@ -65,13 +65,14 @@ install(TARGETS postfx-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # capture, Horizon AO. A program, not a test: see docs/benchmarks/volumes.md.
 add_executable(postfx-volume-bench
   bench/postfx-volume-bench.cxx
+  bench/PostFXVolumeAccuracy.cxx
   bench/PostFXCharts.cxx
   bench/PostFXFloorPass.cxx
   bench/PostFXTimedPass.cxx
   "${bench_floor_source}")
 target_include_directories(postfx-volume-bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(postfx-volume-bench PRIVATE
-  PostFXDemoScene PostFXDataFiles PostFX::RenderPasses
+  PostFXDemoScene PostFXDataFiles PostFX::RenderPasses PostFX::Filters
   VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS postfx-volume-bench MODULES

@@ -81,6 +81,19 @@ struct Volume
     return a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, length / UnitDistance);
   }
 
+  // How far above p along n the occlusion rays start: in steps, at least one,
+  // until the opacity is below 5% of the threshold or two voxels are crossed.
+  double Lift(const dvec3& p, const dvec3& n, double threshold) const
+  {
+    const double most = 2.0 * std::max({ Spacing.x, Spacing.y, Spacing.z });
+    double lift = Step;
+    while (lift < most && Opacity(p + lift * n) >= 0.05 * threshold)
+    {
+      lift += Step;
+    }
+    return lift;
+  }
+
   // Transmittance along w over `length` from p (within the box), midpoint samples of Step.
   double Transmittance(const dvec3& p, const dvec3& w, double length) const;
 
@@ -316,9 +329,9 @@ int vtkPostFXVolumeReferenceAO::RequestData(
       {
         n = glm::dot(n, n) > 0.0 ? -n : -d; // flat scalars: face the viewer
       }
-      // p lies up to one step inside the material that stopped the camera
-      // ray: the rays start a step above it, as the mesh reference's offset.
-      const dvec3 start = p + v.Step * n;
+      // p lies inside the material that stopped the camera ray: the rays
+      // start where its boundary layer ends above p (see the header).
+      const dvec3 start = p + v.Lift(p, n, threshold) * n;
       const glm::dmat3 frame = TangentFrame(n);
       SplitMix64 random(
         SplitMix64::Mix(SplitMix64::Mix(seed) + static_cast<std::uint64_t>(pixel)));

@@ -16,10 +16,12 @@
  *
  * with T_R the transmittance through the opacity along w over Radius, marched
  * with the same SampleDistance, estimated with RaysPerPixel cosine-distributed
- * rays (unbiased for the marched transmittance). The rays start one
- * SampleDistance above p along n: p lies up to a step inside the material that
- * stopped the camera ray, which would otherwise occlude its own surface (the
- * volume's counterpart of the mesh reference's ray offset). Volume AO after
+ * rays (unbiased for the marched transmittance). The rays start above p
+ * along n, at the first SampleDistance step where the opacity is below 5% of
+ * OpacityThreshold (at least one step, at most two voxel spacings): p lies
+ * inside the material that stopped the camera ray, whose own boundary layer
+ * would otherwise occlude it, most along grazing rays (the volume's
+ * counterpart of the mesh reference's ray offset). Volume AO after
  * Hernell, Ljung and Ynnerman, "Local Ambient Occlusion in Direct Volume
  * Rendering", TVCG 2010. This is the Surface estimator (the default).
  *

@@ -1,6 +1,12 @@
-// postfx-volume-bench: what PostFX costs on a volume rendering.
+// postfx-volume-bench: what PostFX costs on a volume rendering, and how
+// accurate its volume AO is.
 //
 //   postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] [--runs N]
+//   postfx-volume-bench --accuracy --output DIR [--data DIR] [--size WxH] [--rays N]
+//                       [--frames N] [--runs N] [--scene NAME]
+//
+// --accuracy: every AO method and quality against vtkPostFXVolumeReferenceAO
+// on five volumes, at 320x240 by default (PostFXVolumeAccuracy.h).
 //
 // The CT head (headsq, "bone" preset) at 1024x768 by default, rendered by
 // VTK's GPU ray caster (a) without PostFX, (b) through the G-buffer capture
@@ -15,6 +21,7 @@
 #include "PostFXDataRoot.h"
 #include "PostFXFloorPass.h"
 #include "PostFXTimedPass.h"
+#include "PostFXVolumeAccuracy.h"
 #include "PostFXVolumeReader.h"
 #include "PostFXVolumeScene.h"
 
@@ -73,7 +80,9 @@ int Usage(const std::string& problem)
 {
   std::cerr << "postfx-volume-bench: " << problem << "\n"
             << "usage: postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] "
-               "[--runs N]\n";
+               "[--runs N]\n"
+            << "       postfx-volume-bench --accuracy --output DIR [--data DIR] [--size WxH] "
+               "[--rays N] [--frames N] [--runs N] [--scene NAME]\n";
   return 2;
 }
 }
@@ -81,11 +90,19 @@ int Usage(const std::string& problem)
 int main(int argc, char* argv[])
 {
   Settings settings;
+  PostFXBench::VolumeAccuracySettings accuracy;
+  bool runAccuracy = false, sizeGiven = false, framesGiven = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string flag = argv[i];
     const bool hasValue = i + 1 < argc;
-    if (flag == "--output" && hasValue)
+    if (flag == "--accuracy")
+      runAccuracy = true;
+    else if (flag == "--rays" && hasValue)
+      accuracy.Rays = std::max(1, std::atoi(argv[++i]));
+    else if (flag == "--scene" && hasValue)
+      accuracy.Only = argv[++i];
+    else if (flag == "--output" && hasValue)
       settings.Output = argv[++i];
     else if (flag == "--data" && hasValue)
       settings.Data = argv[++i];
@@ -96,9 +113,13 @@ int main(int argc, char* argv[])
       if (!(in >> settings.Width >> x >> settings.Height) || settings.Width < 1 ||
         settings.Height < 1)
         return Usage("bad --size");
+      sizeGiven = true;
     }
     else if (flag == "--frames" && hasValue)
+    {
       settings.Frames = std::max(1, std::atoi(argv[++i]));
+      framesGiven = true;
+    }
     else if (flag == "--runs" && hasValue)
       settings.Runs = std::max(1, std::atoi(argv[++i]));
     else
@@ -123,6 +144,22 @@ int main(int argc, char* argv[])
       "no sample data found beside the executable or in the source tree: give --data DIR");
   }
   std::cout << "postfx-volume-bench: data from " << settings.Data << "\n";
+  if (runAccuracy)
+  {
+    accuracy.Output = settings.Output;
+    accuracy.Data = settings.Data;
+    accuracy.Runs = settings.Runs;
+    if (sizeGiven)
+    {
+      accuracy.Width = settings.Width;
+      accuracy.Height = settings.Height;
+    }
+    if (framesGiven)
+    {
+      accuracy.Frames = settings.Frames;
+    }
+    return PostFXBench::RunVolumeAccuracy(accuracy);
+  }
   std::string problem;
   vtkSmartPointer<vtkImageData> image =
     PostFXDemo::ReadVolume(settings.Data + "/volumes/headsq/quarter.1", problem);

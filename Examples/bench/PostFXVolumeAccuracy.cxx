@@ -279,6 +279,10 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
         ao->SetQuality(quality);
         ao->SetRadius(radius);
         ao->ReuseUnchangedOcclusionOff(); // every timed frame computes the occlusion
+        if (s.Threshold > 0.0)
+        {
+          ao->SetVolumeOpacityThreshold(s.Threshold);
+        }
         configurations.push_back({ vtkPostFXSSAOPass::GetMethodName(method),
           graded ? QualityNames[quality] : "-", vtkSmartPointer<vtkRenderPass>(ao.Get()), ao.Get() });
       }

@@ -3,7 +3,7 @@
 //
 //   postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] [--runs N]
 //   postfx-volume-bench --accuracy --output DIR [--data DIR] [--size WxH] [--rays N]
-//                       [--frames N] [--runs N] [--scene NAME]
+//                       [--frames N] [--runs N] [--scene NAME] [--threshold T]
 //
 // --accuracy: every AO method and quality against vtkPostFXVolumeReferenceAO
 // on five volumes, at 320x240 by default (PostFXVolumeAccuracy.h).
@@ -82,7 +82,7 @@ int Usage(const std::string& problem)
             << "usage: postfx-volume-bench --output DIR [--data DIR] [--size WxH] [--frames N] "
                "[--runs N]\n"
             << "       postfx-volume-bench --accuracy --output DIR [--data DIR] [--size WxH] "
-               "[--rays N] [--frames N] [--runs N] [--scene NAME]\n";
+               "[--rays N] [--frames N] [--runs N] [--scene NAME] [--threshold T]\n";
   return 2;
 }
 }
@@ -102,6 +102,12 @@ int main(int argc, char* argv[])
       accuracy.Rays = std::max(1, std::atoi(argv[++i]));
     else if (flag == "--scene" && hasValue)
       accuracy.Only = argv[++i];
+    else if (flag == "--threshold" && hasValue)
+    {
+      accuracy.Threshold = std::atof(argv[++i]);
+      if (!(accuracy.Threshold >= 0.01 && accuracy.Threshold <= 0.99))
+        return Usage("--threshold takes an opacity in [0.01, 0.99]");
+    }
     else if (flag == "--output" && hasValue)
       settings.Output = argv[++i];
     else if (flag == "--data" && hasValue)

@@ -3,6 +3,7 @@ import ctypes
 import ctypes.util
 import os
 import pathlib
+import time
 
 import numpy as np
 import pytest
@@ -112,3 +113,14 @@ class GLObjects:
 @pytest.fixture
 def gl_objects():
     return GLObjects()
+
+
+def frame_ms(window, frames):
+    """Median wall-clock time of a frame of a vtkRenderWindow, each ended by glFinish."""
+    times = []
+    for _ in range(frames):
+        start = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        times.append(time.perf_counter() - start)
+    return 1000.0 * float(np.median(times))

@@ -1,7 +1,5 @@
 """PyVista's enable_ssao beside enable_postfx: error against vtkPostFXReferenceAO
 and frame time, on one scene and camera in one run. Printed, not asserted."""
-import time
-
 import numpy as np
 import pytest
 
@@ -12,7 +10,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer  # noqa: E402
 
-from conftest import ground_scene, meshes  # noqa: E402
+from conftest import frame_ms, ground_scene, meshes  # noqa: E402
 
 SIZE = (512, 384)
 FRAMES = 10
@@ -23,18 +21,6 @@ def luminance(plotter):
     plotter.render()
     rgb = plotter.screenshot(return_img=True).astype(np.float64) / 255.0
     return np.flipud(rgb @ np.array([0.2126, 0.7152, 0.0722]))
-
-
-def frame_ms(plotter):
-    """Median wall-clock time of a frame, each ended by glFinish."""
-    window = plotter.render_window
-    times = []
-    for _ in range(FRAMES):
-        start = time.perf_counter()
-        window.Render()
-        window.WaitForCompletion()
-        times.append(time.perf_counter() - start)
-    return 1000.0 * float(np.median(times))
 
 
 def reference_renderer(plotter):
@@ -75,7 +61,7 @@ def test_enable_ssao_beside_enable_postfx():
     rows = []
 
     def measure(name, occlusion):
-        ms = frame_ms(pl)
+        ms = frame_ms(pl.render_window, FRAMES)
         rows.append((name, rmse(occlusion, ref, mask), ms))
 
     measure("no AO", np.zeros_like(plain))

@@ -3,7 +3,6 @@ vtkPostFXVolumeReferenceAO (Surface), on the four sample volumes of issue #20.
 Error and frame time are printed (docs/benchmarks/volume-accuracy.md); asserted:
 the reference covers the volume and PostFX's AO errs less than no AO at all."""
 import pathlib
-import time
 
 import numpy as np
 import pytest
@@ -21,6 +20,8 @@ from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass, vtkSSAOPass
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkSmartVolumeMapper
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL factories)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+from conftest import frame_ms
 
 DATA = pathlib.Path(__file__).resolve().parents[2] / "Data" / "volumes"
 SIZE = (320, 240)
@@ -112,16 +113,6 @@ def luminance(window):
     return rgba[..., :3] @ np.array([0.2126, 0.7152, 0.0722])
 
 
-def frame_ms(window):
-    times = []
-    for _ in range(FRAMES):
-        start = time.perf_counter()
-        window.Render()
-        window.WaitForCompletion()
-        times.append(time.perf_counter() - start)
-    return 1000.0 * float(np.median(times))
-
-
 @pytest.mark.parametrize("name,preset,up_sign", [
     ("headsq", "bone", -1), ("HeadMRVolume.mhd", "skin", 1),
     ("carotid.vtk", "bone", 1), ("hydrogen.vti", "ramp", 1)])
@@ -152,7 +143,7 @@ def test_volume_ao_beside_vtk_ssao(name, preset, up_sign):
     def rmse(occlusion):
         return float(np.sqrt(np.mean((occlusion[mask] - ref[mask]) ** 2)))
 
-    rows = [("no AO", rmse(np.zeros_like(plain)), frame_ms(window))]
+    rows = [("no AO", rmse(np.zeros_like(plain)), frame_ms(window, FRAMES))]
     has_volume_ssao = vtkVersion.GetVTKMajorVersion() * 100 + vtkVersion.GetVTKMinorVersion() >= 904
     if has_volume_ssao:
         for kernel in (32, 128):
@@ -163,7 +154,7 @@ def test_volume_ao_beside_vtk_ssao(name, preset, up_sign):
             ssao.SetVolumeOpacityThreshold(THRESHOLD)
             renderer.SetPass(ssao)
             occlusion = np.clip(1.0 - luminance(window) / np.maximum(plain, 1e-6), 0.0, 1.0)
-            rows.append(("vtkSSAOPass, kernel %d" % kernel, rmse(occlusion), frame_ms(window)))
+            rows.append(("vtkSSAOPass, kernel %d" % kernel, rmse(occlusion), frame_ms(window, FRAMES)))
             renderer.SetPass(None)
             ssao.ReleaseGraphicsResources(window)
     for method, quality in ((vtkPostFXSSAOPass.Hemisphere, vtkPostFXSSAOPass.High),
@@ -183,7 +174,7 @@ def test_volume_ao_beside_vtk_ssao(name, preset, up_sign):
         occlusion = vtk_to_numpy(image_ao.GetPointData().GetScalars()).reshape(SIZE[1], SIZE[0])
         rows.append(("PostFX %s %s" % (vtkPostFXSSAOPass.GetMethodName(method),
                                        ("Low", "Medium", "High", "Ultra")[quality]),
-                     rmse(occlusion), frame_ms(window)))
+                     rmse(occlusion), frame_ms(window, FRAMES)))
         renderer.SetPass(None)
         ao.ReleaseGraphicsResources(window)
 

@@ -27,8 +27,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -136,7 +136,7 @@ struct NumberFlag
   double Low;
   double High;
   const char* Wanted;
-  double Options::*Value;
+  double Options::* Value;
 };
 const NumberFlag NumberFlags[] = {
   { "--iso", -HUGE_VAL, HUGE_VAL, "a scalar value of the volume", &Options::IsoValue },

@@ -325,8 +325,8 @@ struct PixelTracer
   /** The camera's rays through the pixel centres of a width x height image. */
   void SetCamera(vtkCamera* camera, int width, int height)
   {
-    vtkMatrix4x4* worldToNDC = camera->GetCompositeProjectionTransformMatrix(
-      static_cast<double>(width) / height, -1.0, 1.0);
+    vtkMatrix4x4* worldToNDC =
+      camera->GetCompositeProjectionTransformMatrix(static_cast<double>(width) / height, -1.0, 1.0);
     vtkMatrix4x4::Invert(worldToNDC->GetData(), this->NDCToWorld);
     this->Width = width;
     this->Height = height;

@@ -235,9 +235,8 @@ int vtkPostFXReferenceAO::RequestData(
   tracer.Rays = this->RaysPerPixel;
   tracer.Seed = this->Seed;
 
-  this->TraceRows(width, height, 16, [&](vtkIdType pixel) {
-    tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]);
-  });
+  this->TraceRows(width, height, 16,
+    [&](vtkIdType pixel) { tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]); });
   return 1;
 }
 

@@ -42,7 +42,8 @@ struct Volume
 
   double Scalar(const dvec3& p) const
   {
-    const dvec3 g = glm::clamp((p - Origin) / Spacing, dvec3(0.0), dvec3(Dims[0] - 1, Dims[1] - 1, Dims[2] - 1));
+    const dvec3 g =
+      glm::clamp((p - Origin) / Spacing, dvec3(0.0), dvec3(Dims[0] - 1, Dims[1] - 1, Dims[2] - 1));
     const int i = std::min(static_cast<int>(g.x), std::max(Dims[0] - 2, 0));
     const int j = std::min(static_cast<int>(g.y), std::max(Dims[1] - 2, 0));
     const int k = std::min(static_cast<int>(g.z), std::max(Dims[2] - 2, 0));
@@ -68,7 +69,8 @@ struct Volume
       return 0.0;
     }
     const double span = Range[1] > Range[0] ? Range[1] - Range[0] : 1.0;
-    const double x = glm::clamp((Scalar(p) - Range[0]) / span, 0.0, 1.0) * (OpacityTable.size() - 1);
+    const double x =
+      glm::clamp((Scalar(p) - Range[0]) / span, 0.0, 1.0) * (OpacityTable.size() - 1);
     const size_t i = std::min(static_cast<size_t>(x), OpacityTable.size() - 2);
     const double f = x - i;
     return OpacityTable[i] * (1 - f) + OpacityTable[i + 1] * f;
@@ -133,8 +135,8 @@ struct Volume
 };
 
 // The entry and exit distances of a ray in the box [low, high], false if it misses.
-bool ClipToBox(const dvec3& o, const dvec3& d, const dvec3& low, const dvec3& high, double& t0,
-  double& t1)
+bool ClipToBox(
+  const dvec3& o, const dvec3& d, const dvec3& low, const dvec3& high, double& t0, double& t1)
 {
   for (int a = 0; a < 3; ++a)
   {
@@ -191,8 +193,8 @@ vtkPostFXVolumeReferenceAO::~vtkPostFXVolumeReferenceAO()
 vtkMTimeType vtkPostFXVolumeReferenceAO::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
-  for (vtkObject* o : { static_cast<vtkObject*>(this->Camera),
-         static_cast<vtkObject*>(this->VolumeProperty) })
+  for (vtkObject* o :
+    { static_cast<vtkObject*>(this->Camera), static_cast<vtkObject*>(this->VolumeProperty) })
   {
     t = o ? std::max(t, o->GetMTime()) : t;
   }
@@ -275,13 +277,12 @@ int vtkPostFXVolumeReferenceAO::RequestData(
   v.High = dvec3(bounds[1], bounds[3], bounds[5]);
   scalars->GetRange(v.Range, 0);
   v.OpacityTable.resize(4096);
-  this->VolumeProperty->GetScalarOpacity(0)->GetTable(
-    v.Range[0], v.Range[1] > v.Range[0] ? v.Range[1] : v.Range[0] + 1.0,
+  this->VolumeProperty->GetScalarOpacity(0)->GetTable(v.Range[0],
+    v.Range[1] > v.Range[0] ? v.Range[1] : v.Range[0] + 1.0,
     static_cast<int>(v.OpacityTable.size()), v.OpacityTable.data());
   v.UnitDistance = std::max(this->VolumeProperty->GetScalarOpacityUnitDistance(0), 1e-30);
-  v.Step = this->SampleDistance > 0.0
-    ? this->SampleDistance
-    : 0.5 * std::min({ v.Spacing.x, v.Spacing.y, v.Spacing.z });
+  v.Step = this->SampleDistance > 0.0 ? this->SampleDistance
+                                      : 0.5 * std::min({ v.Spacing.x, v.Spacing.y, v.Spacing.z });
 
   if (this->Estimator == BinaryIsosurface)
   {
@@ -290,8 +291,8 @@ int vtkPostFXVolumeReferenceAO::RequestData(
   }
 
   vtkNew<vtkMatrix4x4> ndcToWorld;
-  ndcToWorld->DeepCopy(
-    this->Camera->GetCompositeProjectionTransformMatrix(static_cast<double>(width) / height, -1, 1));
+  ndcToWorld->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
+    static_cast<double>(width) / height, -1, 1));
   ndcToWorld->Invert();
   const double threshold = this->OpacityThreshold;
   const double radius = this->Radius;
@@ -333,8 +334,7 @@ int vtkPostFXVolumeReferenceAO::RequestData(
       // start where its boundary layer ends above p (see the header).
       const dvec3 start = p + v.Lift(p, n, threshold) * n;
       const glm::dmat3 frame = TangentFrame(n);
-      SplitMix64 random(
-        SplitMix64::Mix(SplitMix64::Mix(seed) + static_cast<std::uint64_t>(pixel)));
+      SplitMix64 random(SplitMix64::Mix(SplitMix64::Mix(seed) + static_cast<std::uint64_t>(pixel)));
       double occlusion = 0.0;
       for (int k = 0; k < rays; ++k)
       {
@@ -374,7 +374,8 @@ bool vtkPostFXVolumeReferenceAO::TraceIsosurface(vtkImageData* input, const Occl
   vtkNew<vtkMatrix4x4> identity;
   if (!mesh.Append(contour->GetOutput(), identity))
   {
-    vtkErrorMacro("The isosurface has more than 2^32 vertices, more than Embree's indices address.");
+    vtkErrorMacro(
+      "The isosurface has more than 2^32 vertices, more than Embree's indices address.");
     return false;
   }
   if (mesh.Triangles.empty())
@@ -394,9 +395,8 @@ bool vtkPostFXVolumeReferenceAO::TraceIsosurface(vtkImageData* input, const Occl
   tracer.Radius = this->Radius;
   tracer.Rays = this->RaysPerPixel;
   tracer.Seed = this->Seed;
-  this->TraceRows(values.Width, values.Height, 16, [&](vtkIdType pixel) {
-    tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]);
-  });
+  this->TraceRows(values.Width, values.Height, 16,
+    [&](vtkIdType pixel) { tracer.Trace(pixel, values.Occlusion[pixel], values.Covered[pixel]); });
   return true;
 }
 

@@ -42,7 +42,7 @@
 #define vtkPostFXVolumeReferenceAO_h
 
 #include "PostFXFiltersModule.h" // For export macro
-#include "vtkMath.h" // For vtkMath::Nan
+#include "vtkMath.h"             // For vtkMath::Nan
 #include "vtkPostFXTracedAO.h"
 
 class vtkCamera;
@@ -126,7 +126,8 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  // The BinaryIsosurface estimator: the isosurface at IsoValue, traced as the mesh reference traces.
+  // The BinaryIsosurface estimator: the isosurface at IsoValue, traced as the mesh reference
+  // traces.
   bool TraceIsosurface(vtkImageData* input, const OcclusionImage& values);
 
   vtkVolumeProperty* VolumeProperty = nullptr;

@@ -183,8 +183,8 @@ struct Configuration
   std::string Quality;
   vtkSmartPointer<vtkRenderPass> Pass;
   vtkSmartPointer<vtkPostFXSSAOPass> AO; // null for the volume alone
-  std::vector<double> RunMedians;   // frame ms
-  std::vector<double> AORunMedians; // the AO's stages after the capture, ms
+  std::vector<double> RunMedians;        // frame ms
+  std::vector<double> AORunMedians;      // the AO's stages after the capture, ms
   double RMSESurface = 0.0, RMSEIsosurface = 0.0;
   vtkIdType Captured = 0; // pixels covered by the surface reference where the capture has a depth
   vtkSmartPointer<vtkFloatArray> Occlusion;
@@ -271,7 +271,7 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
       // Crytek and DepthOnly have one sample pattern: quality "-".
       const bool graded = vtkPostFXSSAOPass::GetMethodUsesQuality(method);
       for (int quality = graded ? vtkPostFXSSAOPass::Low : vtkPostFXSSAOPass::High;
-           quality <= (graded ? vtkPostFXSSAOPass::Ultra : vtkPostFXSSAOPass::High); ++quality)
+        quality <= (graded ? vtkPostFXSSAOPass::Ultra : vtkPostFXSSAOPass::High); ++quality)
       {
         vtkNew<vtkPostFXSSAOPass> ao;
         ao->SetDelegatePass(steps);
@@ -283,8 +283,9 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
         {
           ao->SetVolumeOpacityThreshold(s.Threshold);
         }
-        configurations.push_back({ vtkPostFXSSAOPass::GetMethodName(method),
-          graded ? QualityNames[quality] : "-", vtkSmartPointer<vtkRenderPass>(ao.Get()), ao.Get() });
+        configurations.push_back(
+          { vtkPostFXSSAOPass::GetMethodName(method), graded ? QualityNames[quality] : "-",
+            vtkSmartPointer<vtkRenderPass>(ao.Get()), ao.Get() });
       }
     }
     const double threshold = configurations[1].AO->GetVolumeOpacityThreshold();
@@ -292,8 +293,8 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
     std::cout << scene.Name << ": tracing the references (" << s.Width << "x" << s.Height << ", "
               << s.Rays << " rays)\n";
     vtkCamera* camera = renderer->GetActiveCamera();
-    const Reference surface = TraceReference(image, volume, camera, radius, threshold, step,
-      vtkPostFXVolumeReferenceAO::Surface, s);
+    const Reference surface = TraceReference(
+      image, volume, camera, radius, threshold, step, vtkPostFXVolumeReferenceAO::Surface, s);
     const Reference iso = TraceReference(image, volume, camera, radius, threshold, step,
       vtkPostFXVolumeReferenceAO::BinaryIsosurface, s);
     std::printf("  surface %.1f s (%lld px), isosurface %.1f s (%lld px, isovalue %g)\n",
@@ -356,7 +357,8 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
           double ao = 0.0;
           for (const vtkPostFXStageTimer::Stage& stage : vtkPostFXStageTimer::GetStages())
           {
-            ao += stage.Name.rfind("ao.", 0) == 0 && stage.Name != "ao.capture" ? stage.Milliseconds : 0.0;
+            ao += stage.Name.rfind("ao.", 0) == 0 && stage.Name != "ao.capture" ? stage.Milliseconds
+                                                                                : 0.0;
           }
           if (frame >= WarmUpFrames)
           {

@@ -21,8 +21,9 @@ struct VolumeAccuracySettings
   int Rays = 64;  // per pixel, for each reference
   int Frames = 5; // timed frames per configuration and run (after 2 warm-up frames)
   int Runs = 3;
-  std::string Only;      // one scene by name, or all
-  double Threshold = -1; // the capture's and the references' opacity threshold; < 0: the pass's default
+  std::string Only; // one scene by name, or all
+  double Threshold =
+    -1; // the capture's and the references' opacity threshold; < 0: the pass's default
 };
 
 /** Runs the accuracy benchmark; 0 on success, else prints the problem and returns 1. */

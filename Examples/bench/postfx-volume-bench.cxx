@@ -13,10 +13,10 @@
 // only (the geometry targets written by the volume shader, then one
 // full-screen copy to the window: PostFXFloorPass) and (c) with Horizon AO
 // (High), and with VTK >= 9.4 (d) VTK's vtkSSAOPass, which gives volumes AO
-// from that version on (VolumeOpacityThreshold), same radius. Frames interleave the configurations and turn the camera a little
-// each time (nothing may be reused), each timed between glFinish() calls
-// around the renderer's pass. Writes volume.csv (one row per configuration and
-// run: median and min frame ms, ratio to (a)) and volume.png (a chart).
+// from that version on (VolumeOpacityThreshold), same radius. Frames interleave the configurations
+// and turn the camera a little each time (nothing may be reused), each timed between glFinish()
+// calls around the renderer's pass. Writes volume.csv (one row per configuration and run: median
+// and min frame ms, ratio to (a)) and volume.png (a chart).
 #include "PostFXCharts.h"
 #include "PostFXDataRoot.h"
 #include "PostFXFloorPass.h"

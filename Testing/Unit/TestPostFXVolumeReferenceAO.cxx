@@ -7,6 +7,7 @@
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -60,7 +61,8 @@ vtkSmartPointer<vtkCamera> FrontCamera()
 }
 
 // A box of dims[0] x dims[1] x dims[2] samples, spacing 1, from a field of (x, y, z).
-vtkSmartPointer<vtkImageData> Box(const int dims[3], const std::function<double(double, double, double)>& field)
+vtkSmartPointer<vtkImageData> Box(
+  const int dims[3], const std::function<double(double, double, double)>& field)
 {
   vtkNew<vtkImageData> box;
   box->SetDimensions(dims[0], dims[1], dims[2]);
@@ -69,7 +71,8 @@ vtkSmartPointer<vtkImageData> Box(const int dims[3], const std::function<double(
   for (int k = 0; k < dims[2]; ++k)
     for (int j = 0; j < dims[1]; ++j)
       for (int i = 0; i < dims[0]; ++i)
-        scalars->SetComponent((static_cast<vtkIdType>(k) * dims[1] + j) * dims[0] + i, 0, field(i, j, k));
+        scalars->SetComponent(
+          (static_cast<vtkIdType>(k) * dims[1] + j) * dims[0] + i, 0, field(i, j, k));
   return box;
 }
 
@@ -116,7 +119,8 @@ TEST(PostFXVolumeReferenceAO, UniformFogGivesTheClosedForm)
     for (vtkIdType i = 0; i < occlusion->GetNumberOfTuples(); ++i)
     {
       ASSERT_EQ(covered->GetComponent(i, 0), 1) << "pixel " << i;
-      ASSERT_NEAR(occlusion->GetComponent(i, 0), expected, 1e-5) << "pixel " << i << ", " << rays << " rays";
+      ASSERT_NEAR(occlusion->GetComponent(i, 0), expected, 1e-5)
+        << "pixel " << i << ", " << rays << " rays";
     }
   }
 }
@@ -233,8 +237,7 @@ void ExpectSphereOverFloor(int estimator)
       {
         continue; // the sphere and its silhouette
       }
-      const double expected =
-        SphereOverFloor(rho, FloatingSphere::Height, FloatingSphere::R);
+      const double expected = SphereOverFloor(rho, FloatingSphere::Height, FloatingSphere::R);
       // 256 binary rays: standard deviation sqrt(e (1 - e) / 256).
       const double sigma = std::sqrt(expected * (1.0 - expected) / 256.0);
       EXPECT_NEAR(ao, expected, 5.0 * sigma + 0.01) << "floor pixel " << i << ", " << j;
@@ -355,4 +358,46 @@ TEST(PostFXVolumeReferenceAO, FogSlabTransmitsAsIntegrated)
     EXPECT_NEAR(mean, expected, 0.01);
   }
   EXPECT_GT(FogOverFloor::Expected(property, 4.15), 0.2); // the fog does occlude
+}
+
+// Both estimators report progress and stop between chunks of rows when aborted
+// (8 rows a chunk for the march, 16 for the isosurface's Embree trace).
+TEST(PostFXVolumeReferenceAO, AbortStopsBetweenChunksOfRows)
+{
+  FloatingSphere scene;
+  for (int estimator : { static_cast<int>(vtkPostFXVolumeReferenceAO::Surface),
+         static_cast<int>(vtkPostFXVolumeReferenceAO::BinaryIsosurface) })
+  {
+    vtkNew<vtkPostFXVolumeReferenceAO> ao;
+    ao->SetInputData(scene.Volume());
+    ao->SetVolumeProperty(scene.Property());
+    ao->SetCamera(
+      DownCamera(FloatingSphere::Centre, FloatingSphere::Centre, 40.0, FloatingSphere::HalfView));
+    ao->SetImageSize(FloatingSphere::Pixels, FloatingSphere::Pixels);
+    ao->SetRaysPerPixel(4);
+    ao->SetEstimator(estimator);
+    int reports = 0;
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetClientData(&reports);
+    observer->SetCallback([](vtkObject* caller, unsigned long, void* count, void* progress) {
+      ++*static_cast<int*>(count);
+      if (*static_cast<double*>(progress) > 0.0)
+      {
+        static_cast<vtkAlgorithm*>(caller)->AbortExecuteOn();
+      }
+    });
+    ao->AddObserver(vtkCommand::ProgressEvent, observer);
+    ao->GetExecutive()->Update();
+    EXPECT_GE(reports, 1) << "estimator " << estimator;
+    vtkDataArray* covered = ao->GetOutput()->GetPointData()->GetArray("Covered");
+    ASSERT_NE(covered, nullptr);
+    const int chunk = estimator == vtkPostFXVolumeReferenceAO::Surface ? 8 : 16;
+    for (int j = 0; j < FloatingSphere::Pixels; ++j)
+    {
+      // Every pixel sees the floor or the sphere; rows past the first chunk were never traced.
+      EXPECT_EQ(covered->GetComponent(static_cast<vtkIdType>(j) * FloatingSphere::Pixels + 3, 0),
+        j < chunk ? 1 : 0)
+        << "estimator " << estimator << ", row " << j;
+    }
+  }
 }

@@ -66,6 +66,7 @@ install(TARGETS postfx-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 add_executable(postfx-volume-bench
   bench/postfx-volume-bench.cxx
   bench/PostFXVolumeAccuracy.cxx
+  bench/PostFXBenchTiming.cxx
   bench/PostFXCharts.cxx
   bench/PostFXFloorPass.cxx
   bench/PostFXTimedPass.cxx

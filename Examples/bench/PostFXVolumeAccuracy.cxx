@@ -1,5 +1,6 @@
 #include "PostFXVolumeAccuracy.h"
 
+#include "PostFXBenchTiming.h"
 #include "PostFXCharts.h"
 #include "PostFXImageWriter.h"
 #include "PostFXTimedPass.h"
@@ -101,14 +102,6 @@ vtkSmartPointer<vtkImageData> ProceduralVolume()
     }
   }
   return image;
-}
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty()
-    ? std::numeric_limits<double>::quiet_NaN()
-    : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
 // One float or byte array as the scalars of a width x height image.
@@ -369,8 +362,8 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
       }
       for (size_t i = 0; i < configurations.size(); ++i)
       {
-        configurations[i].RunMedians.push_back(Median(ms[i]));
-        configurations[i].AORunMedians.push_back(Median(aoMs[i]));
+        configurations[i].RunMedians.push_back(PostFXBench::Median(ms[i]));
+        configurations[i].AORunMedians.push_back(PostFXBench::Median(aoMs[i]));
       }
     }
     vtkPostFXStageTimer::SetTimingEnabled(false);
@@ -378,7 +371,8 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
     PostFXBench::Series points{ scene.Name, {}, {}, false, false };
     for (const Configuration& c : configurations)
     {
-      const double ms = Median(c.RunMedians), aoMs = Median(c.AORunMedians);
+      const double ms = PostFXBench::Median(c.RunMedians),
+                   aoMs = PostFXBench::Median(c.AORunMedians);
       csv << scene.Name << "," << c.Method << "," << c.Quality << "," << c.RMSESurface << ","
           << c.RMSEIsosurface << "," << ms << "," << aoMs << "\n";
       std::printf("  %-10s %-6s rmse surface %.4f  isosurface %.4f  frame %8.2f ms  AO %7.2f ms\n",

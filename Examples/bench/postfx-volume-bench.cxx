@@ -17,6 +17,7 @@
 // and turn the camera a little each time (nothing may be reused), each timed between glFinish()
 // calls around the renderer's pass. Writes volume.csv (one row per configuration and run: median
 // and min frame ms, ratio to (a)) and volume.png (a chart).
+#include "PostFXBenchTiming.h"
 #include "PostFXCharts.h"
 #include "PostFXDataRoot.h"
 #include "PostFXFloorPass.h"
@@ -67,14 +68,6 @@ struct Settings
   int Frames = 8; // timed frames per configuration and run (after 2 warm-up frames)
   int Runs = 3;
 };
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty()
-    ? 0.0
-    : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
 
 int Usage(const std::string& problem)
 {
@@ -248,13 +241,13 @@ int main(int argc, char* argv[])
         }
       }
     }
-    const double baseMedian = Median(configurations[0].Milliseconds);
+    const double baseMedian = PostFXBench::Median(configurations[0].Milliseconds);
     const double baseMin = *std::min_element(
       configurations[0].Milliseconds.begin(), configurations[0].Milliseconds.end());
     for (size_t i = 0; i < configurations.size(); ++i)
     {
       const Configuration& c = configurations[i];
-      const double median = Median(c.Milliseconds);
+      const double median = PostFXBench::Median(c.Milliseconds);
       const double min = *std::min_element(c.Milliseconds.begin(), c.Milliseconds.end());
       csv << run << "," << c.Name << "," << settings.Width << "," << settings.Height << ","
           << settings.Frames << "," << median << "," << min << "," << median / baseMedian << ","

@@ -96,6 +96,28 @@ struct Volume
     return lift;
   }
 
+  // Where in the step before the sample at o + t d that reached `threshold`
+  // (from `before`) the threshold is reached: bisected on the sample's
+  // opacity, as the GPU capture does, so that the surface does not move in
+  // whole steps (rings on soft volumes).
+  double Crossing(const dvec3& o, const dvec3& d, double t, double before, double threshold) const
+  {
+    double missed = t - Step, reached = t;
+    for (int i = 0; i < 6; ++i)
+    {
+      const double middle = 0.5 * (missed + reached);
+      if (before + (1.0 - before) * StepOpacity(o + middle * d, Step) >= threshold)
+      {
+        reached = middle;
+      }
+      else
+      {
+        missed = middle;
+      }
+    }
+    return reached;
+  }
+
   // Transmittance along w over `length` from p (within the box), midpoint samples of Step.
   double Transmittance(const dvec3& p, const dvec3& w, double length) const;
 
@@ -319,12 +341,13 @@ int vtkPostFXVolumeReferenceAO::RequestData(
     double accumulated = 0.0;
     for (double t = t0; t <= t1; t += v.Step)
     {
-      const dvec3 p = ends[0] + t * d;
-      accumulated += (1.0 - accumulated) * v.StepOpacity(p, v.Step);
+      const double before = accumulated;
+      accumulated += (1.0 - accumulated) * v.StepOpacity(ends[0] + t * d, v.Step);
       if (accumulated < threshold)
       {
         continue;
       }
+      const dvec3 p = ends[0] + v.Crossing(ends[0], d, t, before, threshold) * d;
       dvec3 n = v.Normal(p);
       if (glm::dot(n, -d) <= 0.0)
       {

@@ -7,9 +7,10 @@
  * every pixel of the camera's view the primary ray is marched with
  * SampleDistance; each sample's opacity is the transfer function's, corrected
  * for the step as VTK's ray casters do, 1 - (1 - a)^(step / unit distance),
- * and accumulated front to back. The first sample where the accumulated
- * opacity reaches OpacityThreshold is the visible point p (what PostFX's
- * volume capture gives the screen-space methods), with the normal n along
+ * and accumulated front to back. Where the accumulated opacity first
+ * reaches OpacityThreshold (the step it happens in bisected six times on the
+ * sample's opacity) is the visible point p (what PostFX's volume capture
+ * gives the screen-space methods, found the same way), with the normal n along
  * the scalar gradient, turned to the viewer. Its occlusion is
  *
  *   AO(p) = (1/pi) * integral over the hemisphere about n of (1 - T_R(p, w)) (n . w) dw

@@ -2,7 +2,7 @@
 // first surface's depth and every ray's transmittance are known; a fog slab
 // over an opaque floor (the transmittance integrated over the hemisphere by
 // quadrature); a sphere floating over a floor (its cosine-weighted solid angle,
-// for both estimators); an empty volume.
+// for both estimators); a sharp surface between steps; an empty volume.
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <vector>
 
 namespace
 {
@@ -87,6 +88,16 @@ vtkSmartPointer<vtkCamera> DownCamera(double x, double y, double top, double hal
   camera->SetParallelScale(halfHeight);
   camera->SetClippingRange(1.0, top + 20.0);
   return camera;
+}
+
+double Mean(vtkDataArray* values)
+{
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    sum += values->GetComponent(i, 0);
+  }
+  return sum / values->GetNumberOfTuples();
 }
 
 vtkSmartPointer<vtkImageData> Trace(vtkImageData* volume, vtkVolumeProperty* property, int rays)
@@ -400,4 +411,54 @@ TEST(PostFXVolumeReferenceAO, AbortStopsBetweenChunksOfRows)
         << "estimator " << estimator << ", row " << j;
     }
   }
+}
+
+TEST(PostFXVolumeReferenceAO, SharpSurfaceIsFoundBetweenSteps)
+{
+  // A sharp ridged surface moved down by fractions of a step: the surface
+  // point moves with it, so each pixel's occlusion (the same rays, from the
+  // same place relative to the surface) stays put. Taken at the whole step
+  // that reaches the threshold, it moves by up to a step instead (measured:
+  // RMS change 0.009-0.019 against 0.0006-0.0007 bisected).
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(10.0, 0.0);
+  opacity->AddPoint(10.1, 1.0);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(1.0);
+  const int dims[3] = { 21, 21, 41 };
+  std::vector<double> first;
+  double largest = 0.0;
+  for (double shift : { 0.0, 0.1, 0.2, 0.3, 0.4 })
+  {
+    // The surface at z = 20 - shift + 3 cos(0.3 x): ridges, so that the
+    // occlusion varies with the height the rays start at.
+    vtkSmartPointer<vtkImageData> volume = Box(dims, [shift](double x, double, double z) {
+      return std::max(0.0, 30.0 - shift - z + 3.0 * std::cos(0.3 * x));
+    });
+    vtkNew<vtkPostFXVolumeReferenceAO> ao;
+    ao->SetInputData(volume);
+    ao->SetVolumeProperty(property);
+    ao->SetCamera(DownCamera(10.0, 10.0, 40.0, 6.0));
+    ao->SetImageSize(16, 16);
+    ao->SetRadius(4.0);
+    ao->SetRaysPerPixel(32);
+    ao->SetSampleDistance(0.5);
+    ao->Update();
+    vtkDataArray* occlusion = ao->GetOutput()->GetPointData()->GetArray("Occlusion");
+    double squares = 0.0;
+    for (vtkIdType i = 0; i < occlusion->GetNumberOfTuples(); ++i)
+    {
+      if (first.size() < static_cast<size_t>(occlusion->GetNumberOfTuples()))
+      {
+        first.push_back(occlusion->GetComponent(i, 0));
+      }
+      squares += std::pow(occlusion->GetComponent(i, 0) - first[i], 2);
+    }
+    const double rms = std::sqrt(squares / occlusion->GetNumberOfTuples());
+    std::printf("shift %.1f: mean occlusion %.4f, RMS change %.4f\n", shift, Mean(occlusion), rms);
+    EXPECT_GT(Mean(occlusion), 0.005) << "the ridges occlude";
+    largest = std::max(largest, rms);
+  }
+  EXPECT_LT(largest, 0.003);
 }

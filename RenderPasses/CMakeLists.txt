@@ -51,6 +51,7 @@ set(shaders
   vtkPostFXGBufferPeelFS
   vtkPostFXGBufferReadFS
   vtkPostFXGBufferVolumeExitFS
+  vtkPostFXGBufferVolumeOcclusionFS
   vtkPostFXGBufferVolumeRayFS
   vtkPostFXHemisphereAOFS
   vtkPostFXHorizonAOFS

@@ -340,6 +340,11 @@ void vtkPostFXAOStage::Compute(const vtkPostFXFrame& frame, vtkObject* owner)
   vtkTextureObject* second =
     this->Current.SecondLayer ? frame.Scene->GetSecondViewDepthTexture() : nullptr;
   vtkShaderProgram::Substitute(source, "POSTFX_SECOND_LAYER", second ? "1" : "0");
+  // The volumes' traced occlusion is put in place here, or after the blur when it runs.
+  vtkTextureObject* volumeOcclusion =
+    this->Current.Blur ? nullptr : frame.Scene->GetVolumeOcclusionTexture();
+  vtkShaderProgram::Substitute(
+    source, "POSTFX_AO_READS_VOLUME_OCCLUSION", volumeOcclusion ? "1" : "0");
   vtkPostFXStageTimer::Scope stage("ao.occlusion");
   vtkShaderProgram* program = this->OcclusionQuad->Use(frame.Window, source.c_str(), owner);
   if (!program)
@@ -355,6 +360,7 @@ void vtkPostFXAOStage::Compute(const vtkPostFXFrame& frame, vtkObject* owner)
     program, "gbufferNormal", row.ReadsNormals ? frame.Scene->GetNormalTexture() : nullptr);
   vtkPostFXBoundTexture random(program, "randomMap", randomMap ? this->RandomMap : nullptr);
   vtkPostFXBoundTexture secondLayer(program, "gbufferSecondDepth", second);
+  vtkPostFXBoundTexture volumes(program, "gbufferVolumeOcclusion", volumeOcclusion);
   int size[2] = { static_cast<int>(this->OcclusionTexture->GetWidth()),
     static_cast<int>(this->OcclusionTexture->GetHeight()) };
   this->SetMethodUniforms(program, frame, size);
@@ -394,10 +400,21 @@ void vtkPostFXAOStage::SetMethodUniforms(
 //------------------------------------------------------------------------------
 void vtkPostFXAOStage::BlurOcclusion(const vtkPostFXFrame& frame, vtkObject* owner)
 {
-  vtkShaderProgram* program = this->BlurQuad->Use(frame.Window, vtkPostFXAOBlurFS, owner);
+  // The volumes' traced occlusion has little noise and sharp detail (the
+  // shells at their silhouettes): it is put in place after the blur.
+  vtkTextureObject* volumeOcclusion = frame.Scene->GetVolumeOcclusionTexture();
+  std::string source = vtkPostFXAOBlurFS;
+  vtkShaderProgram::Substitute(
+    source, "POSTFX_BLUR_READS_VOLUME_OCCLUSION", volumeOcclusion ? "1" : "0");
+  vtkShaderProgram* program = this->BlurQuad->Use(frame.Window, source.c_str(), owner);
   if (!program)
   {
     return;
+  }
+  vtkPostFXBoundTexture volumes(program, "gbufferVolumeOcclusion", volumeOcclusion);
+  if (volumeOcclusion)
+  {
+    program->SetUniformf("intensity", static_cast<float>(this->Current.Intensity));
   }
   // The depths come with the occlusion; the G-buffer uniforms give their meaning.
   vtkTextureObject* depth = frame.Scene->GetViewDepthTexture();
@@ -415,6 +432,10 @@ void vtkPostFXAOStage::BlurOcclusion(const vtkPostFXFrame& frame, vtkObject* own
     vtkPostFXStageTimer::Scope stage(stages[pass]);
     vtkPostFXBoundTexture source(program, "occlusionMap", sources[pass]);
     program->SetUniform2i("blurAxis", axes[pass]);
+    if (volumeOcclusion)
+    {
+      program->SetUniformi("joinVolumeOcclusion", pass);
+    }
     this->BlurQuad->DrawInto(this->FrameBuffer, targets[pass]);
   }
   depth->Deactivate();

@@ -69,7 +69,7 @@ void vtkPostFXEffectPass::Render(const vtkRenderState* s)
   }
 
   this->GBuffer->SetInputs(this->GetInputs());
-  this->GBuffer->SetVolumeOpacityThreshold(this->GetCaptureVolumeOpacityThreshold());
+  this->ConfigureVolumeCapture(this->GBuffer);
   // An image pass draws no mesh: the geometry comes from the depth it writes.
   const bool overImage = (this->GetInputs() & vtkPostFXGBufferPass::Geometry) &&
     vtkImageProcessingPass::SafeDownCast(this->DelegatePass);
@@ -135,4 +135,10 @@ void vtkPostFXEffectPass::ReleaseGraphicsResources(vtkWindow* w)
   this->Superclass::ReleaseGraphicsResources(w);
   this->GBuffer->ReleaseGraphicsResources(w);
   this->ReleaseEffectResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXEffectPass::ConfigureVolumeCapture(vtkPostFXGBufferPass* capture) const
+{
+  capture->SetVolumeOpacityThreshold(0.5);
 }

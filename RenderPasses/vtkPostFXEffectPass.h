@@ -102,8 +102,11 @@ protected:
   vtkPostFXEffectPass();
   ~vtkPostFXEffectPass() override;
 
-  /** The volume opacity threshold the effect wants the geometry captured at. */
-  virtual double GetCaptureVolumeOpacityThreshold() const { return 0.5; }
+  /**
+   * The capture's volume settings the effect wants (opacity threshold,
+   * volume occlusion sampling). Default: the threshold 0.5.
+   */
+  virtual void ConfigureVolumeCapture(vtkPostFXGBufferPass* capture) const;
 
   /**
    * Whether this frame needs the capture at all. When not, the delegate draws

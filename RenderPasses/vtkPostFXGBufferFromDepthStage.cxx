@@ -44,9 +44,10 @@ void vtkPostFXGBufferFromDepthStage::Draw(vtkOpenGLRenderer* ren, vtkOpenGLRende
   // The depth is read here: it must not be an attachment at the same time.
   fbo->RemoveDepthAttachment();
   const unsigned int closed = GL_NONE;
-  unsigned int buffers[3] = { closed, targets.GetNormalTexture() ? GL_COLOR_ATTACHMENT1 : closed,
-    GL_COLOR_ATTACHMENT2 };
-  ostate->vtkDrawBuffers(3, buffers, fbo);
+  // Four entries, as the targets' own draws (see vtkPostFXGBufferTargets::Activate).
+  unsigned int buffers[4] = { closed, targets.GetNormalTexture() ? GL_COLOR_ATTACHMENT1 : closed,
+    GL_COLOR_ATTACHMENT2, closed };
+  ostate->vtkDrawBuffers(4, buffers, fbo);
   {
     vtkPostFXBoundTexture windowDepth(program, "windowDepth", depth);
     vtkPostFXQuad::SetGBufferUniforms(program, projection, depth, size);

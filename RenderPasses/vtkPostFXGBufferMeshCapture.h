@@ -34,10 +34,11 @@ public:
 
   /**
    * Put the geometry code in place of the marks, once the mapper has declared
-   * its variables; `normals`: the normals are captured. A shader without
-   * the marks is left alone.
+   * its variables; `normals`, `volumeOcclusion`: those targets are captured
+   * (a mesh writes "none" into the latter). A shader without the marks is
+   * left alone.
    */
-  void PostReplaceShaderValues(std::string& fragmentShader, bool normals);
+  void PostReplaceShaderValues(std::string& fragmentShader, bool normals, bool volumeOcclusion);
 
   /**
    * Open the draw buffers of a draw with `program` into `targets` (bound):

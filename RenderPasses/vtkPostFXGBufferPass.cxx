@@ -26,8 +26,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkPostFXGBufferPass);
 vtkCxxSetObjectMacro(vtkPostFXGBufferPass, DelegatePass, vtkRenderPass);
@@ -85,6 +88,8 @@ void vtkPostFXGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Inputs: " << GetInputsAsString(this->Inputs) << "\n";
   os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
+  os << indent << "VolumeOcclusionSampling: " << this->VolumeOcclusionRays << " rays, "
+     << this->VolumeOcclusionSteps << " steps, radius " << this->VolumeOcclusionRadius << "\n";
   os << indent
      << "ReconstructGeometryFromDepth: " << (this->ReconstructGeometryFromDepth ? "on" : "off")
      << "\n";
@@ -101,25 +106,50 @@ int NormalizedInputs(int inputs)
   // Positions are rebuilt from the view depth: normals alone are of no use,
   // and neither is a second layer.
   using G = vtkPostFXGBufferPass;
-  const bool normals = (inputs & G::Normals) != 0;
-  const bool second = (inputs & G::SecondViewDepth) != 0;
-  const bool viewDepth = normals || second || (inputs & G::ViewDepth) != 0;
-  return G::Color | (normals ? G::Normals : 0) | (viewDepth ? G::ViewDepth : 0) |
-    (second ? G::SecondViewDepth : 0);
+  const int implyViewDepth = G::Normals | G::SecondViewDepth | G::VolumeOcclusion;
+  const int known = G::Color | G::ViewDepth | implyViewDepth;
+  return G::Color | (inputs & known) | ((inputs & implyViewDepth) ? G::ViewDepth : 0);
 }
 }
 
 //------------------------------------------------------------------------------
 const char* vtkPostFXGBufferPass::GetInputsAsString(int inputs)
 {
-  inputs = NormalizedInputs(inputs);
-  if (inputs & SecondViewDepth)
+  // Every normalized set's name, built once: one per subset of the five bits.
+  static const std::array<std::string, 32> names = [] {
+    const std::pair<int, const char*> bits[] = { { Color, "Color" }, { Normals, "Normals" },
+      { ViewDepth, "ViewDepth" }, { SecondViewDepth, "SecondViewDepth" },
+      { VolumeOcclusion, "VolumeOcclusion" } };
+    std::array<std::string, 32> all;
+    for (int set = 0; set < 32; ++set)
+    {
+      for (const auto& bit : bits)
+      {
+        if (set & bit.first)
+        {
+          all[set] += (all[set].empty() ? "" : " | ") + std::string(bit.second);
+        }
+      }
+    }
+    return all;
+  }();
+  return names[NormalizedInputs(inputs)].c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXGBufferPass::SetVolumeOcclusionSampling(int rays, int steps, double radius)
+{
+  rays = std::min(std::max(rays, 1), 64);
+  steps = std::min(std::max(steps, 1), 64);
+  radius = radius > 0.0 ? std::min(radius, 1e30) : 0.0; // NaN: 0
+  if (rays != this->VolumeOcclusionRays || steps != this->VolumeOcclusionSteps ||
+    radius != this->VolumeOcclusionRadius)
   {
-    return inputs & Normals ? "Color | Normals | ViewDepth | SecondViewDepth"
-                            : "Color | ViewDepth | SecondViewDepth";
+    this->VolumeOcclusionRays = rays;
+    this->VolumeOcclusionSteps = steps;
+    this->VolumeOcclusionRadius = radius;
+    this->Modified();
   }
-  return inputs & Normals ? "Color | Normals | ViewDepth"
-                          : (inputs & ViewDepth ? "Color | ViewDepth" : "Color");
 }
 
 //------------------------------------------------------------------------------
@@ -190,7 +220,8 @@ void vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int wi
 {
   const int depthFormat = GetDelegateDepthFormat(renWin, this->DelegateUsesDualDepthPeeling());
   const bool resized = this->Targets->Allocate(
-    renWin, width, height, depthFormat, this->CapturesNormals(), this->CapturesGeometry());
+    renWin, width, height, depthFormat, this->CapturesNormals(), this->CapturesGeometry(),
+    this->CapturesVolumeOcclusion());
   this->Peel->Allocate(renWin, width, height, depthFormat, this->CapturesSecondLayer(), resized);
 }
 
@@ -397,6 +428,12 @@ vtkTextureObject* vtkPostFXGBufferPass::GetSecondViewDepthTexture()
 }
 
 //------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXGBufferPass::GetVolumeOcclusionTexture()
+{
+  return this->Targets->GetVolumeOcclusionTexture();
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXGBufferPass::GetSize(int size[2]) const
 {
   size[0] = this->Targets->GetSize()[0];
@@ -444,11 +481,13 @@ bool vtkPostFXGBufferPass::PostReplaceShaderValues(
   }
   if (vtkPostFXGBufferVolumeCapture::IsVolumeMapper(mapper))
   {
-    this->VolumeCapture->PostReplaceShaderValues(fragmentShader, this->CapturesNormals(), this);
+    this->VolumeCapture->PostReplaceShaderValues(
+      fragmentShader, this->CapturesNormals(), this->CapturesVolumeOcclusion(), this);
   }
   else if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
-    this->MeshCapture->PostReplaceShaderValues(fragmentShader, this->CapturesNormals());
+    this->MeshCapture->PostReplaceShaderValues(
+      fragmentShader, this->CapturesNormals(), this->CapturesVolumeOcclusion());
   }
   return true;
 }
@@ -470,7 +509,8 @@ bool vtkPostFXGBufferPass::SetShaderParameters(
     this->Peel->SetShaderParameters(program, *this->Targets);
     if (volume)
     {
-      vtkPostFXGBufferVolumeCapture::SetShaderParameters(program, this->VolumeOpacityThreshold);
+      vtkPostFXGBufferVolumeCapture::SetShaderParameters(program, this->VolumeOpacityThreshold,
+        this->VolumeOcclusionRays, this->VolumeOcclusionSteps, this->VolumeOcclusionRadius);
     }
   }
   return true;

@@ -14,6 +14,7 @@
  * | depth      | DEPTH_COMPONENT32 | window depth, for depth tests (32F under dual depth peeling) |
  * Color |
  * | (peel)     | R32F + own depth  | view depth code of the second layer           | SecondViewDepth |
+ * | color 3    | R16F              | a volume's own occlusion of its surface; -1 elsewhere | VolumeOcclusion |
  *
  * Only the targets of the requested inputs (SetInputs) are allocated and
  * written: bloom asks for Color alone and gets no geometry target and no
@@ -32,6 +33,13 @@
  * 0 (perspective) or 1e30 (parallel). Positions are never stored: readers
  * rebuild them from the view depth and the projection (see vtkPostFXMath and
  * shaders/vtkPostFXGBufferReadFS.glsl).
+ *
+ * The volume occlusion (input VolumeOcclusion, off unless an effect asks for
+ * it) is traced by the ray caster at the surface it captures: rays about the
+ * normal through the transfer function's opacity over a radius
+ * (SetVolumeOcclusionSampling; vtkPostFXGBufferVolumeOcclusionFS.glsl). It
+ * sees the semi-transparent material and the thickness that a depth buffer
+ * does not hold. Meshes and multi-component volumes write -1 ("none here").
  *
  * The second depth layer (input SecondViewDepth, off unless an effect asks
  * for it) is an experiment (docs/algorithms.md, "A second depth layer"):
@@ -88,7 +96,8 @@ public:
   /**
    * What an effect reads from the G-buffer, as bits of a mask. Color (with
    * the window depth) is always captured: every effect draws the scene from
-   * it. Normals imply ViewDepth: readers rebuild positions from the view depth.
+   * it. Normals, SecondViewDepth and VolumeOcclusion imply ViewDepth: readers
+   * rebuild positions from the view depth.
    */
   enum InputBits
   {
@@ -96,22 +105,35 @@ public:
     Normals = 0x2,
     ViewDepth = 0x4,
     SecondViewDepth = 0x8,
-    Geometry = Normals | ViewDepth | SecondViewDepth
+    VolumeOcclusion = 0x10,
+    Geometry = Normals | ViewDepth | SecondViewDepth | VolumeOcclusion
   };
 
   ///@{
   /**
    * The inputs (InputBits) the next Render() captures; the targets of the
    * others are released then. Color is always added, and ViewDepth with
-   * Normals or SecondViewDepth. Default: Color | Normals | ViewDepth.
+   * Normals, SecondViewDepth or VolumeOcclusion. Default: Color | Normals | ViewDepth.
    */
   virtual void SetInputs(int inputs);
   vtkGetMacro(Inputs, int);
   ///@}
 
-  /** "Color", "Color | ViewDepth" or "Color | Normals | ViewDepth", with " | SecondViewDepth"
-   * where it is captured, as SetInputs() would store `inputs`. */
+  /** The inputs as SetInputs() would store them, in InputBits order:
+   * "Color", "Color | ViewDepth", "Color | Normals | ViewDepth | VolumeOcclusion"... */
   static const char* GetInputsAsString(int inputs);
+
+  /**
+   * How the VolumeOcclusion input is traced: `rays` per pixel (clamped to
+   * [1, 64]), `steps` along each (clamped to [1, 64]), over `radius` world
+   * units (clamped to [0, 1e30]; NaN is taken as 0, no occlusion). Default 8
+   * rays, 8 steps, radius 0.5. Uniforms of the ray caster's shader: changing
+   * them rebuilds nothing.
+   */
+  void SetVolumeOcclusionSampling(int rays, int steps, double radius);
+  int GetVolumeOcclusionRays() const { return this->VolumeOcclusionRays; }
+  int GetVolumeOcclusionSteps() const { return this->VolumeOcclusionSteps; }
+  double GetVolumeOcclusionRadius() const { return this->VolumeOcclusionRadius; }
 
   ///@{
   /**
@@ -186,6 +208,8 @@ public:
   vtkTextureObject* GetDepthTexture();
   /** The second layer's view depth code (as the view depth's), or nullptr. */
   vtkTextureObject* GetSecondViewDepthTexture();
+  /** The volumes' own occlusion (-1 where none was traced), or nullptr. */
+  vtkTextureObject* GetVolumeOcclusionTexture();
   ///@}
 
   /**
@@ -249,6 +273,10 @@ protected:
   void AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
   bool CapturesGeometry() const { return (this->Inputs & Geometry) != 0; }
   bool CapturesNormals() const { return (this->Inputs & Normals) != 0; }
+  bool CapturesVolumeOcclusion() const
+  {
+    return (this->Inputs & VolumeOcclusion) != 0 && !this->ReconstructGeometryFromDepth;
+  }
   bool CapturesSecondLayer() const
   {
     return (this->Inputs & SecondViewDepth) != 0 && !this->ReconstructGeometryFromDepth;
@@ -265,6 +293,9 @@ protected:
   vtkTimeStamp ShaderStageTime; // modified when the geometry inputs change
   bool Valid = false;
   double VolumeOpacityThreshold = 0.5;
+  int VolumeOcclusionRays = 8;
+  int VolumeOcclusionSteps = 8;
+  double VolumeOcclusionRadius = 0.5;
   bool ReconstructGeometryFromDepth = false;
   int NumberOfCaptures = 0;
 

@@ -39,7 +39,7 @@ void vtkPostFXGBufferTargets::SetProjection(bool parallel, double depthA, double
 
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferTargets::Allocate(vtkOpenGLRenderWindow* renWin, int width, int height,
-  int depthFormat, bool normals, bool viewDepth)
+  int depthFormat, bool normals, bool viewDepth, bool volumeOcclusion)
 {
   if (this->DepthTexture && depthFormat != this->DepthFormat)
   {
@@ -84,6 +84,19 @@ bool vtkPostFXGBufferTargets::Allocate(vtkOpenGLRenderWindow* renWin, int width,
     this->FrameBuffer->RemoveColorAttachment(2);
     vtkPostFXQuad::ReleaseAndDelete(this->ViewDepthTexture, renWin);
   }
+  if (volumeOcclusion && !this->VolumeOcclusionTexture)
+  {
+    // Half floats: an occlusion in [0, 1] (or -1) needs no more.
+    this->VolumeOcclusionTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 1);
+    this->VolumeOcclusionTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->VolumeOcclusionTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    ++this->NumberOfCreations;
+  }
+  else if (!volumeOcclusion && this->VolumeOcclusionTexture)
+  {
+    this->FrameBuffer->RemoveColorAttachment(3);
+    vtkPostFXQuad::ReleaseAndDelete(this->VolumeOcclusionTexture, renWin);
+  }
   if (!this->DepthTexture)
   {
     this->DepthTexture = NewDepthTexture(renWin);
@@ -102,8 +115,8 @@ bool vtkPostFXGBufferTargets::Allocate(vtkOpenGLRenderWindow* renWin, int width,
   }
 
   // Resize() is a no-op when the size did not change.
-  for (vtkTextureObject* tex :
-    { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture, this->DepthTexture })
+  for (vtkTextureObject* tex : { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture,
+         this->VolumeOcclusionTexture, this->DepthTexture })
   {
     if (tex)
     {
@@ -119,9 +132,9 @@ bool vtkPostFXGBufferTargets::Allocate(vtkOpenGLRenderWindow* renWin, int width,
 void vtkPostFXGBufferTargets::Attach()
 {
   // Attachment i holds target i of the table in vtkPostFXGBufferPass.h, or nothing.
-  vtkTextureObject* targets[3] = { this->ColorTexture, this->NormalTexture,
-    this->ViewDepthTexture };
-  for (unsigned int i = 0; i < 3; ++i)
+  vtkTextureObject* targets[4] = { this->ColorTexture, this->NormalTexture,
+    this->ViewDepthTexture, this->VolumeOcclusionTexture };
+  for (unsigned int i = 0; i < 4; ++i)
   {
     if (targets[i])
     {
@@ -173,18 +186,19 @@ bool vtkPostFXGBufferTargets::ReadDepthCodes(
 //------------------------------------------------------------------------------
 void vtkPostFXGBufferTargets::Activate(bool geometry, bool peeling)
 {
-  // Always three entries, GL_NONE for the closed ones: VTK 9.1's draw-buffer
-  // cache compares only the first n entries, so shrinking from three buffers
+  // Always four entries, GL_NONE for the closed ones: VTK 9.1's draw-buffer
+  // cache compares only the first n entries, so shrinking from four buffers
   // to one is skipped and shaders that do not write the geometry targets
   // would leave garbage in them (seen with MIP volumes).
   // A geometry target that is not captured stays closed too.
   const unsigned int closed = GL_NONE;
   // The peel writes the (second) view depth alone.
-  unsigned int buffers[3] = { peeling ? closed : GL_COLOR_ATTACHMENT0,
+  unsigned int buffers[4] = { peeling ? closed : GL_COLOR_ATTACHMENT0,
     geometry && this->NormalTexture && !peeling ? GL_COLOR_ATTACHMENT1 : closed,
-    geometry && this->ViewDepthTexture ? GL_COLOR_ATTACHMENT2 : closed };
+    geometry && this->ViewDepthTexture ? GL_COLOR_ATTACHMENT2 : closed,
+    geometry && this->VolumeOcclusionTexture && !peeling ? GL_COLOR_ATTACHMENT3 : closed };
   vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
-  ostate->vtkDrawBuffers(3, buffers, this->FrameBuffer);
+  ostate->vtkDrawBuffers(4, buffers, this->FrameBuffer);
 
   this->BlendGeometryTargets(!geometry);
 }
@@ -199,22 +213,24 @@ void vtkPostFXGBufferTargets::BlendGeometryTargets(bool blend)
   // per draw buffer since GL 3.0; the color keeps the global setting, and so
   // do the geometry targets for volumes (their shaders mask with alpha) and
   // every pass drawn after the capture.
-  if (!blend)
+  for (unsigned int target = 1; target <= 3; ++target)
   {
-    glDisablei(GL_BLEND, 1);
-    glDisablei(GL_BLEND, 2);
-  }
-  else if (this->FrameBuffer->GetContext()->GetState()->GetEnumState(GL_BLEND))
-  {
-    glEnablei(GL_BLEND, 1);
-    glEnablei(GL_BLEND, 2);
+    if (!blend)
+    {
+      glDisablei(GL_BLEND, target);
+    }
+    else if (this->FrameBuffer->GetContext()->GetState()->GetEnumState(GL_BLEND))
+    {
+      glEnablei(GL_BLEND, target);
+    }
   }
 }
 
 //------------------------------------------------------------------------------
 void vtkPostFXGBufferTargets::Clear(int width, int height)
 {
-  // Black, far depth, "no normal" (zero vector) and a background view depth.
+  // Black, far depth, "no normal" (zero vector), a background view depth and
+  // "no volume occlusion".
   vtkOpenGLState* ostate = this->FrameBuffer->GetContext()->GetState();
   vtkOpenGLState::ScopedglViewport vsaver(ostate);
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
@@ -231,6 +247,11 @@ void vtkPostFXGBufferTargets::Clear(int width, int height)
   {
     const float background[4] = { this->GetBackgroundDepthCode(), 0.f, 0.f, 0.f };
     glClearBufferfv(GL_COLOR, 2, background);
+  }
+  if (this->VolumeOcclusionTexture)
+  {
+    const float none[4] = { -1.f, 0.f, 0.f, 0.f };
+    glClearBufferfv(GL_COLOR, 3, none);
   }
 }
 
@@ -250,15 +271,15 @@ bool vtkPostFXGBufferTargets::IsBoundForDrawing() const
 bool vtkPostFXGBufferTargets::HoldsGraphicsResources() const
 {
   return this->FrameBuffer || this->ColorTexture || this->NormalTexture ||
-    this->ViewDepthTexture || this->DepthTexture;
+    this->ViewDepthTexture || this->VolumeOcclusionTexture || this->DepthTexture;
 }
 
 //------------------------------------------------------------------------------
 void vtkPostFXGBufferTargets::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkPostFXQuad::ReleaseAndDelete(this->FrameBuffer, w);
-  for (vtkTextureObject** tex :
-    { &this->ColorTexture, &this->NormalTexture, &this->ViewDepthTexture, &this->DepthTexture })
+  for (vtkTextureObject** tex : { &this->ColorTexture, &this->NormalTexture,
+         &this->ViewDepthTexture, &this->VolumeOcclusionTexture, &this->DepthTexture })
   {
     vtkPostFXQuad::ReleaseAndDelete(*tex, w);
   }

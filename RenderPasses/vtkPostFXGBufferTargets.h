@@ -27,18 +27,19 @@ public:
   /**
    * Create, release and resize the targets for a capture of this size: the
    * normal target with `normals`, the view-depth target with `viewDepth`,
-   * the depth texture in `depthFormat` (a vtkTextureObject depth format).
-   * Returns true when the size changed.
+   * the volume-occlusion target with `volumeOcclusion`, the depth texture in
+   * `depthFormat` (a vtkTextureObject depth format). Returns true when the
+   * size changed.
    */
   bool Allocate(vtkOpenGLRenderWindow* renWin, int width, int height, int depthFormat,
-    bool normals, bool viewDepth);
+    bool normals, bool viewDepth, bool volumeOcclusion);
 
   /** Attach each target to its attachment (see the header's table); the framebuffer is bound. */
   void Attach();
 
   /**
-   * Clear to black, far depth, "no normal" and the background view-depth
-   * code, over (0, 0, width, height).
+   * Clear to black, far depth, "no normal", the background view-depth code
+   * and "no volume occlusion" (-1), over (0, 0, width, height).
    */
   void Clear(int width, int height);
 
@@ -76,6 +77,7 @@ public:
   vtkTextureObject* GetColorTexture() const { return this->ColorTexture; }
   vtkTextureObject* GetNormalTexture() const { return this->NormalTexture; }
   vtkTextureObject* GetViewDepthTexture() const { return this->ViewDepthTexture; }
+  vtkTextureObject* GetVolumeOcclusionTexture() const { return this->VolumeOcclusionTexture; }
   vtkTextureObject* GetDepthTexture() const { return this->DepthTexture; }
   const int* GetSize() const { return this->Size; }
   int GetNumberOfCreations() const { return this->NumberOfCreations; }
@@ -96,6 +98,7 @@ private:
   vtkTextureObject* ColorTexture = nullptr;
   vtkTextureObject* NormalTexture = nullptr;
   vtkTextureObject* ViewDepthTexture = nullptr;
+  vtkTextureObject* VolumeOcclusionTexture = nullptr;
   vtkTextureObject* DepthTexture = nullptr;
 
   vtkPostFXGBufferTargets(const vtkPostFXGBufferTargets&) = delete;

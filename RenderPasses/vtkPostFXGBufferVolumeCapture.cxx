@@ -7,6 +7,7 @@
 
 #include "vtkPostFXGBufferDepthCodeFS.h"
 #include "vtkPostFXGBufferVolumeExitFS.h"
+#include "vtkPostFXGBufferVolumeOcclusionFS.h"
 #include "vtkPostFXGBufferVolumeRayFS.h"
 
 namespace
@@ -57,6 +58,13 @@ bool vtkPostFXGBufferVolumeCapture::PreReplaceShaderValues(
       "float postfxAlphaBefore = 0.0;\n"
       "vec3 postfxCrossingSample = vec3(0.0);\n",
     false);
+  // The volume occlusion calls the template's computeOpacity(), declared
+  // before its depth-peeling declarations (VTK 9.1 to 9.5).
+  if (fragmentShader.find("//VTK::DepthPeeling::Dec") != std::string::npos)
+  {
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Dec",
+      std::string("//VTK::DepthPeeling::Dec\n") + vtkPostFXGBufferVolumeOcclusionFS, false);
+  }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl",
     std::string("//VTK::DepthPass::Impl\n") + vtkPostFXGBufferVolumeRayFS, false);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Exit",
@@ -66,7 +74,7 @@ bool vtkPostFXGBufferVolumeCapture::PreReplaceShaderValues(
 
 //------------------------------------------------------------------------------
 void vtkPostFXGBufferVolumeCapture::PostReplaceShaderValues(
-  std::string& fragmentShader, bool normals, vtkObject* owner)
+  std::string& fragmentShader, bool normals, bool volumeOcclusion, vtkObject* owner)
 {
   if (fragmentShader.find(VolumeTag) == std::string::npos)
   {
@@ -83,7 +91,8 @@ void vtkPostFXGBufferVolumeCapture::PostReplaceShaderValues(
         "single-input volumes only.");
       this->WarnedMultiVolume = true;
     }
-    for (const char* snippet : { vtkPostFXGBufferVolumeRayFS, vtkPostFXGBufferVolumeExitFS })
+    for (const char* snippet :
+      { vtkPostFXGBufferVolumeRayFS, vtkPostFXGBufferVolumeExitFS, vtkPostFXGBufferVolumeOcclusionFS })
     {
       vtkShaderProgram::Substitute(fragmentShader, snippet, "", false);
     }
@@ -98,11 +107,24 @@ void vtkPostFXGBufferVolumeCapture::PostReplaceShaderValues(
   vtkShaderProgram::Substitute(
     fragmentShader, "POSTFX_BISECT_SURFACE", singleComponent ? "1" : "0");
   vtkShaderProgram::Substitute(fragmentShader, "POSTFX_CAPTURE_NORMALS", normals ? "1" : "0");
+  // Its target is written wherever it is captured; the occlusion is traced
+  // where the template has what it reads.
+  const bool traced = volumeOcclusion && singleComponent &&
+    fragmentShader.find("float postfxVolumeOcclusion(") != std::string::npos;
+  vtkShaderProgram::Substitute(
+    fragmentShader, "POSTFX_VOLUME_OCCLUSION_TARGET", volumeOcclusion ? "1" : "0");
+  vtkShaderProgram::Substitute(fragmentShader, "POSTFX_VOLUME_OCCLUSION", traced ? "1" : "0");
 }
 
 //------------------------------------------------------------------------------
 void vtkPostFXGBufferVolumeCapture::SetShaderParameters(
-  vtkShaderProgram* program, double opacityThreshold)
+  vtkShaderProgram* program, double opacityThreshold, int rays, int steps, double radius)
 {
   program->SetUniformf("postfxOpacityThreshold", static_cast<float>(opacityThreshold));
+  if (program->IsUniformUsed("postfxOcclusionRays"))
+  {
+    program->SetUniformi("postfxOcclusionRays", rays);
+    program->SetUniformi("postfxOcclusionSteps", steps);
+    program->SetUniformf("postfxOcclusionRadius", static_cast<float>(radius));
+  }
 }

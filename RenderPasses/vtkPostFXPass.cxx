@@ -169,7 +169,14 @@ void vtkPostFXPass::RenderFrame(const vtkRenderState* s)
 
   // One capture, with what the effects that run read.
   this->GBuffer->SetInputs(vtkPostFXGBufferPass::Color | (aoOn ? plan.AOInputs : 0));
-  this->GBuffer->SetVolumeOpacityThreshold(aoOn ? ao->VolumeOpacityThreshold : 0.5);
+  if (aoOn)
+  {
+    ao->ConfigureVolumeCapture(this->GBuffer);
+  }
+  else
+  {
+    this->GBuffer->SetVolumeOpacityThreshold(0.5);
+  }
   this->GBuffer->SetDelegatePass(this->ScenePass);
   vtkPostFXAOSettings aoSettings;
   ao->GetStageSettings(this->GBuffer, aoSettings);

@@ -102,6 +102,9 @@ void vtkPostFXSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "Intensity: " << this->Intensity << "\n";
   os << indent << "VolumeOpacityThreshold: " << this->VolumeOpacityThreshold << "\n";
+  os << indent << "VolumeOcclusionRays: " << this->VolumeOcclusionRays
+     << (this->VolumeOcclusionRays ? "" : " (off)") << "\n";
+  os << indent << "VolumeOcclusionSteps: " << this->VolumeOcclusionSteps << "\n";
   os << indent << "CustomSampleCounts: " << this->CustomSampleCounts[0] << ", "
      << this->CustomSampleCounts[1] << (this->CustomSampleCounts[0] ? "" : " (the preset)") << "\n";
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
@@ -149,7 +152,19 @@ int vtkPostFXSSAOPass::GetInputs() const
 {
   return vtkPostFXGBufferPass::Color | vtkPostFXGBufferPass::ViewDepth |
     (vtkPostFXAOStage::GetMethod(this->Method)->ReadsNormals ? vtkPostFXGBufferPass::Normals : 0) |
-    (this->ReadsSecondLayer() ? vtkPostFXGBufferPass::SecondViewDepth : 0);
+    (this->ReadsSecondLayer() ? vtkPostFXGBufferPass::SecondViewDepth : 0) |
+    (this->VolumeOcclusionRays > 0 ? vtkPostFXGBufferPass::VolumeOcclusion : 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkPostFXSSAOPass::ConfigureVolumeCapture(vtkPostFXGBufferPass* capture) const
+{
+  capture->SetVolumeOpacityThreshold(this->VolumeOpacityThreshold);
+  if (this->VolumeOcclusionRays > 0)
+  {
+    capture->SetVolumeOcclusionSampling(
+      this->VolumeOcclusionRays, this->VolumeOcclusionSteps, this->Radius);
+  }
 }
 
 //------------------------------------------------------------------------------

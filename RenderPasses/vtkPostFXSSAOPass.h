@@ -149,8 +149,8 @@ public:
 
   /**
    * What the AO reads of the scene (vtkPostFXGBufferPass::InputBits): color
-   * and view depth, and the normals for the methods that read them (all but
-   * DepthOnly).
+   * and view depth, the normals for the methods that read them (all but
+   * DepthOnly), and the volume occlusion with VolumeOcclusionRays.
    */
   int GetInputs() const override;
 
@@ -200,6 +200,28 @@ public:
    */
   vtkPostFXSetClampMacro(VolumeOpacityThreshold, double, 0.01, 0.99);
   vtkGetMacro(VolumeOpacityThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Volumetric occlusion for volumes (composite or isosurface blending,
+   * one scalar component): the ray caster traces, at the surface it captures,
+   * VolumeOcclusionRays cosine-distributed rays about the gradient normal,
+   * each marched in VolumeOcclusionSteps steps over Radius through the
+   * transfer function's opacity, and the pixel's occlusion is the larger of
+   * that and the method's. It sees what a depth buffer does not hold: the
+   * semi-transparent material around a soft surface, and a thin shell
+   * occluding less than a solid (docs/algorithms.md, "Volume occlusion").
+   * The noise of few rays is spread per pixel and removed by the blur.
+   * Gradient opacity, cropping and clipping planes are not traced. Costs
+   * about rays x steps texture reads per volume pixel, in the capture.
+   * 0 rays (the default) turns it off; clamped to [0, 64] rays and [1, 64]
+   * steps (default 8).
+   */
+  vtkSetClampMacro(VolumeOcclusionRays, int, 0, 64);
+  vtkGetMacro(VolumeOcclusionRays, int);
+  vtkSetClampMacro(VolumeOcclusionSteps, int, 1, 64);
+  vtkGetMacro(VolumeOcclusionSteps, int);
   ///@}
 
   ///@{
@@ -354,7 +376,7 @@ protected:
   // vtkPostFXPass runs this pass's stage on its own capture.
   friend class vtkPostFXPass;
 
-  double GetCaptureVolumeOpacityThreshold() const override { return this->VolumeOpacityThreshold; }
+  void ConfigureVolumeCapture(vtkPostFXGBufferPass* capture) const override;
   bool NeedsCapture(const vtkPostFXFrame& frame) override;
   void RenderedWithoutCapture(const vtkPostFXFrame& frame) override;
   bool KeepsSecondLayer(const vtkPostFXFrame& frame) override;
@@ -376,6 +398,8 @@ protected:
   double Scale = 1.0;
   double Intensity = 1.0;
   double VolumeOpacityThreshold = 0.5;
+  int VolumeOcclusionRays = 0;
+  int VolumeOcclusionSteps = 8;
   int CustomSampleCounts[2] = { 0, 0 };
   bool Blur = true;
   int OutputMode = Composite;

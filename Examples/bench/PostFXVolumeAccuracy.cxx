@@ -281,6 +281,36 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
             vtkSmartPointer<vtkRenderPass>(ao.Get()), ao.Get() });
       }
     }
+    // The volume occlusion (rays x steps) over the methods that read the
+    // volume's normals, at the qualities that did best on volumes.
+    const struct
+    {
+      int Method, Quality, Rays, Steps;
+    } traced[] = { { vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low, 4, 8 },
+      { vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low, 8, 8 },
+      { vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low, 16, 8 },
+      { vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::Low, 8, 16 },
+      { vtkPostFXSSAOPass::Horizon, vtkPostFXSSAOPass::High, 8, 8 },
+      { vtkPostFXSSAOPass::Hemisphere, vtkPostFXSSAOPass::High, 8, 8 } };
+    for (const auto& t : traced)
+    {
+      vtkNew<vtkPostFXSSAOPass> ao;
+      ao->SetDelegatePass(steps);
+      ao->SetMethod(t.Method);
+      ao->SetQuality(t.Quality);
+      ao->SetRadius(radius);
+      ao->SetVolumeOcclusionRays(t.Rays);
+      ao->SetVolumeOcclusionSteps(t.Steps);
+      ao->ReuseUnchangedOcclusionOff();
+      if (s.Threshold > 0.0)
+      {
+        ao->SetVolumeOpacityThreshold(s.Threshold);
+      }
+      configurations.push_back({ vtkPostFXSSAOPass::GetMethodName(t.Method),
+        std::string(QualityNames[t.Quality]) + "+VO" + std::to_string(t.Rays) + "x" +
+          std::to_string(t.Steps),
+        vtkSmartPointer<vtkRenderPass>(ao.Get()), ao.Get() });
+    }
     const double threshold = configurations[1].AO->GetVolumeOpacityThreshold();
 
     std::cout << scene.Name << ": tracing the references (" << s.Width << "x" << s.Height << ", "

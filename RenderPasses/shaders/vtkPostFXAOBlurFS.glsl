@@ -11,6 +11,13 @@ in vec2 texCoord;
 uniform sampler2D occlusionMap; // (occlusion, depth code)
 uniform float radius;
 uniform ivec2 blurAxis; // (1, 0) or (0, 1)
+#if POSTFX_BLUR_READS_VOLUME_OCCLUSION
+// The volumes' traced occlusion (-1 where none), put in place by the last
+// pass, unblurred, as the AO step puts it without the blur.
+uniform sampler2D gbufferVolumeOcclusion;
+uniform int joinVolumeOcclusion; // 1 in the last pass
+uniform float intensity;
+#endif
 
 void main()
 {
@@ -38,5 +45,13 @@ void main()
     sum += weight * tap.x;
     weightSum += weight;
   }
-  gl_FragData[0] = vec4(weightSum > 0.0 ? sum / weightSum : centerValue.x, centerValue.y, 0.0, 0.0);
+  float occlusion = weightSum > 0.0 ? sum / weightSum : centerValue.x;
+#if POSTFX_BLUR_READS_VOLUME_OCCLUSION
+  if (joinVolumeOcclusion == 1)
+  {
+    float traced = texture(gbufferVolumeOcclusion, occlusionCenterUV(texCoord)).r;
+    occlusion = traced >= 0.0 ? intensity * traced : occlusion;
+  }
+#endif
+  gl_FragData[0] = vec4(occlusion, centerValue.y, 0.0, 0.0);
 }

@@ -2,7 +2,8 @@
 // The AO step, the same for every method: the centre texel (at half resolution
 // that of its 2x2 block), the surface there, the early outs (background, no
 // normal where the method reads normals, radius 0), Intensity and the output
-// (occlusion with its depth code). vtkPostFXSSAOPass puts the method's file
+// (occlusion with its depth code), and the volumes' own occlusion where the
+// G-buffer traced it. vtkPostFXSSAOPass puts the method's file
 // (the Shader column of its method table) in place of the AOMethod tag below:
 // one function, occlusionAt(), the occlusion before Intensity, and the
 // method's own uniforms. The normals are read where the table's ReadsNormals
@@ -15,6 +16,9 @@ uniform float intensity;
 uniform int frameIndex; // progressive mode: frames averaged so far (0 otherwise)
 #if POSTFX_AO_READS_NORMALS
 uniform sampler2D gbufferNormal;
+#endif
+#if POSTFX_AO_READS_VOLUME_OCCLUSION
+uniform sampler2D gbufferVolumeOcclusion; // a volume's own occlusion, -1 where none
 #endif
 
 const float PI = 3.14159265;
@@ -51,7 +55,14 @@ void main()
   float occlusion = 0.0;
   if (centerSurface(centerUV, position, normal) && radius > 0.0)
   {
-    occlusion = intensity * occlusionAt(texCoord, centerUV, position, normal);
+    occlusion = occlusionAt(texCoord, centerUV, position, normal);
+#if POSTFX_AO_READS_VOLUME_OCCLUSION
+    // A volume's surface takes its own traced occlusion: the method's depth
+    // buffer holds the volume as a solid height field, which over-darkens it.
+    float traced = texture(gbufferVolumeOcclusion, centerUV).r;
+    occlusion = traced >= 0.0 ? traced : occlusion;
+#endif
+    occlusion *= intensity;
   }
   gl_FragData[0] = occlusionOutput(occlusion, centerUV);
 }

@@ -21,4 +21,7 @@
     gl_FragData[1] = vec4(0.0);
 #endif
     gl_FragData[2] = vec4(postfxDepthCode(POSTFX_DEPTH_EXPRESSION), 0.0, 0.0, 1.0);
+#if POSTFX_VOLUME_OCCLUSION_TARGET
+    gl_FragData[3] = vec4(-1.0, 0.0, 0.0, 1.0); // a mesh: no volume occlusion here
+#endif
   }

@@ -1,7 +1,7 @@
   // PostFX G-buffer: the volume's surface into the normal (with the Normals
-  // input) and view-depth targets. Alpha 1 replaces what is there (the mapper
-  // blends with ONE, ONE_MINUS_SRC_ALPHA); alpha 0 leaves the geometry behind
-  // untouched.
+  // input), view-depth and volume-occlusion (with VolumeOcclusion) targets.
+  // Alpha 1 replaces what is there (the mapper blends with ONE,
+  // ONE_MINUS_SRC_ALPHA); alpha 0 leaves the geometry behind untouched.
   if (postfxVolumeHit)
   {
     // Where between the previous sample and the crossing one the threshold is
@@ -39,7 +39,7 @@
       ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0] * in_inverseModelViewMatrix;
     vec4 postfxEye = inverse(postfxEyeToTexture) * vec4(postfxHitPosition, 1.0);
     vec3 postfxPosition = postfxEye.xyz / postfxEye.w;
-#if POSTFX_CAPTURE_NORMALS
+#if POSTFX_CAPTURE_NORMALS || POSTFX_VOLUME_OCCLUSION
     // Central differences of the first component, in texture coordinates.
     vec3 postfxStep = in_cellStep[0];
     vec3 postfxGradient = vec3(
@@ -58,15 +58,34 @@
       postfxNormal = -postfxNormal;
     }
     float postfxLength = length(postfxNormal);
+#endif
+#if POSTFX_CAPTURE_NORMALS
     gl_FragData[1] = postfxLength > 1e-20 ? vec4(postfxNormal / postfxLength, 1.0)
                                         : vec4(0.0, 0.0, 0.0, 1.0);
 #else
     gl_FragData[1] = vec4(0.0); // no normal target (see vtkPostFXGBufferMeshFS.glsl)
 #endif
     gl_FragData[2] = vec4(postfxDepthCode(-postfxPosition.z), 0.0, 0.0, 1.0);
+#if POSTFX_VOLUME_OCCLUSION_TARGET
+#if POSTFX_VOLUME_OCCLUSION
+    // Flat scalars give no normal: take the direction to the viewer.
+    vec3 postfxOcclusionNormal =
+      postfxLength > 1e-20 ? postfxNormal / postfxLength : normalize(postfxToEye);
+    // The caster's step in view units (its table's opacity is for that step).
+    float postfxSampleLength = length(inverse(mat3(postfxEyeToTexture)) * g_dirStep);
+    gl_FragData[3] = vec4(postfxVolumeOcclusion(postfxHitPosition, postfxOcclusionNormal,
+                            postfxEyeToTexture, postfxSampleLength, postfxOpacityThreshold),
+      0.0, 0.0, 1.0);
+#else
+    gl_FragData[3] = vec4(-1.0, 0.0, 0.0, 1.0); // no volume occlusion: screen space alone
+#endif
+#endif
   }
   else
   {
     gl_FragData[1] = vec4(0.0);
     gl_FragData[2] = vec4(0.0);
+#if POSTFX_VOLUME_OCCLUSION_TARGET
+    gl_FragData[3] = vec4(0.0);
+#endif
   }

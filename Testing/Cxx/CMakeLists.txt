@@ -64,7 +64,8 @@ set(stress_tests
 # Volumes in the G-buffer (ray-cast depth and normals), labelled "volume".
 set(volume_tests
   TestVolumeBoxMatchesMeshBox
-  TestVolumeMeshOrderingAndBloom)
+  TestVolumeMeshOrderingAndBloom
+  TestVolumeOcclusion)
 # Volume regression images (label "volume;image").
 set(volume_image_tests
   TestVolumeCTHeadBone

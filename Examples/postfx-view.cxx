@@ -59,6 +59,7 @@ struct Options
   double IsoValue = 0.0;
   bool Iso = false;
   double VolumeThreshold = 0.5;
+  double VolumeOcclusionRays = 0.0; // a whole number, checked when parsed
   double BloomThreshold = -1.0; // < 0: the pass's default
 };
 
@@ -121,7 +122,8 @@ void PrintUsage(std::ostream& out)
       << "                   [--temporal | --no-temporal]\n"
       << "                   [--tf " << PostFXDemo::TransferFunctionPresets() << "]\n"
       << "                   [--blend composite|mip|minip|average] [--iso VALUE]\n"
-      << "                   [--volume-threshold 0.01..0.99] [--bloom-threshold T]\n"
+      << "                   [--volume-threshold 0.01..0.99] [--volume-occlusion RAYS]\n"
+      << "                   [--bloom-threshold T]\n"
       << "Renders the procedural default scene, or the meshes and volume given with --input\n"
       << "(AO: a vtkPostFXSSAOPass method's command-line or class name, any case). FXAA is on\n"
       << "unless --no-fxaa; temporal AO is on in the window unless --no-temporal. With\n"
@@ -141,6 +143,8 @@ struct NumberFlag
 const NumberFlag NumberFlags[] = {
   { "--iso", -HUGE_VAL, HUGE_VAL, "a scalar value of the volume", &Options::IsoValue },
   { "--volume-threshold", 0.01, 0.99, "an opacity in [0.01, 0.99]", &Options::VolumeThreshold },
+  { "--volume-occlusion", 0.0, 64.0, "a whole number of rays in [0, 64]",
+    &Options::VolumeOcclusionRays },
   { "--bloom-threshold", 0.0, 1e6, "a brightness >= 0", &Options::BloomThreshold },
   { "--radius", std::numeric_limits<double>::min(), HUGE_VAL, "a positive length in world units",
     &Options::Radius },
@@ -180,6 +184,12 @@ bool ParseOptions(int argc, char* argv[], Options& options, std::string& problem
     {
       if (!number(numeric->Low, numeric->High, numeric->Wanted, options.*(numeric->Value)))
         return false;
+      if (flag == "--volume-occlusion" &&
+        options.VolumeOcclusionRays != std::floor(options.VolumeOcclusionRays))
+      {
+        problem = "bad --volume-occlusion '" + v + "' (" + numeric->Wanted + ")";
+        return false;
+      }
       options.Iso = options.Iso || flag == "--iso";
     }
     else if (flag == "--ao")
@@ -475,6 +485,7 @@ int main(int argc, char* argv[])
   }
   viewer.PostFX->GetSSAOPass()->SetRadius(o.Radius > 0.0 ? o.Radius : radius);
   viewer.PostFX->GetSSAOPass()->SetVolumeOpacityThreshold(o.VolumeThreshold);
+  viewer.PostFX->GetSSAOPass()->SetVolumeOcclusionRays(static_cast<int>(o.VolumeOcclusionRays));
   if (o.BloomThreshold >= 0.0)
   {
     viewer.PostFX->GetBloomPass()->SetThreshold(o.BloomThreshold);

@@ -178,6 +178,7 @@ struct Configuration
   vtkSmartPointer<vtkPostFXSSAOPass> AO; // null for the volume alone
   std::vector<double> RunMedians;        // frame ms
   std::vector<double> AORunMedians;      // the AO's stages after the capture, ms
+  std::vector<double> CaptureRunMedians; // the capture (the ray cast and any volume occlusion), ms
   double RMSESurface = 0.0, RMSEIsosurface = 0.0;
   vtkIdType Captured = 0; // pixels covered by the surface reference where the capture has a depth
   vtkSmartPointer<vtkFloatArray> Occlusion;
@@ -212,7 +213,7 @@ void WriteMontage(const std::string& path, const Reference& surface, const Refer
 int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
 {
   std::ofstream csv(s.Output + "/volume-accuracy.csv");
-  csv << "scene,method,quality,rmse_surface,rmse_isosurface,ms,ao_ms\n";
+  csv << "scene,method,quality,rmse_surface,rmse_isosurface,ms,ao_ms,capture_ms,traced_ms\n";
   std::ofstream references(s.Output + "/volume-references.csv");
   references << "scene,width,height,rays,radius,opacity_threshold,sample_distance,isovalue,"
                 "surface_s,isosurface_s,surface_covered,isosurface_covered,captured_covered\n";
@@ -369,7 +370,8 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
     vtkPostFXStageTimer::SetTimingEnabled(true);
     for (int run = 0; run < s.Runs; ++run)
     {
-      std::vector<std::vector<double>> ms(configurations.size()), aoMs(configurations.size());
+      std::vector<std::vector<double>> ms(configurations.size()), aoMs(configurations.size()),
+        captureMs(configurations.size());
       for (int frame = 0; frame < WarmUpFrames + s.Frames; ++frame)
       {
         for (size_t i = 0; i < configurations.size(); ++i)
@@ -377,16 +379,18 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
           timed->SetDelegatePass(configurations[i].Pass);
           vtkPostFXStageTimer::Reset();
           window->Render();
-          double ao = 0.0;
+          double ao = 0.0, capture = 0.0;
           for (const vtkPostFXStageTimer::Stage& stage : vtkPostFXStageTimer::GetStages())
           {
-            ao += stage.Name.rfind("ao.", 0) == 0 && stage.Name != "ao.capture" ? stage.Milliseconds
-                                                                                : 0.0;
+            const bool aoStage = stage.Name.rfind("ao.", 0) == 0;
+            ao += aoStage && stage.Name != "ao.capture" ? stage.Milliseconds : 0.0;
+            capture += stage.Name == "ao.capture" ? stage.Milliseconds : 0.0;
           }
           if (frame >= WarmUpFrames)
           {
             ms[i].push_back(timed->GetLastCPUMilliseconds());
             aoMs[i].push_back(ao);
+            captureMs[i].push_back(capture);
           }
         }
       }
@@ -394,22 +398,39 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
       {
         configurations[i].RunMedians.push_back(PostFXBench::Median(ms[i]));
         configurations[i].AORunMedians.push_back(PostFXBench::Median(aoMs[i]));
+        configurations[i].CaptureRunMedians.push_back(PostFXBench::Median(captureMs[i]));
       }
     }
     vtkPostFXStageTimer::SetTimingEnabled(false);
 
+    // The volume occlusion is traced in the capture: its time is the capture's
+    // beyond that of the configurations without it (their median).
+    std::vector<double> plainCaptures;
+    for (const Configuration& c : configurations)
+    {
+      if (c.AO && c.AO->GetVolumeOcclusionRays() == 0)
+      {
+        plainCaptures.push_back(PostFXBench::Median(c.CaptureRunMedians));
+      }
+    }
+    const double plainCapture = PostFXBench::Median(plainCaptures);
     PostFXBench::Series points{ scene.Name, {}, {}, false, false };
     for (const Configuration& c : configurations)
     {
       const double ms = PostFXBench::Median(c.RunMedians),
-                   aoMs = PostFXBench::Median(c.AORunMedians);
+                   aoMs = PostFXBench::Median(c.AORunMedians),
+                   captureMs = PostFXBench::Median(c.CaptureRunMedians);
+      const double tracedMs =
+        c.AO && c.AO->GetVolumeOcclusionRays() > 0 ? std::max(captureMs - plainCapture, 0.0) : 0.0;
       csv << scene.Name << "," << c.Method << "," << c.Quality << "," << c.RMSESurface << ","
-          << c.RMSEIsosurface << "," << ms << "," << aoMs << "\n";
-      std::printf("  %-10s %-6s rmse surface %.4f  isosurface %.4f  frame %8.2f ms  AO %7.2f ms\n",
-        c.Method.c_str(), c.Quality.c_str(), c.RMSESurface, c.RMSEIsosurface, ms, aoMs);
+          << c.RMSEIsosurface << "," << ms << "," << aoMs << "," << captureMs << "," << tracedMs
+          << "\n";
+      std::printf("  %-10s %-11s rmse surface %.4f  isosurface %.4f  frame %8.2f ms  AO %7.2f ms"
+                  "  traced %7.2f ms\n",
+        c.Method.c_str(), c.Quality.c_str(), c.RMSESurface, c.RMSEIsosurface, ms, aoMs, tracedMs);
       if (c.AO)
       {
-        points.X.push_back(aoMs);
+        points.X.push_back(aoMs + tracedMs);
         points.Y.push_back(c.RMSESurface);
       }
     }
@@ -433,7 +454,7 @@ int PostFXBench::RunVolumeAccuracy(const VolumeAccuracySettings& s)
   PostFXBench::ChartSpec spec;
   spec.Title = "Volume AO, " + std::to_string(s.Width) + "x" + std::to_string(s.Height) +
     ": RMSE against the surface reference vs AO time (each point a method and quality)";
-  spec.XLabel = "AO ms (its stages after the capture, median of runs)";
+  spec.XLabel = "AO ms (its stages after the capture, and any volume occlusion traced in it)";
   spec.YLabel = "RMSE vs vtkPostFXVolumeReferenceAO (Surface)";
   std::string problem;
   if (!PostFXBench::WriteChart(s.Output + "/volume-accuracy.png", spec, series, problem))

@@ -42,6 +42,8 @@ postfx_viewer_test(RejectsUnwritableOutput 1 ARGS "--size 32x32 --output /nonexi
 # Volumes: every supported format in Testing/Data, presets, a mesh inside, bad input.
 postfx_viewer_test(HeadsqBoneVolume 0 IMAGE viewer-headsq.png OUTPUT "wrote" ARGS "--input ${data}/volumes/headsq/quarter.1 --up -z --tf bone --ao horizon --size 160x120")
 postfx_viewer_test(MRHeadMHD 0 IMAGE viewer-mr.png ARGS "--input ${data}/volumes/HeadMRVolume.mhd --tf skin --size 160x120")
+postfx_viewer_test(MRHeadVolumeOcclusion 0 IMAGE viewer-mr-occlusion.png OUTPUT "wrote" ARGS "--input ${data}/volumes/HeadMRVolume.mhd --tf skin --volume-occlusion 8 --size 160x120")
+postfx_viewer_test(RejectsFractionalVolumeOcclusion 2 ARGS "--volume-occlusion 2.5" OUTPUT "bad --volume-occlusion '2.5'")
 postfx_viewer_test(HydrogenVTIWithPoints 0 IMAGE viewer-hydrogen.png ARGS "--input ${data}/volumes/hydrogen.vti --tf points:0.1:0,0.5:0.6,1:0.9 --size 160x120")
 postfx_viewer_test(CarotidLegacyVTKMIP 0 IMAGE viewer-carotid.png OUTPUT "no surface" ARGS "--input ${data}/volumes/carotid.vtk --blend mip --size 160x120")
 postfx_viewer_test(VolumeWithMeshAndIso 0 IMAGE viewer-mixed.png ARGS "--input ${data}/volumes/ironProt.vtk --input ${data}/meshes/bunny.ply --tf soft --iso 128 --size 160x120")

@@ -1,7 +1,8 @@
 """VTK's vtkSSAOPass on volumes (VTK >= 9.4) beside PostFX, against
 vtkPostFXVolumeReferenceAO (Surface), on the four sample volumes of issue #20.
-Error and frame time are printed (docs/benchmarks/volume-accuracy.md); asserted:
-the reference covers the volume and PostFX's AO errs less than no AO at all."""
+Error and frame time (interleaved rounds) are printed
+(docs/benchmarks/volume-accuracy.md); asserted: the reference covers the volume
+and PostFX's AO errs less than no AO at all."""
 import pathlib
 
 import numpy as np
@@ -27,6 +28,7 @@ DATA = pathlib.Path(__file__).resolve().parents[2] / "Data" / "volumes"
 SIZE = (320, 240)
 RAYS = 256
 FRAMES = 5
+ROUNDS = 3
 THRESHOLD = 0.5  # PostFX's default VolumeOpacityThreshold; vtkSSAOPass is set to it too
 # The presets of Examples/PostFXVolumeScene.cxx: (fraction of the range, opacity).
 PRESETS = {
@@ -143,7 +145,9 @@ def test_volume_ao_beside_vtk_ssao(name, preset, up_sign):
     def rmse(occlusion):
         return float(np.sqrt(np.mean((occlusion[mask] - ref[mask]) ** 2)))
 
-    rows = [("no AO", rmse(np.zeros_like(plain)), frame_ms(window, FRAMES))]
+    # Every configuration's error first, then their frame times, interleaved
+    # over ROUNDS rounds (a slow spell of the machine hits them all alike).
+    passes = [("no AO", steps, np.zeros_like(plain))]
     has_volume_ssao = vtkVersion.GetVTKMajorVersion() * 100 + vtkVersion.GetVTKMinorVersion() >= 904
     if has_volume_ssao:
         for kernel in (32, 128):
@@ -154,36 +158,45 @@ def test_volume_ao_beside_vtk_ssao(name, preset, up_sign):
             ssao.SetVolumeOpacityThreshold(THRESHOLD)
             renderer.SetPass(ssao)
             occlusion = np.clip(1.0 - luminance(window) / np.maximum(plain, 1e-6), 0.0, 1.0)
-            rows.append(("vtkSSAOPass, kernel %d" % kernel, rmse(occlusion), frame_ms(window, FRAMES)))
-            renderer.SetPass(None)
-            ssao.ReleaseGraphicsResources(window)
-    for method, quality in ((vtkPostFXSSAOPass.Hemisphere, vtkPostFXSSAOPass.High),
-                            (vtkPostFXSSAOPass.Horizon, vtkPostFXSSAOPass.Medium),
-                            (vtkPostFXSSAOPass.Horizon, vtkPostFXSSAOPass.High)):
+            passes.append(("vtkSSAOPass, kernel %d" % kernel, ssao, occlusion))
+    for method, quality, rays in ((vtkPostFXSSAOPass.Hemisphere, vtkPostFXSSAOPass.High, 0),
+                                  (vtkPostFXSSAOPass.Horizon, vtkPostFXSSAOPass.Medium, 0),
+                                  (vtkPostFXSSAOPass.Horizon, vtkPostFXSSAOPass.High, 0),
+                                  (vtkPostFXSSAOPass.Horizon, vtkPostFXSSAOPass.Low, 8)):
         ao = vtkPostFXSSAOPass()
         ao.SetDelegatePass(steps)
         ao.SetMethod(method)
         ao.SetQuality(quality)
         ao.SetRadius(radius)
         ao.SetVolumeOpacityThreshold(THRESHOLD)
+        ao.SetVolumeOcclusionRays(rays)
         ao.ReuseUnchangedOcclusionOff()
         renderer.SetPass(ao)
         window.Render()
         image_ao = vtkImageData()
         assert ao.ReadOcclusion(image_ao)
         occlusion = vtk_to_numpy(image_ao.GetPointData().GetScalars()).reshape(SIZE[1], SIZE[0])
-        rows.append(("PostFX %s %s" % (vtkPostFXSSAOPass.GetMethodName(method),
-                                       ("Low", "Medium", "High", "Ultra")[quality]),
-                     rmse(occlusion), frame_ms(window, FRAMES)))
-        renderer.SetPass(None)
-        ao.ReleaseGraphicsResources(window)
+        label = "PostFX %s %s" % (vtkPostFXSSAOPass.GetMethodName(method),
+                                  ("Low", "Medium", "High", "Ultra")[quality])
+        passes.append((label + (", volume occlusion %d rays" % rays if rays else ""), ao, occlusion))
+    times = {label: [] for label, _, _ in passes}
+    for _ in range(ROUNDS):
+        for label, render_pass, _ in passes:
+            renderer.SetPass(render_pass)
+            times[label].append(frame_ms(window, FRAMES))
+    renderer.SetPass(None)
+    for label, render_pass, _ in passes[1:]:
+        render_pass.ReleaseGraphicsResources(window)
+    rows = [(label, rmse(occlusion), float(np.median(times[label])))
+            for label, _, occlusion in passes]
 
     print("\n%s (%s), vtk %s, %dx%d, R = %.3g, threshold %.2f, %d reference rays, %d px"
           % (name, preset, vtkVersion.GetVTKVersion(), SIZE[0], SIZE[1], radius, THRESHOLD,
              RAYS, int(mask.sum())))
     if not has_volume_ssao:
         print("(this VTK's vtkSSAOPass gives volumes no AO: VTK >= 9.4 does)")
-    print("| method | RMSE vs surface reference | frame ms (median of %d) |" % FRAMES)
+    print("| method | RMSE vs surface reference | frame ms (median of %d rounds of %d) |"
+          % (ROUNDS, FRAMES))
     print("|---|---|---|")
     for label, error, ms in rows:
         print("| %s | %.4f | %.1f |" % (label, error, ms))

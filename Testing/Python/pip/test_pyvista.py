@@ -110,6 +110,18 @@ def test_temporal(single):
     assert 0.0 < difference < 1.0
 
 
+def test_volume_occlusion(single):
+    """volume_occlusion=N turns the traced volume occlusion on; meshes render as before."""
+    (ao,) = enable_postfx(single)
+    assert ao.GetVolumeOcclusionRays() == 0
+    before = screenshot(single)
+    (ao,) = enable_postfx(single, volume_occlusion=8)
+    assert ao.GetVolumeOcclusionRays() == 8
+    after = screenshot(single)
+    # A mesh scene: its pixels take the method's occlusion either way.
+    assert np.abs(after.astype(float) - before.astype(float)).max() <= 1.0
+
+
 def test_bad_arguments(single):
     with pytest.raises(ValueError, match="ao="):
         enable_postfx(single, ao="gtao")
@@ -117,6 +129,10 @@ def test_bad_arguments(single):
         enable_postfx(single, quality="best")
     with pytest.raises(ValueError, match="radius="):
         enable_postfx(single, radius=-1)
+    with pytest.raises(ValueError, match="volume_occlusion="):
+        enable_postfx(single, volume_occlusion=2.5)
+    with pytest.raises(ValueError, match="volume_occlusion="):
+        enable_postfx(single, volume_occlusion=65)
     with pytest.raises(TypeError, match="Plotter"):
         enable_postfx("plotter")
 

@@ -123,7 +123,7 @@ def _observe(state, renderer):
 
 
 def enable_postfx(plotter_or_renderer, ao="horizon", quality="high", radius=None,
-                  bloom=False, fxaa=True, temporal=False):
+                  bloom=False, fxaa=True, temporal=False, volume_occlusion=0):
     """Turn PostFX on for a renderer, or for every renderer of a plotter.
 
     ao: 'horizon', 'hemisphere', 'crytek', 'depth', or None for no AO.
@@ -134,6 +134,10 @@ def enable_postfx(plotter_or_renderer, ao="horizon", quality="high", radius=None
     fxaa: VTK's FXAA after the effects (PostFX's targets are single-sampled).
     temporal: temporal AO (vtkPostFXSSAOPass.SetTemporal): each frame's AO
         blended with the last ones, reprojected; smoother while the camera moves.
+    volume_occlusion: rays (0 to 64) of the volumes' own occlusion, traced
+        through their opacity (vtkPostFXSSAOPass.SetVolumeOcclusionRays);
+        0, the default, is off. Closer to a volume reference on soft volumes;
+        meshes near a volume then do not darken it.
 
     Calling it again replaces the previous settings. Raises RuntimeError if
     PyVista's enable_ssao() or EDL is on for one of the renderers. Returns the
@@ -143,6 +147,10 @@ def enable_postfx(plotter_or_renderer, ao="horizon", quality="high", radius=None
     level = _choice("quality", quality, _QUALITIES)
     if method is not None and level is None:
         raise ValueError("quality=None: expected one of %s" % ", ".join(_QUALITIES))
+    if (isinstance(volume_occlusion, bool) or not isinstance(volume_occlusion, int)
+            or not 0 <= volume_occlusion <= 64):
+        raise ValueError("volume_occlusion=%r: expected a whole number of rays in [0, 64]"
+                         % (volume_occlusion,))
     if radius is not None:
         radius = float(radius)
         if not math.isfinite(radius) or radius <= 0.0:
@@ -166,6 +174,7 @@ def enable_postfx(plotter_or_renderer, ao="horizon", quality="high", radius=None
             state.ao.SetMethod(method)
             state.ao.SetQuality(level)
             state.ao.SetTemporal(bool(temporal))
+            state.ao.SetVolumeOcclusionRays(volume_occlusion)
             state.auto_radius = radius is None
             if radius is not None:
                 state.ao.SetRadius(radius)

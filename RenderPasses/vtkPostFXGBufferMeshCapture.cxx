@@ -69,8 +69,7 @@ void vtkPostFXGBufferMeshCapture::PostReplaceShaderValues(
     hasPosition ? "-vertexVC.z" : "postfxViewDepthFromWindow(gl_FragCoord.z)";
   vtkShaderProgram::Substitute(code, "POSTFX_DEPTH_EXPRESSION", depthExpression);
   vtkShaderProgram::Substitute(code, "POSTFX_CAPTURE_NORMALS", normals ? "1" : "0");
-  vtkShaderProgram::Substitute(
-    code, "POSTFX_VOLUME_OCCLUSION_TARGET", volumeOcclusion ? "1" : "0");
+  vtkShaderProgram::Substitute(code, "POSTFX_VOLUME_OCCLUSION_TARGET", volumeOcclusion ? "1" : "0");
   const bool peel = fragmentShader.find(PeelTag) != std::string::npos;
   if (peel)
   {

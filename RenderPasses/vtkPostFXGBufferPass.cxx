@@ -137,6 +137,12 @@ const char* vtkPostFXGBufferPass::GetInputsAsString(int inputs)
 }
 
 //------------------------------------------------------------------------------
+vtkTextureObject* vtkPostFXGBufferPass::GetVolumeOcclusionTexture()
+{
+  return this->Targets->GetVolumeOcclusionTexture();
+}
+
+//------------------------------------------------------------------------------
 void vtkPostFXGBufferPass::SetVolumeOcclusionSampling(int rays, int steps, double radius)
 {
   rays = std::min(std::max(rays, 1), 64);
@@ -219,9 +225,8 @@ void vtkPostFXGBufferPass::GetTargetRegion(const vtkRenderState* s, int region[4
 void vtkPostFXGBufferPass::AllocateTargets(vtkOpenGLRenderWindow* renWin, int width, int height)
 {
   const int depthFormat = GetDelegateDepthFormat(renWin, this->DelegateUsesDualDepthPeeling());
-  const bool resized = this->Targets->Allocate(
-    renWin, width, height, depthFormat, this->CapturesNormals(), this->CapturesGeometry(),
-    this->CapturesVolumeOcclusion());
+  const bool resized = this->Targets->Allocate(renWin, width, height, depthFormat,
+    this->CapturesNormals(), this->CapturesGeometry(), this->CapturesVolumeOcclusion());
   this->Peel->Allocate(renWin, width, height, depthFormat, this->CapturesSecondLayer(), resized);
 }
 
@@ -425,12 +430,6 @@ vtkTextureObject* vtkPostFXGBufferPass::GetDepthTexture()
 vtkTextureObject* vtkPostFXGBufferPass::GetSecondViewDepthTexture()
 {
   return this->Peel->GetSecondViewDepthTexture();
-}
-
-//------------------------------------------------------------------------------
-vtkTextureObject* vtkPostFXGBufferPass::GetVolumeOcclusionTexture()
-{
-  return this->Targets->GetVolumeOcclusionTexture();
 }
 
 //------------------------------------------------------------------------------

@@ -6,15 +6,16 @@
  * vtkRenderStepsPass) is rendered into an FBO the size of the renderer's
  * viewport with
  *
- * | attachment | format            | content                                       | input     |
- * |------------|-------------------|-----------------------------------------------|-----------|
- * | color 0    | RGBA16F           | the lit scene, HDR (values above 1 kept)      | Color     |
- * | color 1    | RGBA16F           | view-space unit normal; (0,0,0) if unknown    | Normals   |
- * | color 2    | R32F              | view depth code: 1/d (perspective), d (parallel) | ViewDepth |
- * | depth      | DEPTH_COMPONENT32 | window depth, for depth tests (32F under dual depth peeling) |
- * Color |
- * | (peel)     | R32F + own depth  | view depth code of the second layer           | SecondViewDepth |
- * | color 3    | R16F              | a volume's own occlusion of its surface; -1 elsewhere | VolumeOcclusion |
+ * | attachment | format      | content                                     | input           |
+ * |------------|-------------|---------------------------------------------|-----------------|
+ * | color 0    | RGBA16F     | the lit scene, HDR (values above 1 kept)    | Color           |
+ * | color 1    | RGBA16F     | view-space unit normal; (0,0,0) if unknown  | Normals         |
+ * | color 2    | R32F        | view depth code: 1/d (persp.), d (parallel) | ViewDepth       |
+ * | color 3    | R16F        | a volume's own occlusion; -1 elsewhere      | VolumeOcclusion |
+ * | depth      | DEPTH32 (1) | window depth, for depth tests               | Color           |
+ * | (peel)     | R32F, depth | view depth code of the second layer         | SecondViewDepth |
+ *
+ * (1) DEPTH_COMPONENT32, or 32F under dual depth peeling.
  *
  * Only the targets of the requested inputs (SetInputs) are allocated and
  * written: bloom asks for Color alone and gets no geometry target and no

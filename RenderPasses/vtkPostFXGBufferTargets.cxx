@@ -59,44 +59,33 @@ bool vtkPostFXGBufferTargets::Allocate(vtkOpenGLRenderWindow* renWin, int width,
     ++this->NumberOfCreations;
   }
   // The geometry targets exist only while their input is captured.
-  if (normals && !this->NormalTexture)
-  {
-    // RGBA rather than RGB: RGB16F is not a required color-renderable format.
-    this->NormalTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 4);
-    this->NormalTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->NormalTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    ++this->NumberOfCreations;
-  }
-  else if (!normals && this->NormalTexture)
-  {
-    this->FrameBuffer->RemoveColorAttachment(1); // detach before the texture goes
-    vtkPostFXQuad::ReleaseAndDelete(this->NormalTexture, renWin);
-  }
-  if (viewDepth && !this->ViewDepthTexture)
-  {
-    // Linearly filtered: the stored code is affine in screen space on a plane
-    // (see vtkPostFXGBufferPass.h). 32-bit: the whole point is its precision.
-    this->ViewDepthTexture = vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height);
-    ++this->NumberOfCreations;
-  }
-  else if (!viewDepth && this->ViewDepthTexture)
-  {
-    this->FrameBuffer->RemoveColorAttachment(2);
-    vtkPostFXQuad::ReleaseAndDelete(this->ViewDepthTexture, renWin);
-  }
-  if (volumeOcclusion && !this->VolumeOcclusionTexture)
-  {
-    // Half floats: an occlusion in [0, 1] (or -1) needs no more.
-    this->VolumeOcclusionTexture = vtkPostFXQuad::NewTarget(renWin, width, height, 1);
-    this->VolumeOcclusionTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->VolumeOcclusionTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    ++this->NumberOfCreations;
-  }
-  else if (!volumeOcclusion && this->VolumeOcclusionTexture)
-  {
-    this->FrameBuffer->RemoveColorAttachment(3);
-    vtkPostFXQuad::ReleaseAndDelete(this->VolumeOcclusionTexture, renWin);
-  }
+  auto keep = [&](bool wanted, vtkTextureObject*& target, unsigned int attachment, auto create) {
+    if (wanted && !target)
+    {
+      target = create();
+      ++this->NumberOfCreations;
+    }
+    else if (!wanted && target)
+    {
+      this->FrameBuffer->RemoveColorAttachment(attachment); // detach before the texture goes
+      vtkPostFXQuad::ReleaseAndDelete(target, renWin);
+    }
+  };
+  // Unfiltered: a normal or an occlusion between two surfaces means nothing.
+  auto unfiltered = [&](int components) {
+    vtkTextureObject* target = vtkPostFXQuad::NewTarget(renWin, width, height, components);
+    target->SetMinificationFilter(vtkTextureObject::Nearest);
+    target->SetMagnificationFilter(vtkTextureObject::Nearest);
+    return target;
+  };
+  // RGBA rather than RGB: RGB16F is not a required color-renderable format.
+  keep(normals, this->NormalTexture, 1, [&] { return unfiltered(4); });
+  // Linearly filtered: the stored code is affine in screen space on a plane
+  // (see vtkPostFXGBufferPass.h). 32-bit: the whole point is its precision.
+  keep(viewDepth, this->ViewDepthTexture, 2,
+    [&] { return vtkPostFXQuad::NewFloat32ScalarTarget(renWin, width, height); });
+  // Half floats: an occlusion in [0, 1] (or -1) needs no more.
+  keep(volumeOcclusion, this->VolumeOcclusionTexture, 3, [&] { return unfiltered(1); });
   if (!this->DepthTexture)
   {
     this->DepthTexture = NewDepthTexture(renWin);
@@ -132,8 +121,8 @@ bool vtkPostFXGBufferTargets::Allocate(vtkOpenGLRenderWindow* renWin, int width,
 void vtkPostFXGBufferTargets::Attach()
 {
   // Attachment i holds target i of the table in vtkPostFXGBufferPass.h, or nothing.
-  vtkTextureObject* targets[4] = { this->ColorTexture, this->NormalTexture,
-    this->ViewDepthTexture, this->VolumeOcclusionTexture };
+  vtkTextureObject* targets[4] = { this->ColorTexture, this->NormalTexture, this->ViewDepthTexture,
+    this->VolumeOcclusionTexture };
   for (unsigned int i = 0; i < 4; ++i)
   {
     if (targets[i])
@@ -270,8 +259,8 @@ bool vtkPostFXGBufferTargets::IsBoundForDrawing() const
 //------------------------------------------------------------------------------
 bool vtkPostFXGBufferTargets::HoldsGraphicsResources() const
 {
-  return this->FrameBuffer || this->ColorTexture || this->NormalTexture ||
-    this->ViewDepthTexture || this->VolumeOcclusionTexture || this->DepthTexture;
+  return this->FrameBuffer || this->ColorTexture || this->NormalTexture || this->ViewDepthTexture ||
+    this->VolumeOcclusionTexture || this->DepthTexture;
 }
 
 //------------------------------------------------------------------------------

@@ -31,8 +31,8 @@ public:
    * `depthFormat` (a vtkTextureObject depth format). Returns true when the
    * size changed.
    */
-  bool Allocate(vtkOpenGLRenderWindow* renWin, int width, int height, int depthFormat,
-    bool normals, bool viewDepth, bool volumeOcclusion);
+  bool Allocate(vtkOpenGLRenderWindow* renWin, int width, int height, int depthFormat, bool normals,
+    bool viewDepth, bool volumeOcclusion);
 
   /** Attach each target to its attachment (see the header's table); the framebuffer is bound. */
   void Attach();

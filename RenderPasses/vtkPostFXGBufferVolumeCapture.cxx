@@ -91,8 +91,8 @@ void vtkPostFXGBufferVolumeCapture::PostReplaceShaderValues(
         "single-input volumes only.");
       this->WarnedMultiVolume = true;
     }
-    for (const char* snippet :
-      { vtkPostFXGBufferVolumeRayFS, vtkPostFXGBufferVolumeExitFS, vtkPostFXGBufferVolumeOcclusionFS })
+    for (const char* snippet : { vtkPostFXGBufferVolumeRayFS, vtkPostFXGBufferVolumeExitFS,
+           vtkPostFXGBufferVolumeOcclusionFS })
     {
       vtkShaderProgram::Substitute(fragmentShader, snippet, "", false);
     }

@@ -208,15 +208,16 @@ public:
    * one scalar component): the ray caster traces, at the surface it captures,
    * VolumeOcclusionRays cosine-distributed rays about the gradient normal,
    * each marched in VolumeOcclusionSteps steps over Radius through the
-   * transfer function's opacity, and the pixel's occlusion is the larger of
-   * that and the method's. It sees what a depth buffer does not hold: the
-   * semi-transparent material around a soft surface, and a thin shell
-   * occluding less than a solid (docs/algorithms.md, "Volume occlusion").
-   * The noise of few rays is spread per pixel and removed by the blur.
-   * Gradient opacity, cropping and clipping planes are not traced. Costs
-   * about rays x steps texture reads per volume pixel, in the capture.
-   * 0 rays (the default) turns it off; clamped to [0, 64] rays and [1, 64]
-   * steps (default 8).
+   * transfer function's opacity, and the volume's pixels take that occlusion
+   * in place of the method's (unblurred: its noise is small). It sees what a
+   * depth buffer does not hold: the semi-transparent material around a soft
+   * surface, and a thin shell occluding less than a solid (docs/algorithms.md,
+   * "Volume occlusion"). Meshes near a volume then do not darken it (the
+   * volume still darkens them): keep it off for mixed scenes. Gradient
+   * opacity, cropping and clipping planes are not traced; multi-component
+   * volumes keep the method's occlusion. Costs about rays x steps texture
+   * reads per volume pixel, in the capture. 0 rays (the default) turns it
+   * off; clamped to [0, 64] rays and [1, 64] steps (default 8).
    */
   vtkSetClampMacro(VolumeOcclusionRays, int, 0, 64);
   vtkGetMacro(VolumeOcclusionRays, int);

@@ -11,8 +11,9 @@
 // The CT head (headsq, "bone" preset) at 1024x768 by default, rendered by
 // VTK's GPU ray caster (a) without PostFX, (b) through the G-buffer capture
 // only (the geometry targets written by the volume shader, then one
-// full-screen copy to the window: PostFXFloorPass) and (c) with Horizon AO
-// (High), and with VTK >= 9.4 (d) VTK's vtkSSAOPass, which gives volumes AO
+// full-screen copy to the window: PostFXFloorPass), (c) with Horizon AO
+// (High), (d) the same with the volume occlusion traced (8 rays), and with
+// VTK >= 9.4 (e) VTK's vtkSSAOPass, which gives volumes AO
 // from that version on (VolumeOpacityThreshold), same radius. Frames interleave the configurations
 // and turn the camera a little each time (nothing may be reused), each timed between glFinish()
 // calls around the renderer's pass. Writes volume.csv (one row per configuration and run: median
@@ -197,6 +198,12 @@ int main(int argc, char* argv[])
   ao->SetQuality(vtkPostFXSSAOPass::High);
   ao->SetRadius(radius);
   ao->SetDelegatePass(steps);
+  vtkNew<vtkPostFXSSAOPass> traced; // the same, with the volume occlusion traced in the capture
+  traced->SetMethod(vtkPostFXSSAOPass::Horizon);
+  traced->SetQuality(vtkPostFXSSAOPass::High);
+  traced->SetRadius(radius);
+  traced->SetVolumeOcclusionRays(8);
+  traced->SetDelegatePass(steps);
   struct Configuration
   {
     const char* Name;
@@ -204,7 +211,8 @@ int main(int argc, char* argv[])
     std::vector<double> Milliseconds;
   };
   std::vector<Configuration> configurations = { { "volume", steps, {} },
-    { "volume+capture", capture, {} }, { "volume+capture+horizon_ao", ao, {} } };
+    { "volume+capture", capture, {} }, { "volume+capture+horizon_ao", ao, {} },
+    { "volume+capture+horizon_ao+volume_occlusion_8", traced, {} } };
 #if POSTFX_VTK_VOLUME_SSAO
   vtkNew<vtkSSAOPass> vtkAO;
   vtkAO->SetRadius(radius);
@@ -262,6 +270,7 @@ int main(int argc, char* argv[])
   timed->SetDelegatePass(nullptr);
   capture->ReleaseGraphicsResources(window);
   ao->ReleaseGraphicsResources(window);
+  traced->ReleaseGraphicsResources(window);
 #if POSTFX_VTK_VOLUME_SSAO
   vtkAO->ReleaseGraphicsResources(window);
 #endif
@@ -270,10 +279,11 @@ int main(int argc, char* argv[])
   PostFXBench::ChartSpec spec;
   spec.Title = "CT head volume, " + std::to_string(settings.Width) + "x" +
     std::to_string(settings.Height) + ": frame time / plain volume frame (median per run)";
-  spec.XLabel = "0 = volume, 1 = + G-buffer capture, 2 = + Horizon AO (High)";
+  spec.XLabel = "0 = volume, 1 = + G-buffer capture, 2 = + Horizon AO (High), 3 = + volume "
+                "occlusion (8 rays)";
   if (POSTFX_VTK_VOLUME_SSAO)
   {
-    spec.XLabel += ", 3 = vtkSSAOPass";
+    spec.XLabel += ", 4 = vtkSSAOPass";
   }
   spec.YLabel = "ratio to the volume alone";
   if (!PostFXBench::WriteChart(settings.Output + "/volume.png", spec, series, problem))

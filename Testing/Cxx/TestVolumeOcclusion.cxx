@@ -59,7 +59,8 @@ vtkSmartPointer<vtkImageData> FogBalls()
       {
         const double x = -1.0 + i * Spacing, y = -1.0 + j * Spacing, z = -1.0 + k * Spacing;
         const double a = 1.0 - std::sqrt((x + 0.3) * (x + 0.3) + y * y + z * z) / 0.6;
-        const double b = 1.0 - std::sqrt((x - 0.35) * (x - 0.35) + (y - 0.2) * (y - 0.2) + z * z) / 0.5;
+        const double b =
+          1.0 - std::sqrt((x - 0.35) * (x - 0.35) + (y - 0.2) * (y - 0.2) + z * z) / 0.5;
         *values++ = static_cast<float>(std::max({ a, b, 0.0 }));
       }
   return field;
@@ -233,7 +234,8 @@ bool TargetOnlyWhileAskedFor()
   return PostFXTest::Check(none, "no target by default") &&
     PostFXTest::Check(some, "a target with VolumeOcclusionRays") &&
     PostFXTest::Check(released, "released at 0 rays") &&
-    PostFXTest::Check(PostFXTest::CountGLErrors(scene.Window, "volume occlusion") == 0, "no GL errors");
+    PostFXTest::Check(
+      PostFXTest::CountGLErrors(scene.Window, "volume occlusion") == 0, "no GL errors");
 }
 }
 

@@ -37,6 +37,8 @@ TEST(PostFXParameters, SSAODefaultsAreTheDocumentedOnes)
   EXPECT_FALSE(ao->GetProgressive());
   EXPECT_FALSE(ao->GetHalfResolution());
   EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 64);
+  EXPECT_EQ(ao->GetVolumeOcclusionRays(), 0);
+  EXPECT_EQ(ao->GetVolumeOcclusionSteps(), 8);
   EXPECT_EQ(ao->GetStatistics().AccumulatedFrames, 0);
 }
 
@@ -191,6 +193,14 @@ TEST(PostFXParameters, SSAOSettersClamp)
   EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 1);
   ao->SetMaximumAccumulatedFrames(1 << 20);
   EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 65536);
+  ao->SetVolumeOcclusionRays(-3);
+  EXPECT_EQ(ao->GetVolumeOcclusionRays(), 0);
+  ao->SetVolumeOcclusionRays(1000);
+  EXPECT_EQ(ao->GetVolumeOcclusionRays(), 64);
+  ao->SetVolumeOcclusionSteps(0);
+  EXPECT_EQ(ao->GetVolumeOcclusionSteps(), 1);
+  ao->SetVolumeOcclusionSteps(1000);
+  EXPECT_EQ(ao->GetVolumeOcclusionSteps(), 64);
 }
 
 TEST(PostFXParameters, BloomLevelsFollowTheRadiusNotTheResolution)
@@ -232,7 +242,8 @@ TEST(PostFXParameters, PrintSelfListsEverySetting)
   for (const char* name :
     { "Method", "Quality", "Radius", "Bias", "Scale", "Intensity", "Blur", "OutputMode",
       "ReuseUnchangedOcclusion", "Progressive", "HalfResolution", "MaximumAccumulatedFrames",
-      "Statistics", "VolumeOpacityThreshold", "GBuffer", "Inputs" })
+      "Statistics", "VolumeOpacityThreshold", "VolumeOcclusionRays", "VolumeOcclusionSteps",
+      "GBuffer", "Inputs", "VolumeOcclusionSampling" })
   {
     EXPECT_NE(aoText.str().find(name), std::string::npos) << name;
   }
@@ -403,6 +414,20 @@ TEST(PostFXParameters, SwitchesAndPassSetters)
   gbuffer->SetInputs(viewDepth);
   EXPECT_EQ(gbuffer->GetInputs(), color | viewDepth);
   EXPECT_STREQ(vtkPostFXGBufferPass::GetInputsAsString(gbuffer->GetInputs()), "Color | ViewDepth");
+  gbuffer->SetInputs(vtkPostFXGBufferPass::VolumeOcclusion);
+  EXPECT_STREQ(vtkPostFXGBufferPass::GetInputsAsString(gbuffer->GetInputs()),
+    "Color | ViewDepth | VolumeOcclusion")
+    << "the volume occlusion comes with the view depth";
+  EXPECT_EQ(gbuffer->GetVolumeOcclusionTexture(), nullptr);
+  gbuffer->SetVolumeOcclusionSampling(0, 1000, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(gbuffer->GetVolumeOcclusionRays(), 1);
+  EXPECT_EQ(gbuffer->GetVolumeOcclusionSteps(), 64);
+  EXPECT_EQ(gbuffer->GetVolumeOcclusionRadius(), 0.0) << "NaN: no occlusion";
+  gbuffer->SetVolumeOcclusionSampling(100, -1, 1e40);
+  EXPECT_EQ(gbuffer->GetVolumeOcclusionRays(), 64);
+  EXPECT_EQ(gbuffer->GetVolumeOcclusionSteps(), 1);
+  EXPECT_EQ(gbuffer->GetVolumeOcclusionRadius(), 1e30);
+  gbuffer->SetInputs(viewDepth);
   EXPECT_EQ(gbuffer->GetNormalTexture(), nullptr);
   EXPECT_EQ(gbuffer->GetViewDepthTexture(), nullptr) << "nothing is allocated before a Render()";
   vtkNew<vtkRenderStepsPass> steps;

@@ -340,9 +340,8 @@ void vtkPostFXAOStage::Compute(const vtkPostFXFrame& frame, vtkObject* owner)
   vtkTextureObject* second =
     this->Current.SecondLayer ? frame.Scene->GetSecondViewDepthTexture() : nullptr;
   vtkShaderProgram::Substitute(source, "POSTFX_SECOND_LAYER", second ? "1" : "0");
-  // The volumes' traced occlusion is put in place here, or after the blur when it runs.
-  vtkTextureObject* volumeOcclusion =
-    this->Current.Blur ? nullptr : frame.Scene->GetVolumeOcclusionTexture();
+  // The volumes' traced occlusion is put in place here (and after the blur when it runs).
+  vtkTextureObject* volumeOcclusion = frame.Scene->GetVolumeOcclusionTexture();
   vtkShaderProgram::Substitute(
     source, "POSTFX_AO_READS_VOLUME_OCCLUSION", volumeOcclusion ? "1" : "0");
   vtkPostFXStageTimer::Scope stage("ao.occlusion");

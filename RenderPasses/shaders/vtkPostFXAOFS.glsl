@@ -55,12 +55,14 @@ void main()
   float occlusion = 0.0;
   if (centerSurface(centerUV, position, normal) && radius > 0.0)
   {
-    occlusion = occlusionAt(texCoord, centerUV, position, normal);
 #if POSTFX_AO_READS_VOLUME_OCCLUSION
-    // A volume's surface takes its own traced occlusion: the method's depth
-    // buffer holds the volume as a solid height field, which over-darkens it.
+    // A volume's surface takes its own traced occlusion, and the method does
+    // no work there: its depth buffer holds the volume as a solid height
+    // field, which over-darkens it. (The blur puts it in place again after.)
     float traced = texture(gbufferVolumeOcclusion, centerUV).r;
-    occlusion = traced >= 0.0 ? traced : occlusion;
+    occlusion = traced >= 0.0 ? traced : occlusionAt(texCoord, centerUV, position, normal);
+#else
+    occlusion = occlusionAt(texCoord, centerUV, position, normal);
 #endif
     occlusion *= intensity;
   }

@@ -5,9 +5,13 @@
 //    vtkPostFXVolumeReferenceAO's Surface estimator (same camera, threshold
 //    and sample distance). Measured: RMSE 0.196 screen space (Horizon Low),
 //    0.064 traced (8 rays, 8 steps; 0.062 with 64 x 64).
-// 2. A mesh quad in front of the volume gets no volume occlusion: its open
+// 2. Thickness: a thin opaque rod before a wall. The depth buffer takes the
+//    rod to be solid back to the wall and over-darkens the wall beside its
+//    shadow (measured: mean bias +0.097 over the rows beside it); traced, the
+//    rod subtends what it does (-0.009, 16 rays of 8 steps).
+// 3. A mesh quad in front of the volume gets no volume occlusion: its open
 //    face stays unoccluded, and the G-buffer's target says "none" (-1) there.
-// 3. The target exists only while asked for: 0 rays releases it.
+// 4. The target exists only while asked for: 0 rays releases it.
 #include "PostFXTestUtilities.h"
 
 #include "vtkActor.h"
@@ -169,6 +173,86 @@ bool TracedOcclusionMatchesTheReference()
     PostFXTest::Check(traced < 0.09, "volume occlusion within 0.09 RMSE of the reference");
 }
 
+// A thin opaque rod 0.3 in front of an opaque wall, seen head-on: the wall
+// around the rod's shadow is open in the reference (the rod subtends little),
+// while a depth buffer takes the rod to be solid all the way back to the wall.
+vtkSmartPointer<vtkImageData> RodBeforeWall()
+{
+  vtkNew<vtkImageData> field;
+  field->SetDimensions(Samples, Samples, Samples);
+  field->SetOrigin(-1.0, -1.0, -1.0);
+  field->SetSpacing(Spacing, Spacing, Spacing);
+  field->AllocateScalars(VTK_FLOAT, 1);
+  float* values = static_cast<float*>(field->GetScalarPointer());
+  for (int k = 0; k < Samples; ++k)
+    for (int j = 0; j < Samples; ++j)
+      for (int i = 0; i < Samples; ++i)
+      {
+        const double y = -1.0 + j * Spacing, z = -1.0 + k * Spacing;
+        const bool wall = z < -0.4;
+        const bool rod = std::sqrt(y * y + (z + 0.1) * (z + 0.1)) < 0.06;
+        *values++ = wall || rod ? 1.f : 0.f;
+      }
+  return field;
+}
+
+// Mean occlusion - reference (the bias; each pixel's noise averages out)
+// over the wall rows just above the rod's shadow (4 to 12 rows above the
+// middle), away from the image's sides.
+double ErrorBesideTheRod(vtkImageData* occlusion, vtkImageData* reference)
+{
+  vtkDataArray* expected = reference->GetPointData()->GetArray("Occlusion");
+  vtkDataArray* got = occlusion->GetPointData()->GetScalars();
+  double sum = 0.0;
+  int n = 0;
+  for (int y = Height / 2 + 4; y < Height / 2 + 12; ++y)
+  {
+    for (int x = 40; x < Width - 40; ++x, ++n)
+    {
+      sum += got->GetComponent(y * Width + x, 0) - expected->GetComponent(y * Width + x, 0);
+    }
+  }
+  return sum / n;
+}
+
+bool ThinRodOccludesLessThanTheDepthBufferSays()
+{
+  Scene scene;
+  vtkNew<vtkPiecewiseFunction> opacity; // hard: a step at 0.5
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.45, 0.0);
+  opacity->AddPoint(0.55, 1.0);
+  scene.Property->SetScalarOpacity(opacity);
+  scene.Field = RodBeforeWall();
+  auto* volume = vtkVolume::SafeDownCast(scene.Renderer->GetViewProps()->GetItemAsObject(0));
+  vtkGPUVolumeRayCastMapper::SafeDownCast(volume->GetMapper())->SetInputData(scene.Field);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 3.2);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  vtkNew<vtkPostFXVolumeReferenceAO> reference;
+  reference->SetInputData(scene.Field);
+  reference->SetVolumeProperty(scene.Property);
+  reference->SetCamera(camera);
+  reference->SetImageSize(Width, Height);
+  reference->SetRadius(Radius);
+  reference->SetRaysPerPixel(64);
+  reference->SetSampleDistance(SampleDistance);
+  reference->Update();
+  scene.Window->Render();
+  const double screenSpace =
+    ErrorBesideTheRod(PostFXTest::Occlusion(scene.AO), reference->GetOutput());
+  scene.AO->SetVolumeOcclusionRays(16);
+  scene.Window->Render();
+  const double traced = ErrorBesideTheRod(PostFXTest::Occlusion(scene.AO), reference->GetOutput());
+  std::printf("beside a rod before a wall, mean bias against the volume reference: "
+              "screen space %.4f, with volume occlusion %.4f\n",
+    screenSpace, traced);
+  return PostFXTest::Check(screenSpace > 0.05, "the depth buffer over-darkens beside the rod") &&
+    PostFXTest::Check(std::fabs(traced) < 0.3 * screenSpace, "the rod is not taken for a solid") &&
+    PostFXTest::Check(
+      std::fabs(traced) < 0.03, "the wall beside the rod within 0.03 of the reference");
+}
+
 bool MeshInFrontGetsNoVolumeOcclusion()
 {
   Scene scene;
@@ -242,6 +326,7 @@ bool TargetOnlyWhileAskedFor()
 int TestVolumeOcclusion(int, char*[])
 {
   bool ok = TracedOcclusionMatchesTheReference();
+  ok = ThinRodOccludesLessThanTheDepthBufferSays() && ok;
   ok = MeshInFrontGetsNoVolumeOcclusion() && ok;
   ok = TargetOnlyWhileAskedFor() && ok;
   return ok ? 0 : 1;

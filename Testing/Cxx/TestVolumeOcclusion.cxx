@@ -38,6 +38,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 namespace
@@ -48,26 +49,31 @@ const double Spacing = 2.0 / (Samples - 1);
 const double SampleDistance = 0.5 * Spacing;
 const double Radius = 0.4;
 
-// Two fog balls of density falling off linearly from their centres.
-vtkSmartPointer<vtkImageData> FogBalls()
+// A Samples^3 grid over [-1, 1]^3 of field(x, y, z).
+vtkSmartPointer<vtkImageData> Grid(const std::function<double(double, double, double)>& field)
 {
-  vtkNew<vtkImageData> field;
-  field->SetDimensions(Samples, Samples, Samples);
-  field->SetOrigin(-1.0, -1.0, -1.0);
-  field->SetSpacing(Spacing, Spacing, Spacing);
-  field->AllocateScalars(VTK_FLOAT, 1);
-  float* values = static_cast<float*>(field->GetScalarPointer());
+  vtkNew<vtkImageData> grid;
+  grid->SetDimensions(Samples, Samples, Samples);
+  grid->SetOrigin(-1.0, -1.0, -1.0);
+  grid->SetSpacing(Spacing, Spacing, Spacing);
+  grid->AllocateScalars(VTK_FLOAT, 1);
+  float* values = static_cast<float*>(grid->GetScalarPointer());
   for (int k = 0; k < Samples; ++k)
     for (int j = 0; j < Samples; ++j)
       for (int i = 0; i < Samples; ++i)
-      {
-        const double x = -1.0 + i * Spacing, y = -1.0 + j * Spacing, z = -1.0 + k * Spacing;
-        const double a = 1.0 - std::sqrt((x + 0.3) * (x + 0.3) + y * y + z * z) / 0.6;
-        const double b =
-          1.0 - std::sqrt((x - 0.35) * (x - 0.35) + (y - 0.2) * (y - 0.2) + z * z) / 0.5;
-        *values++ = static_cast<float>(std::max({ a, b, 0.0 }));
-      }
-  return field;
+        *values++ =
+          static_cast<float>(field(-1.0 + i * Spacing, -1.0 + j * Spacing, -1.0 + k * Spacing));
+  return grid;
+}
+
+// Two fog balls of density falling off linearly from their centres.
+vtkSmartPointer<vtkImageData> FogBalls()
+{
+  return Grid([](double x, double y, double z) {
+    const double a = 1.0 - std::sqrt((x + 0.3) * (x + 0.3) + y * y + z * z) / 0.6;
+    const double b = 1.0 - std::sqrt((x - 0.35) * (x - 0.35) + (y - 0.2) * (y - 0.2) + z * z) / 0.5;
+    return std::max({ a, b, 0.0 });
+  });
 }
 
 // Soft: opacity grows slowly with the density (per unit of world distance).
@@ -178,22 +184,11 @@ bool TracedOcclusionMatchesTheReference()
 // while a depth buffer takes the rod to be solid all the way back to the wall.
 vtkSmartPointer<vtkImageData> RodBeforeWall()
 {
-  vtkNew<vtkImageData> field;
-  field->SetDimensions(Samples, Samples, Samples);
-  field->SetOrigin(-1.0, -1.0, -1.0);
-  field->SetSpacing(Spacing, Spacing, Spacing);
-  field->AllocateScalars(VTK_FLOAT, 1);
-  float* values = static_cast<float*>(field->GetScalarPointer());
-  for (int k = 0; k < Samples; ++k)
-    for (int j = 0; j < Samples; ++j)
-      for (int i = 0; i < Samples; ++i)
-      {
-        const double y = -1.0 + j * Spacing, z = -1.0 + k * Spacing;
-        const bool wall = z < -0.4;
-        const bool rod = std::sqrt(y * y + (z + 0.1) * (z + 0.1)) < 0.06;
-        *values++ = wall || rod ? 1.f : 0.f;
-      }
-  return field;
+  return Grid([](double, double y, double z) {
+    const bool wall = z < -0.4;
+    const bool rod = std::sqrt(y * y + (z + 0.1) * (z + 0.1)) < 0.06;
+    return wall || rod ? 1.0 : 0.0;
+  });
 }
 
 // Mean occlusion - reference (the bias; each pixel's noise averages out)

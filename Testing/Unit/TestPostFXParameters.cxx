@@ -193,14 +193,17 @@ TEST(PostFXParameters, SSAOSettersClamp)
   EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 1);
   ao->SetMaximumAccumulatedFrames(1 << 20);
   EXPECT_EQ(ao->GetMaximumAccumulatedFrames(), 65536);
-  ao->SetVolumeOcclusionRays(-3);
-  EXPECT_EQ(ao->GetVolumeOcclusionRays(), 0);
-  ao->SetVolumeOcclusionRays(1000);
-  EXPECT_EQ(ao->GetVolumeOcclusionRays(), 64);
-  ao->SetVolumeOcclusionSteps(0);
-  EXPECT_EQ(ao->GetVolumeOcclusionSteps(), 1);
-  ao->SetVolumeOcclusionSteps(1000);
-  EXPECT_EQ(ao->GetVolumeOcclusionSteps(), 64);
+  // The volume occlusion's counts: (value set, value kept) for rays, then steps.
+  for (const auto& rays : { std::make_pair(-3, 0), std::make_pair(1000, 64) })
+  {
+    ao->SetVolumeOcclusionRays(rays.first);
+    EXPECT_EQ(ao->GetVolumeOcclusionRays(), rays.second) << rays.first << " rays";
+  }
+  for (const auto& steps : { std::make_pair(0, 1), std::make_pair(1000, 64) })
+  {
+    ao->SetVolumeOcclusionSteps(steps.first);
+    EXPECT_EQ(ao->GetVolumeOcclusionSteps(), steps.second) << steps.first << " steps";
+  }
 }
 
 TEST(PostFXParameters, BloomLevelsFollowTheRadiusNotTheResolution)

@@ -4,7 +4,8 @@
 //    occlusion must bring the occlusion much closer to
 //    vtkPostFXVolumeReferenceAO's Surface estimator (same camera, threshold
 //    and sample distance). Measured: RMSE 0.196 screen space (Horizon Low),
-//    0.064 traced (8 rays, 8 steps; 0.062 with 64 x 64).
+//    0.064 traced (8 rays, 8 steps; 0.062 with 64 x 64), 0.101 traced at half
+//    resolution (the upsample softens its detail).
 // 2. Thickness: a thin opaque rod before a wall. The depth buffer takes the
 //    rod to be solid back to the wall and over-darkens the wall beside its
 //    shadow (measured: mean bias +0.097 over the rows beside it); traced, the
@@ -172,11 +173,16 @@ bool TracedOcclusionMatchesTheReference()
   scene.AO->SetVolumeOcclusionRays(8);
   scene.Window->Render();
   const double traced = RMSE(PostFXTest::Occlusion(scene.AO), expected);
-  std::printf("RMSE against the volume reference: screen space %.4f, with volume occlusion %.4f\n",
-    screenSpace, traced);
+  scene.AO->HalfResolutionOn(); // traced at every pixel, taken at each 2x2 block's corner
+  scene.Window->Render();
+  const double half = RMSE(PostFXTest::Occlusion(scene.AO), expected);
+  std::printf("RMSE against the volume reference: screen space %.4f, with volume occlusion %.4f "
+              "(%.4f at half resolution)\n",
+    screenSpace, traced, half);
   return PostFXTest::Check(covered > 0, "the reference sees the volume") &&
     PostFXTest::Check(traced < 0.5 * screenSpace, "volume occlusion halves the error at least") &&
-    PostFXTest::Check(traced < 0.09, "volume occlusion within 0.09 RMSE of the reference");
+    PostFXTest::Check(traced < 0.09, "volume occlusion within 0.09 RMSE of the reference") &&
+    PostFXTest::Check(half < 0.75 * screenSpace, "and at half resolution, still well below");
 }
 
 // A thin opaque rod 0.3 in front of an opaque wall, seen head-on: the wall

@@ -200,7 +200,7 @@ vtkSmartPointer<vtkImageData> RodBeforeWall()
 // Mean occlusion - reference (the bias; each pixel's noise averages out)
 // over the wall rows just above the rod's shadow (4 to 12 rows above the
 // middle), away from the image's sides.
-double ErrorBesideTheRod(vtkImageData* occlusion, vtkImageData* reference)
+double BiasBesideTheRod(vtkImageData* occlusion, vtkImageData* reference)
 {
   vtkDataArray* expected = reference->GetPointData()->GetArray("Occlusion");
   vtkDataArray* got = occlusion->GetPointData()->GetScalars();
@@ -241,10 +241,10 @@ bool ThinRodOccludesLessThanTheDepthBufferSays()
   reference->Update();
   scene.Window->Render();
   const double screenSpace =
-    ErrorBesideTheRod(PostFXTest::Occlusion(scene.AO), reference->GetOutput());
+    BiasBesideTheRod(PostFXTest::Occlusion(scene.AO), reference->GetOutput());
   scene.AO->SetVolumeOcclusionRays(16);
   scene.Window->Render();
-  const double traced = ErrorBesideTheRod(PostFXTest::Occlusion(scene.AO), reference->GetOutput());
+  const double traced = BiasBesideTheRod(PostFXTest::Occlusion(scene.AO), reference->GetOutput());
   std::printf("beside a rod before a wall, mean bias against the volume reference: "
               "screen space %.4f, with volume occlusion %.4f\n",
     screenSpace, traced);

@@ -136,20 +136,10 @@ struct Scene
 // RMSE of `occlusion` against the reference where it covers.
 double RMSE(vtkImageData* occlusion, vtkImageData* reference)
 {
-  vtkDataArray* expected = reference->GetPointData()->GetArray("Occlusion");
-  vtkDataArray* covered = reference->GetPointData()->GetArray("Covered");
-  vtkDataArray* got = occlusion->GetPointData()->GetScalars();
-  double squares = 0.0;
-  long n = 0;
-  for (vtkIdType i = 0; i < expected->GetNumberOfTuples(); ++i)
-  {
-    if (covered->GetComponent(i, 0) > 0)
-    {
-      squares += std::pow(got->GetComponent(i, 0) - expected->GetComponent(i, 0), 2);
-      ++n;
-    }
-  }
-  return n ? std::sqrt(squares / n) : 1e30;
+  vtkNew<vtkImageData> covered;
+  covered->ShallowCopy(reference);
+  covered->GetPointData()->SetScalars(reference->GetPointData()->GetArray("Covered"));
+  return PostFXTest::MaskedRMSE(occlusion, reference, covered);
 }
 
 bool TracedOcclusionMatchesTheReference()
